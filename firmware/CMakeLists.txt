@@ -1,0 +1,6 @@
+add_subdirectory(core)
+if(NOT GLOVEBRIDGE_CORE_ONLY)
+  add_subdirectory(model)
+  add_subdirectory(reference)
+  add_subdirectory(bridge)
+endif()

@@ -1,0 +1,64 @@
+#pragma once
+// Boards are data (boards/*.board): one line per device, in the spirit of
+// ArduPilot's hwdef.dat. See docs/BOARD_FILES.md for the format.
+//
+//   board NAME
+//   description free text to the end of the line
+//   source TYPE key=value ...      exactly one glove source
+//   sink TYPE key=value ...        any number of pose sinks
+//   gpio ROLE key=value ...        button, led
+//   adc FINGER key=value ...       thumb index middle ring little
+//   set key=value ...              board-wide settings
+//
+// The parser checks the shape of every line; each factory then checks the keys
+// of the entries it consumes and names the entry's line when it refuses one.
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace glovebridge::hal {
+
+class BoardError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct BoardEntry {
+  std::string keyword;  // source, sink, gpio, adc, set
+  std::string type;     // e.g. "5dt-usb-hidraw", "hid-gadget", "button", "thumb"
+  std::map<std::string, std::string> options;
+  std::string file;
+  int line = 0;
+
+  // "boards/rpi4.board:7" for messages.
+  std::string where() const;
+  // Option accessors; the typed ones throw BoardError naming the line on a bad value.
+  std::optional<std::string> get(const std::string& key) const;
+  std::string get_or(const std::string& key, const std::string& fallback) const;
+  long get_int(const std::string& key, long fallback) const;
+  double get_double(const std::string& key, double fallback) const;
+  std::string require(const std::string& key) const;
+  // Throws naming the first key not in `allowed`.
+  void check_keys(const std::vector<std::string>& allowed) const;
+};
+
+struct Board {
+  std::string name;
+  std::string description;
+  std::string file;
+  std::vector<BoardEntry> entries;
+
+  const BoardEntry& source() const;  // the one source entry
+  std::vector<const BoardEntry*> all(const std::string& keyword) const;
+  const BoardEntry* find(const std::string& keyword, const std::string& type) const;
+  // Value of `set key=value`, if any.
+  std::optional<std::string> setting(const std::string& key) const;
+};
+
+// Parses board text; `file` is used in messages only.
+Board parse_board(const std::string& text, const std::string& file);
+Board load_board(const std::string& path);
+
+}  // namespace glovebridge::hal

@@ -1,0 +1,31 @@
+#pragma once
+// What the estimator hands to every sink: 15 joint angles, the motion mix and
+// status. Joint order is the one of the joint CSV format (../shared/data/README.md):
+// thumb_cmc thumb_mcp thumb_ip, then mcp pip dip for index, middle, ring, little.
+#include <array>
+#include <cstdint>
+
+namespace glovebridge::hal {
+
+inline constexpr int kJoints = 15;
+inline constexpr int kMaxMotionsOut = 8;
+
+// Bits of Pose::status.
+enum StatusBits : std::uint8_t {
+  kStatusSourceOk = 1u << 0,      // the glove is delivering frames
+  kStatusCalibrating = 1u << 1,   // a calibration is in progress
+  kStatusSourceLost = 1u << 2,    // the glove is gone; angles are the last good ones
+  kStatusClamped = 1u << 3,       // some value was saturated or clamped this frame
+  kStatusDefaultModel = 1u << 4,  // running the compiled-in default model
+};
+
+struct Pose {
+  std::uint32_t seq = 0;                   // frame counter, wraps
+  std::uint64_t t_us = 0;                  // time of the raw frame this pose came from
+  std::array<float, kJoints> angle_deg{};  // flexion positive
+  std::array<float, kMaxMotionsOut> ratio{};  // mix ratios, sum to 1 over motion_count
+  std::uint8_t motion_count = 0;
+  std::uint8_t status = 0;
+};
+
+}  // namespace glovebridge::hal

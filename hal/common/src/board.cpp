@@ -1,0 +1,212 @@
+#include "glovebridge/hal/board.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace glovebridge::hal {
+namespace {
+
+[[noreturn]] void fail(const std::string& file, int line, const std::string& why) {
+  throw BoardError(file + ":" + std::to_string(line) + ": " + why);
+}
+
+// Splits a line into tokens; a value may be double-quoted to hold spaces.
+std::vector<std::string> tokenize(const std::string& s, const std::string& file, int line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool in_quotes = false, have = false;
+  for (char c : s) {
+    if (in_quotes) {
+      if (c == '"') {
+        in_quotes = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      in_quotes = true;
+      have = true;
+    } else if (c == ' ' || c == '\t') {
+      if (have) out.push_back(cur);
+      cur.clear();
+      have = false;
+    } else {
+      cur += c;
+      have = true;
+    }
+  }
+  if (in_quotes) fail(file, line, "unterminated quote");
+  if (have) out.push_back(cur);
+  return out;
+}
+
+std::string strip_comment(const std::string& s) {
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '"') in_quotes = !in_quotes;
+    if (s[i] == '#' && !in_quotes) return s.substr(0, i);
+  }
+  return s;
+}
+
+bool valid_name(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '-' || c == '_' || c == '.';
+  });
+}
+
+const std::vector<std::string> kKeywords = {"source", "sink", "gpio", "adc", "set"};
+const std::vector<std::string> kFingerNames = {"thumb", "index", "middle", "ring", "little"};
+
+}  // namespace
+
+std::string BoardEntry::where() const { return file + ":" + std::to_string(line); }
+
+std::optional<std::string> BoardEntry::get(const std::string& key) const {
+  auto it = options.find(key);
+  if (it == options.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string BoardEntry::get_or(const std::string& key, const std::string& fallback) const {
+  return get(key).value_or(fallback);
+}
+
+std::string BoardEntry::require(const std::string& key) const {
+  auto v = get(key);
+  if (!v) fail(file, line, keyword + " " + type + ": missing " + key + "=");
+  return *v;
+}
+
+long BoardEntry::get_int(const std::string& key, long fallback) const {
+  auto v = get(key);
+  if (!v) return fallback;
+  errno = 0;
+  char* end = nullptr;
+  long x = std::strtol(v->c_str(), &end, 0);  // accepts 0x.. hex
+  if (v->empty() || *end != '\0' || errno != 0)
+    fail(file, line, key + "=" + *v + " is not an integer");
+  return x;
+}
+
+double BoardEntry::get_double(const std::string& key, double fallback) const {
+  auto v = get(key);
+  if (!v) return fallback;
+  errno = 0;
+  char* end = nullptr;
+  double x = std::strtod(v->c_str(), &end);
+  if (v->empty() || *end != '\0' || errno != 0)
+    fail(file, line, key + "=" + *v + " is not a number");
+  return x;
+}
+
+void BoardEntry::check_keys(const std::vector<std::string>& allowed) const {
+  for (const auto& [k, v] : options) {
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+      fail(file, line, keyword + " " + type + ": unknown option " + k + "=");
+  }
+}
+
+const BoardEntry& Board::source() const {
+  for (const auto& e : entries)
+    if (e.keyword == "source") return e;
+  throw BoardError(file + ": no source line");
+}
+
+std::vector<const BoardEntry*> Board::all(const std::string& keyword) const {
+  std::vector<const BoardEntry*> out;
+  for (const auto& e : entries)
+    if (e.keyword == keyword) out.push_back(&e);
+  return out;
+}
+
+const BoardEntry* Board::find(const std::string& keyword, const std::string& type) const {
+  for (const auto& e : entries)
+    if (e.keyword == keyword && e.type == type) return &e;
+  return nullptr;
+}
+
+std::optional<std::string> Board::setting(const std::string& key) const {
+  for (const auto& e : entries)
+    if (e.keyword == "set")
+      if (auto v = e.get(key)) return v;
+  return std::nullopt;
+}
+
+Board parse_board(const std::string& text, const std::string& file) {
+  Board board;
+  board.file = file;
+  std::istringstream in(text);
+  std::string raw;
+  int line = 0;
+  int sources = 0;
+  while (std::getline(in, raw)) {
+    ++line;
+    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+    std::string body = strip_comment(raw);
+    auto tokens = tokenize(body, file, line);
+    if (tokens.empty()) continue;
+    const std::string& kw = tokens[0];
+    if (kw == "board") {
+      if (!board.name.empty()) fail(file, line, "second 'board' line");
+      if (tokens.size() != 2 || !valid_name(tokens[1]))
+        fail(file, line, "expected 'board NAME' (letters, digits, - _ .)");
+      board.name = tokens[1];
+      continue;
+    }
+    if (board.name.empty()) fail(file, line, "the first line must be 'board NAME'");
+    if (kw == "description") {
+      auto pos = body.find("description") + std::string("description").size();
+      std::string d = body.substr(pos);
+      d.erase(0, d.find_first_not_of(" \t"));
+      d.erase(d.find_last_not_of(" \t") + 1);
+      board.description = d;
+      continue;
+    }
+    if (std::find(kKeywords.begin(), kKeywords.end(), kw) == kKeywords.end())
+      fail(file, line, "unknown keyword '" + kw + "'");
+    BoardEntry e;
+    e.keyword = kw;
+    e.file = file;
+    e.line = line;
+    std::size_t first_opt = 1;
+    if (kw != "set") {
+      if (tokens.size() < 2 || tokens[1].find('=') != std::string::npos || !valid_name(tokens[1]))
+        fail(file, line, "expected '" + kw + " TYPE key=value ...'");
+      e.type = tokens[1];
+      first_opt = 2;
+    }
+    if (kw == "adc" &&
+        std::find(kFingerNames.begin(), kFingerNames.end(), e.type) == kFingerNames.end())
+      fail(file, line, "adc: '" + e.type + "' is not a finger (thumb index middle ring little)");
+    for (std::size_t i = first_opt; i < tokens.size(); ++i) {
+      auto eq = tokens[i].find('=');
+      if (eq == std::string::npos || eq == 0)
+        fail(file, line, "expected key=value, got '" + tokens[i] + "'");
+      std::string key = tokens[i].substr(0, eq);
+      if (!valid_name(key)) fail(file, line, "bad option name '" + key + "'");
+      if (!e.options.emplace(key, tokens[i].substr(eq + 1)).second)
+        fail(file, line, "option " + key + "= given twice");
+    }
+    if (kw == "set" && e.options.empty()) fail(file, line, "set: expected key=value");
+    if (kw == "source") ++sources;
+    if (sources > 1) fail(file, line, "a board has exactly one source");
+    board.entries.push_back(std::move(e));
+  }
+  if (board.name.empty()) throw BoardError(file + ": empty board file (no 'board NAME' line)");
+  if (sources == 0) throw BoardError(file + ": no 'source' line");
+  return board;
+}
+
+Board load_board(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw BoardError(path + ": cannot open board file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_board(ss.str(), path);
+}
+
+}  // namespace glovebridge::hal

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The test command from the README: installs what is needed, builds the plain and
+# the sanitizer builds, runs every test in both, then every extra stage in
+# scripts/ci.d/ (real-kernel tests, cross builds, packages), in name order.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cd "$top"
+jobs=$(nproc)
+"$top/scripts/install-deps.sh"
+
+for preset in sim-release sim-asan; do
+  echo "=== build $preset"
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -j "$jobs"
+  echo "=== test $preset"
+  ctest --preset "$preset" -j "$jobs"
+done
+
+shopt -s nullglob
+for stage in "$top"/scripts/ci.d/*.sh; do
+  echo "=== stage $(basename "$stage")"
+  bash "$stage"
+done
+echo "=== all tests passed"
