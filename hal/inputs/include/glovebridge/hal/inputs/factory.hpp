@@ -1,0 +1,48 @@
+#pragma once
+// Board entries -> input objects. The bridge asks each part's factory in turn;
+// this one returns nullptr for a source type it does not know, and throws
+// BoardError naming the entry's file:line for a type it knows with a bad option.
+// Nothing is opened here: every source connects (and reconnects) in read(), so
+// a board file can be checked on a machine without the hardware.
+//
+// Types and keys are listed in docs/BOARD_FILES.md.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/glove_source.hpp"
+#include "glovebridge/hal/inputs/button_led.hpp"
+#include "glovebridge/hal/inputs/gpio_line.hpp"
+#include "glovebridge/hal/inputs/iio_adc_source.hpp"
+#include "glovebridge/hal/inputs/serial_layout.hpp"
+
+namespace glovebridge::hal {
+
+// The source types this factory builds.
+const std::vector<std::string>& input_source_types();
+
+// For `iio-adc` this form needs channels=a,b,c,d,e on the source line; the
+// Board form below takes them (and open=/fist=) from the board's adc lines.
+std::unique_ptr<GloveSource> make_input_source(const BoardEntry& entry);
+std::unique_ptr<GloveSource> make_input_source(const Board& board);
+
+// `gpio button` / `gpio led`: check the entry (throws BoardError) and open the
+// line (throws std::runtime_error when the chip or line is not there). Return
+// nullptr for any other gpio role.
+std::unique_ptr<inputs::Button> make_gpio_button(const BoardEntry& entry);
+std::unique_ptr<inputs::StatusLed> make_gpio_led(const BoardEntry& entry);
+
+// Checks an entry without opening anything: true if this part consumes it
+// (source of a known type, gpio button/led, adc finger), throwing BoardError
+// when it is malformed; false if it belongs to someone else (sinks, settings).
+bool check_input_entry(const Board& board, const BoardEntry& entry);
+
+namespace inputs {
+// Exposed for tests: the serial layout a `5dt-serial` entry describes (the
+// model's table row with any layout keys of the entry applied).
+PacketLayout serial_layout_for(const BoardEntry& entry);
+IioAdcOptions iio_options_for(const Board* board, const BoardEntry& entry);
+}  // namespace inputs
+
+}  // namespace glovebridge::hal

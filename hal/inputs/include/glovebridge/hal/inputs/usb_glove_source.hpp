@@ -1,0 +1,44 @@
+#pragma once
+// The 5DT USB glove as a GloveSource, over either report link. It owns the rules
+// both backends share: a report that is not 64 bytes is dropped and counted; a
+// glove that sends nothing for `silence_ms` (2 s) or whose link reports "gone" is
+// lost once, closed, and looked for again every `retry_ms` until it is back.
+#include <memory>
+
+#include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/glove_source.hpp"
+#include "glovebridge/hal/inputs/usb_link.hpp"
+
+namespace glovebridge::hal::inputs {
+
+struct UsbSourceOptions {
+  int silence_ms = 2000;
+  int retry_ms = 500;
+};
+
+class UsbGloveSource final : public GloveSource {
+ public:
+  // `clock` must outlive the source; nullptr uses a private monotonic clock.
+  UsbGloveSource(std::unique_ptr<UsbReportLink> link, UsbSourceOptions options = {},
+                 const Clock* clock = nullptr);
+
+  ReadResult read(RawFrame& out, int timeout_ms) override;
+  SourceStats stats() const override { return stats_; }
+  std::string describe() const override;
+  // Why the last connection attempt failed ("" when connected), for logs.
+  const std::string& last_error() const { return last_error_; }
+  std::uint64_t clamped_reports() const { return clamped_; }
+
+ private:
+  std::unique_ptr<UsbReportLink> link_;
+  UsbSourceOptions opt_;
+  MonotonicClock own_clock_;
+  const Clock* clock_;
+  SourceStats stats_;
+  std::uint64_t clamped_ = 0;
+  std::uint64_t last_report_us_ = 0;
+  std::uint64_t next_retry_us_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace glovebridge::hal::inputs

@@ -1,0 +1,144 @@
+#include "glovebridge/hal/inputs/calibration_fit.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+namespace glovebridge::hal::inputs {
+namespace {
+
+const char* const kNames[kFingers] = {"thumb", "index", "middle", "ring", "little"};
+
+[[noreturn]] void sys_fail(const std::string& what) {
+  throw std::runtime_error(what + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points, double min_span) {
+  std::set<double> angles;
+  for (const auto& p : points) angles.insert(p.angle_deg);
+  if (angles.size() < 2) throw std::invalid_argument("calibration needs readings at two or more different angles");
+  CalibrationResult r;
+  r.points = points;
+  const double n = static_cast<double>(points.size());
+  for (int f = 0; f < kFingers; ++f) {
+    const auto i = static_cast<std::size_t>(f);
+    double mc = 0, ma = 0, lo = 1e300, hi = -1e300;
+    for (const auto& p : points) {
+      mc += p.counts[i];
+      ma += p.angle_deg;
+      lo = std::min(lo, p.counts[i]);
+      hi = std::max(hi, p.counts[i]);
+    }
+    mc /= n;
+    ma /= n;
+    if (hi - lo < min_span)
+      throw std::invalid_argument(std::string(kNames[f]) + ": the sensor moved only " +
+                                  std::to_string(static_cast<int>(hi - lo)) +
+                                  " counts over the poses; is it connected and on the finger?");
+    // Least squares of angle on counts (the angle is what we set, the count what we read).
+    double sxy = 0, sxx = 0;
+    for (const auto& p : points) {
+      sxy += (p.counts[i] - mc) * (p.angle_deg - ma);
+      sxx += (p.counts[i] - mc) * (p.counts[i] - mc);
+    }
+    r.gain[i] = sxy / sxx;
+    r.offset[i] = ma - r.gain[i] * mc;
+    double ss = 0;
+    for (const auto& p : points) {
+      const double e = r.gain[i] * p.counts[i] + r.offset[i] - p.angle_deg;
+      ss += e * e;
+    }
+    r.rms_deg[i] = std::sqrt(ss / n);
+  }
+  return r;
+}
+
+void save_calibration(const CalibrationResult& r, const std::string& path) {
+  nlohmann::json j;
+  j["format"] = "glovebridge-calibration";
+  j["version"] = 1;
+  j["equation"] = "S = gain * counts + offset (METHOD.md eq. 4), per finger thumb..little";
+  j["gain"] = r.gain;
+  j["offset"] = r.offset;
+  j["rms_deg"] = r.rms_deg;
+  j["points"] = nlohmann::json::array();
+  for (const auto& p : r.points) j["points"].push_back({{"angle_deg", p.angle_deg}, {"counts", p.counts}});
+  if (r.has_grip) j["grip_counts"] = r.grip;
+  const std::string text = j.dump(2) + "\n";
+
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) sys_fail(tmpl);
+  std::size_t done = 0;
+  while (done < text.size()) {
+    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      ::unlink(tmpl.c_str());
+      sys_fail(tmpl);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
+    ::close(fd);
+    ::unlink(tmpl.c_str());
+    sys_fail(tmpl);
+  }
+  ::close(fd);
+  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
+    ::unlink(tmpl.c_str());
+    sys_fail("rename to " + path);
+  }
+  // The rename is durable only once the folder entry is on disk.
+  int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+CalibrationResult load_calibration(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open calibration file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (j.value("format", "") != "glovebridge-calibration" || j.value("version", 0) != 1)
+    throw std::runtime_error(path + ": not a glovebridge-calibration v1 file");
+  CalibrationResult r;
+  try {
+    r.gain = j.at("gain").get<std::array<double, kFingers>>();
+    r.offset = j.at("offset").get<std::array<double, kFingers>>();
+    if (j.contains("rms_deg")) r.rms_deg = j["rms_deg"].get<std::array<double, kFingers>>();
+    for (const auto& p : j.value("points", nlohmann::json::array()))
+      r.points.push_back({p.at("angle_deg").get<double>(), p.at("counts").get<std::array<double, kFingers>>()});
+    if (j.contains("grip_counts")) {
+      r.grip = j["grip_counts"].get<std::array<double, kFingers>>();
+      r.has_grip = true;
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return r;
+}
+
+}  // namespace glovebridge::hal::inputs

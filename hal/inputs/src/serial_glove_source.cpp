@@ -1,0 +1,220 @@
+#include "glovebridge/hal/inputs/serial_glove_source.hpp"
+
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <stdexcept>
+
+#include "glovebridge/hal/inputs/serial_port.hpp"
+
+namespace glovebridge::hal::inputs {
+namespace {
+
+constexpr std::uint64_t kPollResendUs = 200000;  // poll mode: re-ask after 200 ms
+
+std::uint64_t ms_to_us(int ms) { return static_cast<std::uint64_t>(std::max(ms, 0)) * 1000u; }
+
+}  // namespace
+
+std::optional<Dg5Info> parse_dg5_info(const std::uint8_t (&b)[kDg5InfoSize]) {
+  if (b[0] != 'B' || b[1] != 'R') return std::nullopt;
+  Dg5Info info;
+  info.version_major = b[2];
+  info.version_minor = b[3];
+  // VRPN tests these with '|', which is always true; the bits meant are these.
+  info.right_hand = (b[4] & 0x01) != 0;
+  info.pitch_roll = (b[5] & 0x10) != 0;
+  for (std::size_t i = 16; i < kDg5InfoSize && b[i] != 0; ++i) {
+    const char c = static_cast<char>(b[i]);
+    info.name += (c >= 0x20 && c < 0x7f) ? c : '?';
+  }
+  return info;
+}
+
+SerialGloveSource::SerialGloveSource(PacketLayout layout, SerialSourceOptions options,
+                                     const Clock* clock)
+    : framer_(std::move(layout)), opt_(std::move(options)), clock_(clock ? clock : &own_clock_) {
+  if (opt_.baud == 0) opt_.baud = framer_.layout().baud;
+  if (!baud_supported(opt_.baud))
+    throw std::invalid_argument("unsupported baud rate " + std::to_string(opt_.baud));
+}
+
+SerialGloveSource::~SerialGloveSource() { close_port(); }
+
+void SerialGloveSource::close_port() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  state_ = State::closed;
+}
+
+void SerialGloveSource::send(char c) {
+  // One byte to a non-blocking fd: it goes or the line is dead (seen on read).
+  [[maybe_unused]] ssize_t n = ::write(fd_, &c, 1);
+}
+
+void SerialGloveSource::start_handshake(std::uint64_t now) {
+  tcflush(fd_, TCIFLUSH);
+  framer_.clear();
+  info_len_ = 0;
+  send('A');
+  state_ = State::wait_reset;
+  state_since_us_ = now;
+}
+
+void SerialGloveSource::consume_handshake(const std::uint8_t* data, std::size_t n,
+                                          std::uint64_t now) {
+  std::size_t i = 0;
+  if (state_ == State::wait_reset) {
+    while (i < n && data[i] != 'U') ++i;  // stray stream bytes before the answer
+    if (i == n) return;
+    ++i;
+    send('G');
+    state_ = State::wait_info;
+    state_since_us_ = now;
+    info_len_ = 0;
+  }
+  if (state_ == State::wait_info) {
+    for (; i < n && info_len_ < kDg5InfoSize; ++i) {
+      if (info_len_ == 0 && data[i] != 'B') continue;
+      info_buf_[info_len_++] = data[i];
+    }
+    if (info_len_ < kDg5InfoSize) return;
+    info_ = parse_dg5_info(info_buf_);
+    if (!info_) {
+      ++counters_.handshake_failures;
+      last_error_ = "info block does not start with \"BR\"";
+      start_handshake(now);
+      return;
+    }
+    ++counters_.handshakes;
+    send(opt_.poll_mode ? 'C' : 'D');
+    state_ = State::streaming;
+    state_since_us_ = now;
+    last_packet_us_ = now;
+    if (i < n) framer_.push(data + i, n - i);
+  }
+}
+
+ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
+  const std::uint64_t deadline = clock_->now_us() + ms_to_us(timeout_ms);
+  std::uint8_t buf[256];
+  for (;;) {
+    std::uint64_t now = clock_->now_us();
+    if (state_ == State::streaming && framer_.next(out)) {
+      out.t_us = now;
+      last_packet_us_ = now;
+      delivered_ = true;
+      ++frames_;
+      if (opt_.poll_mode && framer_.layout().command_protocol) send('C');
+      return ReadResult::frame;
+    }
+
+    if (fd_ < 0) {
+      if (now >= next_retry_us_) {
+        next_retry_us_ = now + ms_to_us(opt_.retry_ms);
+        fd_ = open_serial(opt_.device, opt_.baud, last_error_);
+        if (fd_ >= 0) {
+          ++counters_.opens;
+          last_error_.clear();
+          delivered_ = false;
+          framer_.clear();
+          if (framer_.layout().command_protocol) {
+            start_handshake(now);
+          } else {
+            state_ = State::streaming;
+            last_packet_us_ = now;
+          }
+        }
+      }
+      if (fd_ < 0) {
+        const std::uint64_t until = std::min(deadline, next_retry_us_);
+        if (until > now) ::poll(nullptr, 0, static_cast<int>((until - now + 999) / 1000));
+        return ReadResult::timeout;
+      }
+    }
+
+    // Deadlines inside the protocol: handshake steps, poll re-ask, silence.
+    if ((state_ == State::wait_reset || state_ == State::wait_info) &&
+        now - state_since_us_ >= ms_to_us(opt_.handshake_timeout_ms)) {
+      ++counters_.handshake_failures;
+      last_error_ = state_ == State::wait_reset ? "no 'U' after reset 'A'" : "no info block after 'G'";
+      start_handshake(now);
+    }
+    if (state_ == State::streaming) {
+      if (now - last_packet_us_ >= ms_to_us(opt_.silence_ms)) {
+        last_error_ = "no good packet for " + std::to_string(opt_.silence_ms) + " ms";
+        const bool was_delivering = delivered_;
+        close_port();
+        next_retry_us_ = now + ms_to_us(opt_.retry_ms);
+        if (was_delivering) {
+          ++losses_;
+          return ReadResult::lost;
+        }
+        return ReadResult::timeout;
+      }
+      if (opt_.poll_mode && framer_.layout().command_protocol &&
+          now - last_packet_us_ >= kPollResendUs && now - state_since_us_ >= kPollResendUs) {
+        send('C');
+        state_since_us_ = now;
+      }
+    }
+
+    const int wait = now >= deadline ? 0 : static_cast<int>((deadline - now + 999) / 1000);
+    pollfd p{fd_, POLLIN, 0};
+    int r = ::poll(&p, 1, std::min(wait, 50));  // wake now and then for the deadlines above
+    now = clock_->now_us();
+    bool gone = false;
+    if (r > 0 && (p.revents & POLLIN)) {
+      ssize_t n = ::read(fd_, buf, sizeof buf);
+      if (n > 0) {
+        const auto un = static_cast<std::size_t>(n);
+        if (state_ == State::streaming)
+          framer_.push(buf, un);
+        else
+          consume_handshake(buf, un, now);
+        continue;  // try to frame what came before looking at the clock
+      }
+      gone = n == 0 || (errno != EAGAIN && errno != EINTR);
+    } else if (r > 0) {
+      gone = true;  // POLLHUP / POLLERR: the adapter or the PTY went away
+    } else if (r < 0 && errno != EINTR) {
+      gone = true;
+    }
+    if (gone) {
+      last_error_ = opt_.device + ": hung up";
+      const bool was_delivering = delivered_;
+      close_port();
+      next_retry_us_ = now + ms_to_us(opt_.retry_ms);
+      if (was_delivering) {
+        ++losses_;
+        return ReadResult::lost;
+      }
+      return ReadResult::timeout;
+    }
+    if (now >= deadline) return ReadResult::timeout;
+  }
+}
+
+SourceStats SerialGloveSource::stats() const {
+  const FramerStats& f = framer_.stats();
+  SourceStats s;
+  s.frames = frames_;
+  s.malformed = f.checksum_failures + f.check_failures;
+  s.resyncs = f.resyncs;
+  s.losses = losses_;
+  return s;
+}
+
+std::string SerialGloveSource::describe() const {
+  const PacketLayout& l = framer_.layout();
+  std::string s = "5DT serial " + l.model + " on " + opt_.device + " at " + std::to_string(opt_.baud) + " baud";
+  if (!l.verified) s += " (layout unverified)";
+  if (info_) s += ", glove \"" + info_->name + "\" v" + std::to_string(info_->version_major) + "." +
+                  std::to_string(info_->version_minor) + (info_->right_hand ? " right" : " left");
+  return s;
+}
+
+}  // namespace glovebridge::hal::inputs

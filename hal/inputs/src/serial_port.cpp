@@ -1,0 +1,66 @@
+#include "glovebridge/hal/inputs/serial_port.hpp"
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace glovebridge::hal::inputs {
+namespace {
+
+speed_t to_speed(int baud) {
+  switch (baud) {
+    case 1200: return B1200;
+    case 2400: return B2400;
+    case 4800: return B4800;
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 38400: return B38400;
+    case 57600: return B57600;
+    case 115200: return B115200;
+    case 230400: return B230400;
+    default: return B0;
+  }
+}
+
+}  // namespace
+
+bool baud_supported(int baud) { return to_speed(baud) != B0; }
+
+int open_serial(const std::string& path, int baud, std::string& why) {
+  const speed_t speed = to_speed(baud);
+  if (speed == B0) {
+    why = "unsupported baud rate " + std::to_string(baud);
+    return -1;
+  }
+  int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    why = path + ": " + std::strerror(errno);
+    return -1;
+  }
+  termios tio{};
+  if (tcgetattr(fd, &tio) != 0) {
+    why = path + ": not a terminal (" + std::strerror(errno) + ")";
+    ::close(fd);
+    return -1;
+  }
+  cfmakeraw(&tio);
+  tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS | CSIZE);
+  tio.c_cflag |= CS8 | CLOCAL | CREAD;
+  tio.c_iflag &= ~static_cast<tcflag_t>(IXON | IXOFF | IXANY);
+  tio.c_cc[VMIN] = 0;
+  tio.c_cc[VTIME] = 0;
+  cfsetispeed(&tio, speed);
+  cfsetospeed(&tio, speed);
+  if (tcsetattr(fd, TCSANOW, &tio) != 0) {
+    why = path + ": tcsetattr: " + std::strerror(errno);
+    ::close(fd);
+    return -1;
+  }
+  tcflush(fd, TCIOFLUSH);  // drop whatever piled up before we were listening
+  return fd;
+}
+
+}  // namespace glovebridge::hal::inputs
