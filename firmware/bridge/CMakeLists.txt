@@ -1,0 +1,1 @@
+# the bridge program (glovebridge)

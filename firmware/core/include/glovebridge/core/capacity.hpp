@@ -1,0 +1,24 @@
+#pragma once
+// Compile-time capacities of the core. A microcontroller build may shrink them
+// (-DGLOVEBRIDGE_MAX_MOTIONS=3 -DGLOVEBRIDGE_MAX_POINTS=32) to fit its RAM.
+#ifndef GLOVEBRIDGE_MAX_MOTIONS
+#define GLOVEBRIDGE_MAX_MOTIONS 8
+#endif
+#ifndef GLOVEBRIDGE_MAX_POINTS
+#define GLOVEBRIDGE_MAX_POINTS 64
+#endif
+
+namespace glovebridge::core {
+
+inline constexpr int kFingers = 5;  // thumb, index, middle, ring, little
+inline constexpr int kSlots = 3;    // per finger: joint 3, joint 2, joint 1 (CSV order)
+inline constexpr int kJoints = kFingers * kSlots;
+inline constexpr int kCubicSlots = 2;  // cubics drive slots 0 (joint 3) and 1 (joint 2)
+inline constexpr int kMaxMotions = GLOVEBRIDGE_MAX_MOTIONS;
+inline constexpr int kMaxPoints = GLOVEBRIDGE_MAX_POINTS;
+inline constexpr int kMaxCount = 4095;  // raw sensor values are 12-bit
+
+static_assert(kMaxMotions >= 1 && kMaxMotions <= 16, "motions: 1..16");
+static_assert(kMaxPoints >= 2 && kMaxPoints <= 256, "trajectory points: 2..256");
+
+}  // namespace glovebridge::core

@@ -1,0 +1,75 @@
+#pragma once
+// Signed 32-bit fixed point with the number of fraction bits in the type
+// (Fixed<16> is Q15.16). Products go through a 64-bit intermediate, results are
+// rounded to nearest and saturated to the 32-bit range: nothing wraps. There is
+// no conversion to or from floating point here; compile.hpp does that once, at
+// the boundary, for the model.
+#include <cstdint>
+
+namespace glovebridge::core {
+
+inline constexpr std::int32_t kRawMax = INT32_MAX;
+inline constexpr std::int32_t kRawMin = INT32_MIN;
+
+constexpr std::int32_t saturate32(std::int64_t v) {
+  return v > kRawMax ? kRawMax : (v < kRawMin ? kRawMin : static_cast<std::int32_t>(v));
+}
+
+// v / 2^shift rounded to nearest (ties away from zero); shift in 1..62.
+constexpr std::int64_t round_shift(std::int64_t v, int shift) {
+  const std::int64_t half = std::int64_t{1} << (shift - 1);
+  return v >= 0 ? (v + half) >> shift : -((-v + half) >> shift);
+}
+
+template <int F>
+struct Fixed {
+  static_assert(F >= 0 && F <= 30, "fraction bits 0..30");
+  static constexpr int kFrac = F;
+  std::int32_t raw = 0;
+
+  static constexpr Fixed from_raw(std::int32_t r) { return Fixed{r}; }
+  static constexpr Fixed from_int(std::int32_t i) {
+    return Fixed{saturate32(static_cast<std::int64_t>(i) * (std::int64_t{1} << F))};
+  }
+  friend constexpr bool operator==(Fixed, Fixed) = default;
+  friend constexpr auto operator<=>(Fixed a, Fixed b) { return a.raw <=> b.raw; }
+};
+
+template <int F>
+constexpr Fixed<F> sat_add(Fixed<F> a, Fixed<F> b) {
+  return Fixed<F>::from_raw(saturate32(std::int64_t{a.raw} + b.raw));
+}
+
+template <int F>
+constexpr Fixed<F> sat_sub(Fixed<F> a, Fixed<F> b) {
+  return Fixed<F>::from_raw(saturate32(std::int64_t{a.raw} - b.raw));
+}
+
+// Rescale between formats, rounding and saturating.
+template <int R, int F>
+constexpr Fixed<R> convert(Fixed<F> v) {
+  if constexpr (R >= F) {
+    return Fixed<R>::from_raw(saturate32(std::int64_t{v.raw} * (std::int64_t{1} << (R - F))));
+  } else {
+    return Fixed<R>::from_raw(saturate32(round_shift(v.raw, F - R)));
+  }
+}
+
+// a * b in the result format R (A + B - R must be >= 1: a real narrowing).
+template <int R, int A, int B>
+constexpr Fixed<R> mul(Fixed<A> a, Fixed<B> b) {
+  static_assert(A + B - R >= 1 && A + B - R <= 62, "mul needs a narrowing shift");
+  return Fixed<R>::from_raw(saturate32(round_shift(std::int64_t{a.raw} * b.raw, A + B - R)));
+}
+
+template <int F>
+constexpr Fixed<F> clamp(Fixed<F> v, Fixed<F> lo, Fixed<F> hi) {
+  return v < lo ? lo : (hi < v ? hi : v);
+}
+
+// The formats used by the estimator (docs/FIXED_POINT.md lists every quantity).
+using Q16 = Fixed<16>;  // degrees, ratios: range +-32768, step 1.5e-5
+using Q24 = Fixed<24>;  // calibration gain (degrees per count): range +-128, step 6e-8
+using Q12 = Fixed<12>;  // cubic coefficients: range +-524288 degrees, step 2.4e-4
+
+}  // namespace glovebridge::core

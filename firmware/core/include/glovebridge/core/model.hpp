@@ -1,0 +1,61 @@
+#pragma once
+// The fixed-point model: a plain value type, no pointers, fixed capacities.
+// Built from a model::ModelSpec by model::compile() on a host, or placed in
+// flash as constants on a microcontroller. Formats are in docs/FIXED_POINT.md.
+#include <array>
+#include <cstdint>
+
+#include "glovebridge/core/capacity.hpp"
+#include "glovebridge/core/fixed.hpp"
+
+namespace glovebridge::core {
+
+enum class Method : std::uint8_t { mixed, baseline };
+enum class MixDistance : std::uint8_t { polyline, points };
+
+// S beyond this is saturated (degrees); trajectories lie inside it as well.
+inline constexpr std::int32_t kSensorLimitDeg = 512;
+
+// Eq. 4: S = gain * counts + offset.
+struct Calibration {
+  std::array<Q24, kFingers> gain{};    // degrees per count
+  std::array<Q16, kFingers> offset{};  // degrees
+};
+
+// Eqs. 6/7 in the scaled variable x = S / 256 (so |x| <= 2 inside the sensor
+// limit): angle = a[0] + a[1] x + a[2] x^2 + a[3] x^3, a[k] = c[k] * 256^k.
+// x in Q24 has exactly the raw bits of S in Q16, so no shift is needed.
+struct Cubic {
+  std::array<Q12, 4> a{};
+  Q16 s_min{Q16::from_int(-kSensorLimitDeg)};  // fitted range of S
+  Q16 s_max{Q16::from_int(kSensorLimitDeg)};
+};
+
+struct Motion {
+  std::uint8_t point_count = 0;
+  std::array<std::array<Q16, kFingers>, kMaxPoints> point{};  // trajectory T_p in S-space
+  // Derived by prepare_segments(): segment k runs from point k to point k+1.
+  std::array<std::array<std::int32_t, kFingers>, kMaxPoints> segment{};  // Q16 deg
+  std::array<std::int32_t, kMaxPoints> segment_length{};                 // Q16 deg
+  std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
+};
+
+struct Model {
+  Method method = Method::mixed;
+  MixDistance distance = MixDistance::polyline;
+  bool clamp_cubics = false;  // evaluate each cubic only inside its fitted range
+  Calibration calibration{};
+  std::uint8_t motion_count = 0;
+  std::array<Motion, kMaxMotions> motion{};
+  // Eq. 3 per finger: joint 1 = ratio * joint 2 + offset.
+  std::array<Q16, kFingers> dip_ratio{};
+  std::array<Q16, kFingers> dip_offset{};
+  // Eqs. 1-3 (baseline): joint 3 = a S + b, joint 1 = c joint 3 + d, joint 2 = 1.5 joint 1.
+  std::array<Q16, kFingers> base_a{}, base_b{}, base_c{}, base_d{};
+};
+
+// Fills Motion::segment and segment_length from the points. Call after the
+// points change; model::compile() does.
+void prepare_segments(Motion& m);
+
+}  // namespace glovebridge::core

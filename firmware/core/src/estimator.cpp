@@ -1,0 +1,36 @@
+#include "glovebridge/core/estimator.hpp"
+
+#include "glovebridge/core/baseline.hpp"
+#include "glovebridge/core/joint_curves.hpp"
+#include "glovebridge/core/motion_mix.hpp"
+
+namespace glovebridge::core {
+
+void Estimator::step(const Counts& counts, Output& out) const {
+  const Model& m = *model_;
+  out.flags = 0;
+  if (normalise(m.calibration, counts, out.s)) out.flags |= kFlagInputClamped;
+
+  if (m.method == Method::baseline || m.motion_count == 0) {
+    baseline_angles(m, out.s, out.angle);
+    out.motion_count = 0;
+    out.ratio = Ratios{};
+    out.distance = Distances{};
+  } else {
+    out.motion_count = m.motion_count;
+    out.distance = Distances{};
+    for (int p = 0; p < m.motion_count; ++p)
+      out.distance[p] = distance_to_motion(m.motion[p], out.s, m.distance);
+    mix_ratios(out.distance, m.motion_count, out.ratio);
+    if (m.clamp_cubics) {
+      if (blend_angles(m, out.ratio, out.s, out.angle)) out.flags |= kFlagRangeClamped;
+    } else {
+      blend_coefficients(m, out.ratio, out.s, out.angle);
+    }
+    couple_distal(m, out.angle);
+  }
+  for (const Q16 a : out.angle)
+    if (a.raw == kRawMax || a.raw == kRawMin) out.flags |= kFlagAngleSaturated;
+}
+
+}  // namespace glovebridge::core

@@ -1,0 +1,73 @@
+#include "glovebridge/core/joint_curves.hpp"
+
+namespace glovebridge::core {
+namespace {
+
+// Coefficients are Q12; x = S/256 is Q24 and its raw bits are S's Q16 raw bits.
+// acc * x is below 2^31 * 2^25 = 2^56; the sum is saturated back to 32 bits.
+std::int32_t horner_q12(const std::array<std::int32_t, 4>& a, std::int32_t x_q24) {
+  std::int64_t acc = a[3];
+  for (int k = 2; k >= 0; --k) acc = saturate32(round_shift(acc * x_q24, 24) + a[k]);
+  return static_cast<std::int32_t>(acc);
+}
+
+Q16 q12_to_q16(std::int32_t v) { return Q16::from_raw(saturate32(std::int64_t{v} * 16)); }
+
+std::array<std::int32_t, 4> raw4(const std::array<Q12, 4>& a) {
+  return {a[0].raw, a[1].raw, a[2].raw, a[3].raw};
+}
+
+}  // namespace
+
+Q16 eval_cubic(const std::array<Q12, 4>& a, Q16 s) {
+  return q12_to_q16(horner_q12(raw4(a), s.raw));
+}
+
+void blend_coefficients(const Model& model, const Ratios& r, const Sensors& s, Angles& out) {
+  const int n = model.motion_count;
+  for (int f = 0; f < kFingers; ++f) {
+    for (int j = 0; j < kCubicSlots; ++j) {
+      // Eq. 8: ratio Q16 * coefficient Q12 summed in 64 bits, back to Q12.
+      std::array<std::int64_t, 4> sum{};
+      for (int p = 0; p < n; ++p) {
+        const auto& a = model.motion[p].cubic[f][j].a;
+        for (int k = 0; k < 4; ++k) sum[k] += std::int64_t{r[p].raw} * a[k].raw;
+      }
+      std::array<std::int32_t, 4> mixed{};
+      for (int k = 0; k < 4; ++k) mixed[k] = saturate32(round_shift(sum[k], 16));
+      out[f * kSlots + j] = q12_to_q16(horner_q12(mixed, s[f].raw));
+    }
+  }
+}
+
+bool blend_angles(const Model& model, const Ratios& r, const Sensors& s, Angles& out) {
+  const int n = model.motion_count;
+  bool clamped = false;
+  for (int f = 0; f < kFingers; ++f) {
+    for (int j = 0; j < kCubicSlots; ++j) {
+      std::int64_t sum = 0;  // ratio Q16 * angle Q12: Q28
+      for (int p = 0; p < n; ++p) {
+        if (r[p].raw == 0) continue;
+        const Cubic& c = model.motion[p].cubic[f][j];
+        Q16 x = s[f];
+        if (model.clamp_cubics) {
+          const Q16 held = clamp(x, c.s_min, c.s_max);
+          clamped |= held != x;
+          x = held;
+        }
+        sum += std::int64_t{r[p].raw} * horner_q12(raw4(c.a), x.raw);
+      }
+      out[f * kSlots + j] = q12_to_q16(saturate32(round_shift(sum, 16)));
+    }
+  }
+  return clamped;
+}
+
+void couple_distal(const Model& model, Angles& out) {
+  for (int f = 0; f < kFingers; ++f) {
+    const Q16 mid = out[f * kSlots + 1];
+    out[f * kSlots + 2] = sat_add(mul<16>(model.dip_ratio[f], mid), model.dip_offset[f]);
+  }
+}
+
+}  // namespace glovebridge::core

@@ -1,0 +1,94 @@
+#include "glovebridge/model/compile.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "glovebridge/model/model_file.hpp"
+
+namespace glovebridge::model {
+namespace {
+
+// Converts a double to a raw Q value with `frac` fraction bits, or reports
+// why it cannot be represented.
+struct Quantiser {
+  std::vector<std::string>& errors;
+
+  std::int32_t q(double v, int frac, double limit, const std::string& what) {
+    if (!std::isfinite(v)) {
+      errors.push_back(what + ": not a finite number");
+      return 0;
+    }
+    if (std::fabs(v) > limit) {
+      errors.push_back(what + ": " + std::to_string(v) + " is outside +-" + std::to_string(limit));
+      return 0;
+    }
+    const double scaled = std::round(std::ldexp(v, frac));
+    if (scaled > 2147483647.0 || scaled < -2147483648.0) {
+      errors.push_back(what + ": does not fit its fixed-point format");
+      return 0;
+    }
+    return static_cast<std::int32_t>(scaled);
+  }
+  core::Q16 q16(double v, double limit, const std::string& what) {
+    return core::Q16::from_raw(q(v, 16, limit, what));
+  }
+};
+
+}  // namespace
+
+double q16_to_deg(std::int32_t q) { return std::ldexp(static_cast<double>(q), -16); }
+
+CompileResult compile(const ModelSpec& spec) {
+  CompileResult res;
+  if (std::string why = validate(spec); !why.empty()) {
+    res.errors.push_back(why);
+    return res;
+  }
+  Quantiser qz{res.errors};
+  core::Model& m = res.model;
+  m.method = spec.method == Method::baseline ? core::Method::baseline : core::Method::mixed;
+  m.distance = spec.distance == MixDistance::points ? core::MixDistance::points
+                                                    : core::MixDistance::polyline;
+  m.clamp_cubics = spec.clamp_cubics;
+  const double lim = core::kSensorLimitDeg;
+  for (int f = 0; f < kFingers; ++f) {
+    const std::string fn = kFingerNames[f];
+    m.calibration.gain[f] =
+        core::Q24::from_raw(qz.q(spec.calibration.gain[f], 24, 127.0, "calibration gain " + fn));
+    m.calibration.offset[f] =
+        qz.q16(spec.calibration.offset[f], 4096.0, "calibration offset " + fn);
+    m.dip_ratio[f] = qz.q16(spec.dip.ratio[f], 100.0, "dip ratio " + fn);
+    m.dip_offset[f] = qz.q16(spec.dip.offset[f], 4096.0, "dip offset " + fn);
+    m.base_a[f] = qz.q16(spec.baseline.a[f], 100.0, "baseline a " + fn);
+    m.base_b[f] = qz.q16(spec.baseline.b[f], 4096.0, "baseline b " + fn);
+    m.base_c[f] = qz.q16(spec.baseline.c[f], 100.0, "baseline c " + fn);
+    m.base_d[f] = qz.q16(spec.baseline.d[f], 4096.0, "baseline d " + fn);
+  }
+  m.motion_count = static_cast<std::uint8_t>(spec.motions.size());
+  for (std::size_t p = 0; p < spec.motions.size(); ++p) {
+    const Motion& src = spec.motions[p];
+    core::Motion& dst = m.motion[p];
+    dst.point_count = static_cast<std::uint8_t>(src.trajectory.size());
+    for (std::size_t k = 0; k < src.trajectory.size(); ++k)
+      for (int f = 0; f < kFingers; ++f)
+        dst.point[k][f] =
+            qz.q16(src.trajectory[k][f], lim, "motion " + src.name + " point " + std::to_string(k));
+    core::prepare_segments(dst);
+    for (int f = 0; f < kFingers; ++f) {
+      for (int j = 0; j < kCubicSlots; ++j) {
+        const Cubic& c = src.cubic[f][j];
+        const std::string what =
+            "motion " + src.name + " cubic " + kFingerNames[f] + " slot " + std::to_string(j);
+        // a[k] = c[k] * 256^k: the cubic in x = S / 256 (core/model.hpp).
+        for (int k = 0; k < 4; ++k)
+          dst.cubic[f][j].a[k] = core::Q12::from_raw(
+              qz.q(std::ldexp(c.c[k], 8 * k), 12, 500000.0, what + " c" + std::to_string(k)));
+        dst.cubic[f][j].s_min = qz.q16(std::fmax(c.s_min, -lim), lim, what + " s_min");
+        dst.cubic[f][j].s_max = qz.q16(std::fmin(c.s_max, lim), lim, what + " s_max");
+      }
+    }
+  }
+  return res;
+}
+
+}  // namespace glovebridge::model

@@ -1,0 +1,347 @@
+#include "glovebridge/model/model_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace glovebridge::model {
+namespace {
+
+constexpr const char* kMagic = "glovebridge-model";
+
+std::uint32_t crc32_of(const std::string& s) {
+  return static_cast<std::uint32_t>(
+      ::crc32(0L, reinterpret_cast<const Bytef*>(s.data()), static_cast<uInt>(s.size())));
+}
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+int finger_index(const std::string& name) {
+  for (int f = 0; f < kFingers; ++f)
+    if (name == kFingerNames[f]) return f;
+  return -1;
+}
+
+class Parser {
+ public:
+  Parser(const std::string& name) : name_(name) {}
+
+  [[noreturn]] void fail(const std::string& why) const {
+    throw ModelFileError(name_ + ":" + std::to_string(line_) + ": " + why);
+  }
+
+  ModelSpec parse(const std::string& text);
+
+ private:
+  double number(const std::string& tok) const {
+    double v = 0;
+    auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+    if (ec != std::errc() || p != tok.data() + tok.size() || !std::isfinite(v))
+      fail("'" + tok + "' is not a number");
+    return v;
+  }
+  void expect_count(const std::vector<std::string>& t, std::size_t n, const char* form) const {
+    if (t.size() != n) fail(std::string("expected '") + form + "'");
+  }
+  int finger(const std::string& tok) const {
+    int f = finger_index(tok);
+    if (f < 0) fail("'" + tok + "' is not a finger (thumb index middle ring little)");
+    return f;
+  }
+
+  std::string name_;
+  int line_ = 0;
+};
+
+std::vector<std::string> tokens(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  std::string t;
+  while (in >> t) out.push_back(t);
+  return out;
+}
+
+ModelSpec Parser::parse(const std::string& text) {
+  ModelSpec spec;
+  std::vector<std::string> provenance;
+  bool have_header = false, have_checksum = false;
+  std::array<bool, kFingers> have_cal{}, have_dip{}, have_base{};
+  Motion* motion = nullptr;
+  std::size_t motion_points = 0;
+  std::array<std::array<bool, kCubicSlots>, kFingers> have_cubic{};
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string raw = text.substr(pos, end - pos);
+    const std::size_t line_start = pos;
+    pos = end + 1;
+    ++line_;
+    if (have_checksum) {
+      if (!tokens(raw).empty()) fail("text after the checksum line");
+      continue;
+    }
+    if (raw.rfind("provenance", 0) == 0 && (raw.size() == 10 || raw[10] == ' ')) {
+      provenance.push_back(raw.size() > 11 ? raw.substr(11) : "");
+      continue;
+    }
+    std::string body = raw.substr(0, raw.find('#'));
+    auto t = tokens(body);
+    if (t.empty()) continue;
+    const std::string& kw = t[0];
+    if (!have_header) {
+      if (kw != kMagic) fail(std::string("not a model file: expected '") + kMagic + " 1' first");
+      expect_count(t, 2, "glovebridge-model VERSION");
+      if (t[1] != std::to_string(kModelFormatVersion))
+        fail("format version " + t[1] + " is not supported (this build reads " +
+             std::to_string(kModelFormatVersion) + ")");
+      have_header = true;
+      continue;
+    }
+    if (motion != nullptr && kw != "point" && kw != "cubic" && kw != "end")
+      fail("'" + kw + "' inside motion " + motion->name + " (missing 'end'?)");
+    if (kw == "name") {
+      expect_count(t, 2, "name NAME");
+      spec.name = t[1];
+    } else if (kw == "method") {
+      expect_count(t, 2, "method mixed|baseline");
+      if (t[1] == "mixed")
+        spec.method = Method::mixed;
+      else if (t[1] == "baseline")
+        spec.method = Method::baseline;
+      else
+        fail("method must be mixed or baseline");
+    } else if (kw == "distance") {
+      expect_count(t, 2, "distance polyline|points");
+      if (t[1] == "polyline")
+        spec.distance = MixDistance::polyline;
+      else if (t[1] == "points")
+        spec.distance = MixDistance::points;
+      else
+        fail("distance must be polyline or points");
+    } else if (kw == "clamp") {
+      expect_count(t, 2, "clamp on|off");
+      if (t[1] != "on" && t[1] != "off") fail("clamp must be on or off");
+      spec.clamp_cubics = t[1] == "on";
+    } else if (kw == "calibration") {
+      expect_count(t, 4, "calibration FINGER GAIN OFFSET");
+      int f = finger(t[1]);
+      if (have_cal[f]) fail("calibration for " + t[1] + " given twice");
+      spec.calibration.gain[f] = number(t[2]);
+      spec.calibration.offset[f] = number(t[3]);
+      if (spec.calibration.gain[f] == 0) fail("calibration gain must not be 0");
+      have_cal[f] = true;
+    } else if (kw == "dip") {
+      expect_count(t, 4, "dip FINGER RATIO OFFSET");
+      int f = finger(t[1]);
+      if (have_dip[f]) fail("dip for " + t[1] + " given twice");
+      spec.dip.ratio[f] = number(t[2]);
+      spec.dip.offset[f] = number(t[3]);
+      have_dip[f] = true;
+    } else if (kw == "baseline") {
+      expect_count(t, 6, "baseline FINGER A B C D");
+      int f = finger(t[1]);
+      if (have_base[f]) fail("baseline for " + t[1] + " given twice");
+      spec.baseline.a[f] = number(t[2]);
+      spec.baseline.b[f] = number(t[3]);
+      spec.baseline.c[f] = number(t[4]);
+      spec.baseline.d[f] = number(t[5]);
+      have_base[f] = true;
+    } else if (kw == "motion") {
+      expect_count(t, 3, "motion NAME POINTS");
+      for (const auto& m : spec.motions)
+        if (m.name == t[1]) fail("motion " + t[1] + " given twice");
+      const double n = number(t[2]);
+      if (n < 2 || n > 256 || n != std::floor(n)) fail("POINTS must be a whole number 2..256");
+      spec.motions.push_back(Motion{});
+      motion = &spec.motions.back();
+      motion->name = t[1];
+      motion_points = static_cast<std::size_t>(n);
+      have_cubic = {};
+    } else if (kw == "point") {
+      if (motion == nullptr) fail("'point' outside a motion");
+      expect_count(t, 1 + kFingers, "point S_THUMB S_INDEX S_MIDDLE S_RING S_LITTLE");
+      if (motion->trajectory.size() == motion_points)
+        fail("more points than the " + std::to_string(motion_points) + " announced");
+      std::array<double, kFingers> p{};
+      for (int f = 0; f < kFingers; ++f) p[f] = number(t[1 + f]);
+      motion->trajectory.push_back(p);
+    } else if (kw == "cubic") {
+      if (motion == nullptr) fail("'cubic' outside a motion");
+      expect_count(t, 9, "cubic FINGER SLOT C0 C1 C2 C3 S_MIN S_MAX");
+      int f = finger(t[1]);
+      if (t[2] != "0" && t[2] != "1") fail("SLOT must be 0 (joint 3) or 1 (joint 2)");
+      int j = t[2] == "1";
+      if (have_cubic[f][j]) fail("cubic " + t[1] + " " + t[2] + " given twice");
+      Cubic& c = motion->cubic[f][j];
+      for (int k = 0; k < 4; ++k) c.c[k] = number(t[3 + k]);
+      c.s_min = number(t[7]);
+      c.s_max = number(t[8]);
+      if (!(c.s_min < c.s_max)) fail("S_MIN must be below S_MAX");
+      have_cubic[f][j] = true;
+    } else if (kw == "end") {
+      if (motion == nullptr) fail("'end' outside a motion");
+      if (motion->trajectory.size() != motion_points)
+        fail("motion " + motion->name + " has " + std::to_string(motion->trajectory.size()) +
+             " points, announced " + std::to_string(motion_points));
+      for (int f = 0; f < kFingers; ++f)
+        for (int j = 0; j < kCubicSlots; ++j)
+          if (!have_cubic[f][j])
+            fail("motion " + motion->name + " lacks cubic " + kFingerNames[f] + " " +
+                 std::to_string(j));
+      motion = nullptr;
+    } else if (kw == "checksum") {
+      expect_count(t, 3, "checksum crc32 0xXXXXXXXX");
+      if (t[1] != "crc32") fail("checksum kind must be crc32");
+      unsigned long want = 0;
+      auto [p, ec] = std::from_chars(t[2].data() + (t[2].rfind("0x", 0) == 0 ? 2 : 0),
+                                     t[2].data() + t[2].size(), want, 16);
+      if (ec != std::errc() || p != t[2].data() + t[2].size()) fail("bad checksum value");
+      const std::uint32_t got = crc32_of(text.substr(0, line_start));
+      if (got != want) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "checksum mismatch: file says %08lx, content is %08x", want,
+                      got);
+        fail(buf);
+      }
+      have_checksum = true;
+    } else {
+      fail("unknown keyword '" + kw + "'");
+    }
+  }
+  if (!have_header) fail("empty file");
+  if (motion != nullptr) fail("motion " + motion->name + " is not closed by 'end'");
+  if (!have_checksum) fail("no checksum line at the end (the file may be truncated)");
+  for (int f = 0; f < kFingers; ++f) {
+    if (!have_cal[f]) fail(std::string("no calibration line for ") + kFingerNames[f]);
+    if (!have_dip[f]) fail(std::string("no dip line for ") + kFingerNames[f]);
+    if (!have_base[f]) fail(std::string("no baseline line for ") + kFingerNames[f]);
+  }
+  for (std::size_t i = 0; i < provenance.size(); ++i)
+    spec.provenance += (i ? "\n" : "") + provenance[i];
+  if (std::string why = validate(spec); !why.empty()) fail(why);
+  return spec;
+}
+
+}  // namespace
+
+std::string validate(const ModelSpec& spec) {
+  if (spec.motions.size() > 8) return "at most 8 motions (the core's capacity)";
+  if (spec.method == Method::mixed && spec.motions.empty())
+    return "method mixed needs at least one motion";
+  for (const auto& m : spec.motions) {
+    if (m.trajectory.size() < 2 || m.trajectory.size() > 64)
+      return "motion " + m.name + ": 2..64 trajectory points (the core's capacity)";
+    if (m.name.empty() || m.name.find_first_of(" \t#") != std::string::npos)
+      return "motion names must be one word";
+  }
+  if (spec.name.empty() || spec.name.find_first_of(" \t#") != std::string::npos)
+    return "the model name must be one word";
+  return "";
+}
+
+std::string format_model(const ModelSpec& spec) {
+  std::ostringstream o;
+  o << "# glovebridge model file, format described in docs/MODEL_FORMAT.md\n";
+  o << kMagic << " " << kModelFormatVersion << "\n";
+  o << "name " << spec.name << "\n";
+  o << "method " << (spec.method == Method::baseline ? "baseline" : "mixed") << "\n";
+  o << "distance " << (spec.distance == MixDistance::points ? "points" : "polyline") << "\n";
+  o << "clamp " << (spec.clamp_cubics ? "on" : "off") << "\n";
+  if (!spec.provenance.empty()) {
+    std::istringstream p(spec.provenance);
+    std::string l;
+    while (std::getline(p, l)) o << "provenance " << l << "\n";
+  }
+  o << "# eq. 4: S = gain * counts + offset\n";
+  for (int f = 0; f < kFingers; ++f)
+    o << "calibration " << kFingerNames[f] << " " << num(spec.calibration.gain[f]) << " "
+      << num(spec.calibration.offset[f]) << "\n";
+  o << "# eq. 3: joint 1 = ratio * joint 2 + offset\n";
+  for (int f = 0; f < kFingers; ++f)
+    o << "dip " << kFingerNames[f] << " " << num(spec.dip.ratio[f]) << " "
+      << num(spec.dip.offset[f]) << "\n";
+  o << "# eqs. 1-3: joint 3 = a S + b, joint 1 = c joint 3 + d\n";
+  for (int f = 0; f < kFingers; ++f)
+    o << "baseline " << kFingerNames[f] << " " << num(spec.baseline.a[f]) << " "
+      << num(spec.baseline.b[f]) << " " << num(spec.baseline.c[f]) << " " << num(spec.baseline.d[f])
+      << "\n";
+  for (const auto& m : spec.motions) {
+    o << "motion " << m.name << " " << m.trajectory.size() << "\n";
+    for (const auto& p : m.trajectory) {
+      o << "point";
+      for (double v : p) o << " " << num(v);
+      o << "\n";
+    }
+    for (int f = 0; f < kFingers; ++f)
+      for (int j = 0; j < kCubicSlots; ++j) {
+        const Cubic& c = m.cubic[f][j];
+        o << "cubic " << kFingerNames[f] << " " << j;
+        for (double v : c.c) o << " " << num(v);
+        o << " " << num(c.s_min) << " " << num(c.s_max) << "\n";
+      }
+    o << "end\n";
+  }
+  std::string body = o.str();
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "checksum crc32 0x%08x\n", crc32_of(body));
+  return body + buf;
+}
+
+ModelSpec parse_model(const std::string& text, const std::string& name) {
+  return Parser(name).parse(text);
+}
+
+ModelSpec read_model_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw ModelFileError(path + ": cannot open: " + std::strerror(errno));
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_model(ss.str(), path);
+}
+
+void write_model_file(const std::string& path, const ModelSpec& spec) {
+  if (std::string why = validate(spec); !why.empty())
+    throw ModelFileError(path + ": refusing to write an invalid model: " + why);
+  const std::string text = format_model(spec);
+  const std::string tmp = path + ".tmp";
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw ModelFileError(tmp + ": cannot create: " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      int e = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw ModelFileError(tmp + ": write failed: " + std::strerror(e));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    int e = errno;
+    ::unlink(tmp.c_str());
+    throw ModelFileError(tmp + ": flush failed: " + std::strerror(e));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    int e = errno;
+    ::unlink(tmp.c_str());
+    throw ModelFileError(path + ": rename failed: " + std::strerror(e));
+  }
+}
+
+}  // namespace glovebridge::model

@@ -1,0 +1,42 @@
+#pragma once
+// The double-precision reference of the estimator: the same maths as the
+// fixed-point core (firmware/core), written plainly, for tests and tools.
+#include <array>
+#include <cstdint>
+
+#include "glovebridge/model/model_spec.hpp"
+
+namespace glovebridge::reference {
+
+inline constexpr int kMaxMotions = 8;
+
+using Sensors = std::array<double, model::kFingers>;
+using Counts = std::array<std::uint16_t, model::kFingers>;
+using Angles = std::array<double, model::kJoints>;
+
+struct Output {
+  Angles angle_deg{};  // flat joint order (model::kJointNames)
+  std::array<double, kMaxMotions> ratio{};
+  int motion_count = 0;
+  Sensors s{};  // eq. 4 output
+};
+
+// Eq. 4.
+Sensors normalise(const model::Calibration& cal, const Counts& counts);
+// l_p for every motion (eq. 5's distances), polyline or nearest point per the spec.
+std::array<double, kMaxMotions> motion_distances(const model::ModelSpec& spec, const Sensors& s);
+// Eq. 5 generalised: inverse-distance weights; an exact hit gets ratio 1.
+std::array<double, kMaxMotions> mix_ratios(const std::array<double, kMaxMotions>& l, int count);
+// Eqs. 6-8 with blended coefficients, then eq. 3 for joint 1.
+Angles blend_coefficients(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
+                          const Sensors& s);
+// The same by blending each motion's evaluated angles (equal when nothing clamps).
+Angles blend_angles(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
+                    const Sensors& s);
+// Eqs. 1-3.
+Angles baseline(const model::ModelSpec& spec, const Sensors& s);
+
+Output estimate_from_sensors(const model::ModelSpec& spec, const Sensors& s);
+Output estimate(const model::ModelSpec& spec, const Counts& counts);
+
+}  // namespace glovebridge::reference

@@ -1,0 +1,147 @@
+#include "glovebridge/reference/reference_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace glovebridge::reference {
+namespace {
+
+constexpr double kSensorLimit = 512.0;  // the core saturates S here too
+
+double dist_to_point(const Sensors& s, const std::array<double, model::kFingers>& p) {
+  double d2 = 0;
+  for (int f = 0; f < model::kFingers; ++f) d2 += (s[f] - p[f]) * (s[f] - p[f]);
+  return std::sqrt(d2);
+}
+
+double dist_to_segment(const Sensors& s, const std::array<double, model::kFingers>& a,
+                       const std::array<double, model::kFingers>& b) {
+  double dot = 0, len2 = 0;
+  for (int f = 0; f < model::kFingers; ++f) {
+    dot += (s[f] - a[f]) * (b[f] - a[f]);
+    len2 += (b[f] - a[f]) * (b[f] - a[f]);
+  }
+  const double t = len2 > 0 ? std::clamp(dot / len2, 0.0, 1.0) : 0.0;
+  double d2 = 0;
+  for (int f = 0; f < model::kFingers; ++f) {
+    const double r = s[f] - (a[f] + t * (b[f] - a[f]));
+    d2 += r * r;
+  }
+  return std::sqrt(d2);
+}
+
+double cubic(const std::array<double, 4>& c, double s) {
+  return ((c[3] * s + c[2]) * s + c[1]) * s + c[0];
+}
+
+void couple_distal(const model::ModelSpec& spec, Angles& a) {
+  for (int f = 0; f < model::kFingers; ++f)
+    a[f * 3 + 2] = spec.dip.ratio[f] * a[f * 3 + 1] + spec.dip.offset[f];
+}
+
+}  // namespace
+
+Sensors normalise(const model::Calibration& cal, const Counts& counts) {
+  Sensors s{};
+  for (int f = 0; f < model::kFingers; ++f) {
+    const double c = std::min<double>(counts[f], 4095);
+    s[f] = std::clamp(cal.gain[f] * c + cal.offset[f], -kSensorLimit, kSensorLimit);
+  }
+  return s;
+}
+
+std::array<double, kMaxMotions> motion_distances(const model::ModelSpec& spec, const Sensors& s) {
+  std::array<double, kMaxMotions> l{};
+  for (std::size_t p = 0; p < spec.motions.size() && p < kMaxMotions; ++p) {
+    const auto& tr = spec.motions[p].trajectory;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      best = std::min(best, dist_to_point(s, tr[k]));
+      if (spec.distance == model::MixDistance::polyline && k + 1 < tr.size())
+        best = std::min(best, dist_to_segment(s, tr[k], tr[k + 1]));
+    }
+    l[p] = best;
+  }
+  return l;
+}
+
+std::array<double, kMaxMotions> mix_ratios(const std::array<double, kMaxMotions>& l, int count) {
+  std::array<double, kMaxMotions> r{};
+  int hits = 0;
+  for (int p = 0; p < count; ++p) hits += (l[p] == 0.0);
+  if (hits > 0) {
+    for (int p = 0; p < count; ++p) r[p] = l[p] == 0.0 ? 1.0 / hits : 0.0;
+    return r;
+  }
+  double sum = 0;
+  for (int p = 0; p < count; ++p) sum += 1.0 / l[p];
+  for (int p = 0; p < count; ++p) r[p] = (1.0 / l[p]) / sum;
+  return r;
+}
+
+Angles blend_coefficients(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
+                          const Sensors& s) {
+  Angles a{};
+  for (int f = 0; f < model::kFingers; ++f)
+    for (int j = 0; j < model::kCubicSlots; ++j) {
+      std::array<double, 4> mixed{};  // eq. 8
+      for (std::size_t p = 0; p < spec.motions.size(); ++p)
+        for (int k = 0; k < 4; ++k) mixed[k] += r[p] * spec.motions[p].cubic[f][j].c[k];
+      a[f * 3 + j] = cubic(mixed, s[f]);
+    }
+  couple_distal(spec, a);
+  return a;
+}
+
+Angles blend_angles(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
+                    const Sensors& s) {
+  Angles a{};
+  for (int f = 0; f < model::kFingers; ++f)
+    for (int j = 0; j < model::kCubicSlots; ++j) {
+      double sum = 0;
+      for (std::size_t p = 0; p < spec.motions.size(); ++p) {
+        const model::Cubic& c = spec.motions[p].cubic[f][j];
+        const double x = spec.clamp_cubics ? std::clamp(s[f], c.s_min, c.s_max) : s[f];
+        sum += r[p] * cubic(c.c, x);
+      }
+      a[f * 3 + j] = sum;
+    }
+  couple_distal(spec, a);
+  return a;
+}
+
+Angles baseline(const model::ModelSpec& spec, const Sensors& s) {
+  Angles a{};
+  for (int f = 0; f < model::kFingers; ++f) {
+    const double j3 = spec.baseline.a[f] * s[f] + spec.baseline.b[f];
+    const double j1 = spec.baseline.c[f] * j3 + spec.baseline.d[f];
+    a[f * 3 + 0] = j3;
+    a[f * 3 + 1] = j1 * 1.5;  // eq. 3 solved for joint 2
+    a[f * 3 + 2] = j1;
+  }
+  return a;
+}
+
+Output estimate_from_sensors(const model::ModelSpec& spec, const Sensors& s_in) {
+  Output out;
+  for (int f = 0; f < model::kFingers; ++f)
+    out.s[f] = std::clamp(s_in[f], -kSensorLimit, kSensorLimit);
+  if (spec.method == model::Method::baseline || spec.motions.empty()) {
+    out.angle_deg = baseline(spec, out.s);
+    return out;
+  }
+  out.motion_count = static_cast<int>(spec.motions.size());
+  out.ratio = mix_ratios(motion_distances(spec, out.s), out.motion_count);
+  // The core blends coefficients (eq. 8) unless the model clamps each cubic to
+  // its fitted range, which only angle blending can honour.
+  out.angle_deg = spec.clamp_cubics ? blend_angles(spec, out.ratio, out.s)
+                                    : blend_coefficients(spec, out.ratio, out.s);
+  return out;
+}
+
+Output estimate(const model::ModelSpec& spec, const Counts& counts) {
+  return estimate_from_sensors(spec, normalise(spec.calibration, counts));
+}
+
+}  // namespace glovebridge::reference
