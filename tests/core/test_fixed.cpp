@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "glovebridge/core/fixed.hpp"
+#include "glovebridge/core/int_math.hpp"
+
+using namespace glovebridge::core;
+
+TEST(Fixed, SaturatesInsteadOfWrapping) {
+  const Q16 big = Q16::from_raw(kRawMax - 5);
+  EXPECT_EQ(sat_add(big, Q16::from_int(1)).raw, kRawMax);
+  EXPECT_EQ(sat_sub(Q16::from_raw(kRawMin + 5), Q16::from_int(1)).raw, kRawMin);
+  EXPECT_EQ(Q16::from_int(40000).raw, kRawMax);  // beyond +-32768 degrees
+  EXPECT_EQ(mul<16>(Q16::from_int(30000), Q16::from_int(30000)).raw, kRawMax);
+  EXPECT_EQ(mul<16>(Q16::from_int(-30000), Q16::from_int(30000)).raw, kRawMin);
+  EXPECT_EQ((convert<24>(Q16::from_int(200))).raw, kRawMax);  // Q24 holds +-128 only
+}
+
+TEST(Fixed, MultiplyRoundsToNearest) {
+  // 1.5 * 2.25 = 3.375 exactly.
+  EXPECT_EQ(mul<16>(Q16::from_raw(3 << 15), Q16::from_raw(9 << 14)).raw, 27 << 13);
+  // 1 LSB * 0.5 = 0.5 LSB rounds away from zero; -1 LSB * 0.5 likewise.
+  EXPECT_EQ(mul<16>(Q16::from_raw(1), Q16::from_raw(1 << 15)).raw, 1);
+  EXPECT_EQ(mul<16>(Q16::from_raw(-1), Q16::from_raw(1 << 15)).raw, -1);
+  EXPECT_EQ(convert<12>(Q16::from_raw(-24)).raw, -2);  // -1.5 LSB of Q12 -> -2
+}
+
+TEST(Fixed, MultiplyMatchesRealArithmetic) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::int32_t> any(-(1 << 26), 1 << 26);
+  for (int i = 0; i < 20000; ++i) {
+    const Q16 a = Q16::from_raw(any(rng)), b = Q16::from_raw(any(rng) >> 6);
+    const double exact = std::ldexp(double(a.raw) * double(b.raw), -32);
+    const double got = std::ldexp(double(mul<16>(a, b).raw), -16);
+    if (std::fabs(exact) < 32000) {
+      ASSERT_NEAR(got, exact, std::ldexp(1.0, -17) + 1e-12);
+    }
+  }
+}
+
+TEST(IntMath, IsqrtIsTheFloorRootEverywhere) {
+  const std::uint64_t edges[] = {0,
+                                 1,
+                                 2,
+                                 3,
+                                 4,
+                                 15,
+                                 16,
+                                 17,
+                                 0xFFFFFFFFull,
+                                 0x100000000ull,
+                                 0xFFFFFFFE00000001ull,
+                                 0xFFFFFFFFFFFFFFFFull};
+  for (std::uint64_t v : edges) {
+    const std::uint64_t r = isqrt64(v);
+    EXPECT_LE(r * r, v) << v;
+    if (r < 0xFFFFFFFFull) {
+      EXPECT_GT((r + 1) * (r + 1), v) << v;
+    }
+  }
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 200000; ++i) {
+    const std::uint64_t v = rng() >> (rng() % 64);
+    const std::uint64_t r = isqrt64(v);
+    ASSERT_LE(r * r, v) << v;
+    if (r < 0xFFFFFFFFull) {
+      ASSERT_GT((r + 1) * (r + 1), v) << v;
+    }
+  }
+}
+
+TEST(IntMath, BitLength) {
+  EXPECT_EQ(bit_length(0), 0);
+  EXPECT_EQ(bit_length(1), 1);
+  EXPECT_EQ(bit_length(255), 8);
+  EXPECT_EQ(bit_length(~0ull), 64);
+}

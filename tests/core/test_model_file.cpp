@@ -1,0 +1,151 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "glovebridge/model/default_model.hpp"
+#include "glovebridge/model/model_file.hpp"
+#include "test_models.hpp"
+
+using namespace glovebridge;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    model::parse_model(text, "m.gbm");
+  } catch (const model::ModelFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The body of a model file without its checksum line; tests edit the body and
+// re-seal it (with_checksum) so each reaches the check it is aimed at.
+std::string reseal(std::string text) { return text.substr(0, text.rfind("checksum crc32")); }
+
+std::string with_checksum(const std::string& body);
+
+}  // namespace
+
+TEST(ModelFile, RoundTripsExactly) {
+  auto spec = test_models::curved_model(3, 17, 6);
+  spec.provenance = "line one\nline two";
+  spec.clamp_cubics = true;
+  const std::string text = model::format_model(spec);
+  const auto back = model::parse_model(text, "x");
+  EXPECT_EQ(model::format_model(back), text);
+  EXPECT_EQ(back.motions.size(), 3u);
+  EXPECT_EQ(back.motions[1].trajectory[7], spec.motions[1].trajectory[7]);
+  EXPECT_EQ(back.motions[2].cubic[4][1].c, spec.motions[2].cubic[4][1].c);
+  EXPECT_EQ(back.provenance, spec.provenance);
+  EXPECT_TRUE(back.clamp_cubics);
+}
+
+TEST(ModelFile, DefaultModelParsesAndHasThreeMotions) {
+  const auto& spec = model::default_model();
+  EXPECT_EQ(spec.motions.size(), 3u);
+  EXPECT_FALSE(spec.provenance.empty());
+}
+
+TEST(ModelFile, ChecksumCatchesAnyEdit) {
+  std::string text = model::format_model(test_models::curved_model(2, 5, 1));
+  const auto pos = text.find("point ") + 6;
+  text[pos] = text[pos] == '9' ? '8' : '9';
+  const std::string err = error_of(text);
+  EXPECT_NE(err.find("checksum mismatch"), std::string::npos) << err;
+}
+
+TEST(ModelFile, TruncatedFileIsRefused) {
+  const std::string text = model::format_model(test_models::curved_model(2, 5, 1));
+  const std::string err = error_of(text.substr(0, text.size() / 2));
+  EXPECT_FALSE(err.empty());
+}
+
+namespace {
+std::string with_checksum(const std::string& body) {
+  // An independent CRC-32 (IEEE 802.3, reflected, as zlib computes it), so the
+  // test does not trust the code it checks.
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char ch : body) {
+    crc ^= ch;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "checksum crc32 0x%08x\n", ~crc);
+  return body + buf;
+}
+}  // namespace
+
+struct BadCase {
+  const char* edit_from;
+  const char* edit_to;
+  const char* message;
+};
+
+class ModelFileBad : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(ModelFileBad, IsRefusedWithLineAndReason) {
+  const BadCase& bc = GetParam();
+  std::string text = model::format_model(test_models::curved_model(2, 4, 3));
+  std::string body = reseal(text);
+  const auto pos = body.find(bc.edit_from);
+  ASSERT_NE(pos, std::string::npos) << bc.edit_from;
+  body.replace(pos, std::string(bc.edit_from).size(), bc.edit_to);
+  int line = 1;
+  for (std::size_t i = 0; i < pos; ++i) line += body[i] == '\n';
+  const std::string err = error_of(with_checksum(body));
+  ASSERT_FALSE(err.empty());
+  EXPECT_NE(err.find(bc.message), std::string::npos) << err;
+  // The error names the line that was edited.
+  EXPECT_NE(err.find("m.gbm:" + std::to_string(line) + ":"), std::string::npos) << err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ModelFileBad,
+    ::testing::Values(BadCase{"glovebridge-model 1", "glovebridge-model 9", "not supported"},
+                      BadCase{"method mixed", "method magic", "mixed or baseline"},
+                      BadCase{"calibration index ", "calibration pinky ", "not a finger"},
+                      BadCase{"dip ring ", "dip ring x", "not a number"},
+                      BadCase{"clamp off", "clamp maybe", "on or off"},
+                      BadCase{"motion m1 4", "motion m0 4", "given twice"},
+                      BadCase{"cubic thumb 0", "cubic thumb 7", "SLOT"},
+                      BadCase{"end\nmotion", "motion", "inside motion"},
+                      BadCase{"name curved", "wibble curved", "unknown keyword"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      return "case" + std::to_string(info.index);
+    });
+
+TEST(ModelFile, MissingFingerIsRefused) {
+  std::string body = reseal(model::format_model(test_models::curved_model(1, 3, 3)));
+  const auto pos = body.find("baseline ring");
+  body.erase(pos, body.find('\n', pos) - pos + 1);
+  EXPECT_NE(error_of(with_checksum(body)).find("no baseline line for ring"), std::string::npos);
+}
+
+TEST(ModelFile, AtomicWriteLeavesOldFileOnFailureAndNewFileOnSuccess) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("gb_model_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "m.gbm").string();
+  const auto good = test_models::curved_model(2, 4, 1);
+  model::write_model_file(path, good);
+  EXPECT_EQ(model::format_model(model::read_model_file(path)), model::format_model(good));
+  // An invalid model is refused before anything is written: the file stays.
+  auto bad = good;
+  bad.motions.clear();
+  EXPECT_THROW(model::write_model_file(path, bad), model::ModelFileError);
+  EXPECT_EQ(model::format_model(model::read_model_file(path)), model::format_model(good));
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  // A model read that fails leaves the caller's model as it was.
+  model::ModelSpec in_use = good;
+  std::ofstream(dir / "broken.gbm") << "glovebridge-model 1\nname x\n";
+  try {
+    in_use = model::read_model_file((dir / "broken.gbm").string());
+  } catch (const model::ModelFileError&) {
+  }
+  EXPECT_EQ(model::format_model(in_use), model::format_model(good));
+  fs::remove_all(dir);
+}
