@@ -29,6 +29,8 @@ add_subdirectory(firmware)
 if(NOT GLOVEBRIDGE_CORE_ONLY)
   add_subdirectory(hal)
   add_subdirectory(sim)
+  # The bridge program comes after the HAL parts so it can see which exist.
+  add_subdirectory(firmware/bridge)
   add_subdirectory(host_tools)
   include(CTest)
   if(BUILD_TESTING)

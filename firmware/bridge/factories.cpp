@@ -1,0 +1,66 @@
+#include "factories.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "glovebridge/sim/sim_glove.hpp"
+#include "json_sink.hpp"
+#include "live_view.hpp"
+
+#ifdef GLOVEBRIDGE_HAVE_INPUTS
+#include "glovebridge/hal/inputs/source_factory.hpp"
+#endif
+#ifdef GLOVEBRIDGE_HAVE_OUTPUTS
+#include "glovebridge/hal/outputs/sink_factory.hpp"
+#endif
+
+namespace glovebridge::bridge {
+
+std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
+                                              const model::ModelSpec& model,
+                                              const hal::Clock& clock, const SourceOptions& opt) {
+  hal::BoardEntry entry = board.source();
+  if (opt.fast) entry.options["realtime"] = "0";
+  if (opt.noise_deg >= 0) entry.options["noise_deg"] = std::to_string(opt.noise_deg);
+  if (!opt.play_file.empty()) {
+    // --play replaces whatever the board reads with a recording.
+    entry.type = "sim-play";
+    entry.options.erase("period_s");
+  }
+  if (auto s = sim::make_sim_source(entry, model.calibration, clock, opt.play_file)) return s;
+#ifdef GLOVEBRIDGE_HAVE_INPUTS
+  if (auto s = hal::make_input_source(entry)) return s;
+#endif
+  throw hal::BoardError(entry.where() + ": source type '" + entry.type +
+                        "' is not known to this build");
+}
+
+std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
+                                                       const model::ModelSpec& model, View view) {
+  std::vector<std::string> names;
+  for (const auto& m : model.motions) names.push_back(m.name);
+  std::vector<std::unique_ptr<hal::PoseSink>> sinks;
+  for (const hal::BoardEntry* e : board.all("sink")) {
+    if (e->type == "json") {
+      e->check_keys({});
+      if (view == View::none) continue;
+      const bool live = view == View::live || (view == View::automatic && isatty(STDOUT_FILENO));
+      if (live)
+        sinks.push_back(std::make_unique<LiveView>(stdout, names, "glovebridge " + board.name));
+      else
+        sinks.push_back(std::make_unique<JsonLinesSink>(stdout, names));
+      continue;
+    }
+#ifdef GLOVEBRIDGE_HAVE_OUTPUTS
+    if (auto s = hal::make_output_sink(*e)) {
+      sinks.push_back(std::move(s));
+      continue;
+    }
+#endif
+    throw hal::BoardError(e->where() + ": sink type '" + e->type + "' is not known to this build");
+  }
+  return sinks;
+}
+
+}  // namespace glovebridge::bridge

@@ -1,0 +1,33 @@
+#pragma once
+// Turns board entries into a glove source and pose sinks. Each HAL part has
+// its own factory that answers nullptr for a type it does not know; the first
+// one that knows the type builds it, and a type nobody knows is refused with
+// the board file's line.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/glove_source.hpp"
+#include "glovebridge/hal/pose_sink.hpp"
+#include "glovebridge/model/model_spec.hpp"
+
+namespace glovebridge::bridge {
+
+struct SourceOptions {
+  std::string play_file;  // --play: a recording instead of the board's source
+  bool fast = false;      // simulated sources: no real-time pacing
+  double noise_deg = -1;  // simulated sources: override the board's noise (>= 0)
+};
+
+std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
+                                              const model::ModelSpec& model,
+                                              const hal::Clock& clock, const SourceOptions& opt);
+
+enum class View { automatic, json, live, none };
+
+std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
+                                                       const model::ModelSpec& model, View view);
+
+}  // namespace glovebridge::bridge

@@ -1,0 +1,127 @@
+// glovebridge: reads a glove, estimates 15 joint angles, emits them.
+// The board file says which glove and which outputs; see --help.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "factories.hpp"
+#include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/clock.hpp"
+#include "glovebridge/model/default_model.hpp"
+#include "glovebridge/model/model_file.hpp"
+#include "glovebridge/sim/joint_csv.hpp"
+#include "method_option.hpp"
+#include "pipeline.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+volatile std::sig_atomic_t g_reload = 0;
+
+void on_stop(int) { g_stop = 1; }
+void on_reload(int) { g_reload = 1; }
+
+const char* kDescription =
+    "glovebridge: turns a 5-sensor data glove's readings into 15 natural joint angles\n"
+    "(the motion-mix method of Hamaguchi and Funahashi) and sends them to the sinks\n"
+    "named in the board file: JSON lines on stdout (a live view on a terminal),\n"
+    "a USB-HID joint-angle device, CAN, OpenGloves.\n\n"
+    "Examples:\n"
+    "  glovebridge --board boards/sim.board                 simulated glove, default model\n"
+    "  glovebridge --board boards/sim.board --play rec.csv  replay a joint recording\n"
+    "  glovebridge --board boards/rpi4.board --model my.gbm a 5DT glove over USB\n\n"
+    "Signals: SIGINT/SIGTERM stop; SIGHUP reloads the model file (a bad file is\n"
+    "refused and the model in use stays).\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace glovebridge;
+  CLI::App app{kDescription, "glovebridge"};
+  std::string board_path, model_path, play, method = "default", view_name = "auto";
+  long frames = 0;
+  bool fast = false, stats = false;
+  double noise = -1;
+  app.add_option("--board", board_path, "Board file (boards/*.board): glove source and sinks")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--model", model_path,
+                 "Model file (glovectl fit); default: the board's 'set model=', else the "
+                 "compiled-in model");
+  app.add_option("--play", play, "Play a joint CSV recording through the simulated glove")
+      ->check(CLI::ExistingFile);
+  app.add_option("--method", method, "default | paper | paper-points | baseline")
+      ->check(CLI::IsMember(bridge::method_names()));
+  app.add_option("--frames", frames, "Stop after this many poses (0 = run until stopped)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--fast", fast, "Simulated glove: produce frames as fast as they are read");
+  app.add_option("--noise", noise, "Simulated glove: sensor noise in degrees (overrides board)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--view", view_name,
+                 "auto (live view on a terminal, else JSON) | json | live | none")
+      ->check(CLI::IsMember({"auto", "json", "live", "none"}));
+  app.add_flag("--stats", stats, "Print source, sink and pipeline counters to stderr at exit");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const hal::Board board = hal::load_board(board_path);
+    if (model_path.empty()) model_path = board.setting("model").value_or("");
+    const bool use_default = model_path.empty();
+    model::ModelSpec spec =
+        use_default ? model::default_model() : model::read_model_file(model_path);
+    bridge::apply_method(method, spec);
+
+    hal::MonotonicClock clock;
+    bridge::SourceOptions sopt{play, fast, noise};
+    bridge::Pipeline pipe(bridge::make_source(board, spec, clock, sopt), spec, use_default);
+    const bridge::View view = view_name == "json"   ? bridge::View::json
+                              : view_name == "live" ? bridge::View::live
+                              : view_name == "none" ? bridge::View::none
+                                                    : bridge::View::automatic;
+    for (auto& s : bridge::make_sinks(board, spec, view)) pipe.add_sink(std::move(s));
+    std::cerr << "glovebridge: board " << board.name << ", source: " << pipe.source().describe()
+              << ", model: " << (use_default ? "compiled-in " + spec.name : model_path)
+              << ", method: " << method << "\n";
+
+    std::signal(SIGINT, on_stop);
+    std::signal(SIGTERM, on_stop);
+    std::signal(SIGHUP, on_reload);
+    std::signal(SIGPIPE, SIG_IGN);
+    while (!g_stop && (frames == 0 || static_cast<long>(pipe.stats().poses) < frames)) {
+      if (g_reload) {
+        g_reload = 0;
+        try {
+          model::ModelSpec fresh =
+              use_default ? model::default_model() : model::read_model_file(model_path);
+          bridge::apply_method(method, fresh);
+          const std::string why = pipe.replace_model(fresh, use_default);
+          std::cerr << "glovebridge: "
+                    << (why.empty() ? "model reloaded"
+                                    : "new model refused, keeping the old: " + why)
+                    << "\n";
+        } catch (const model::ModelFileError& e) {
+          std::cerr << "glovebridge: new model refused, keeping the old: " << e.what() << "\n";
+        }
+      }
+      if (!pipe.turn(100)) break;
+    }
+    if (stats) {
+      const auto s = pipe.source().stats();
+      std::cerr << "source: frames " << s.frames << ", malformed " << s.malformed << ", resyncs "
+                << s.resyncs << ", losses " << s.losses << "\n";
+      for (const auto& k : pipe.sinks()) {
+        const auto ks = k->stats();
+        std::cerr << "sink " << k->describe() << ": sent " << ks.sent << ", dropped " << ks.dropped
+                  << ", errors " << ks.errors << "\n";
+      }
+      std::cerr << "pipeline: poses " << pipe.stats().poses << ", timeouts "
+                << pipe.stats().timeouts << ", model reloads " << pipe.stats().model_reloads
+                << ", refused " << pipe.stats().model_refusals << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "glovebridge: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,76 @@
+#include "pipeline.hpp"
+
+#include <stdexcept>
+
+#include "glovebridge/model/compile.hpp"
+#include "pose_convert.hpp"
+
+namespace glovebridge::bridge {
+namespace {
+
+std::unique_ptr<core::Model> compile_or_throw(const model::ModelSpec& spec) {
+  auto res = model::compile(spec);
+  if (!res.ok()) throw std::runtime_error("model " + spec.name + ": " + res.errors.front());
+  return std::make_unique<core::Model>(res.model);
+}
+
+}  // namespace
+
+Pipeline::Pipeline(std::unique_ptr<hal::GloveSource> source, const model::ModelSpec& spec,
+                   bool default_model)
+    : source_(std::move(source)),
+      model_(compile_or_throw(spec)),
+      estimator_(*model_),
+      default_model_(default_model) {}
+
+std::string Pipeline::replace_model(const model::ModelSpec& spec, bool default_model) {
+  auto res = model::compile(spec);
+  if (!res.ok()) {
+    ++stats_.model_refusals;
+    return res.errors.front();
+  }
+  auto fresh = std::make_unique<core::Model>(res.model);
+  estimator_.set_model(*fresh);
+  model_ = std::move(fresh);
+  default_model_ = default_model;
+  ++stats_.model_reloads;
+  return "";
+}
+
+bool Pipeline::turn(int timeout_ms) {
+  hal::RawFrame frame;
+  const hal::ReadResult r = source_->read(frame, timeout_ms);
+  switch (r) {
+    case hal::ReadResult::frame: {
+      estimator_.step(frame.counts, out_);
+      std::uint8_t status = hal::kStatusSourceOk;
+      if (default_model_) status |= hal::kStatusDefaultModel;
+      last_pose_ = to_pose(out_, seq_++, frame.t_us, status);
+      lost_ = false;
+      ++stats_.poses;
+      for (auto& s : sinks_) s->publish(last_pose_);
+      break;
+    }
+    case hal::ReadResult::lost:
+      // Tell every sink once: the last good angles, marked lost.
+      if (!lost_) {
+        ++stats_.losses;
+        hal::Pose p = last_pose_;
+        p.seq = seq_++;
+        p.status =
+            static_cast<std::uint8_t>((p.status & ~hal::kStatusSourceOk) | hal::kStatusSourceLost);
+        for (auto& s : sinks_) s->publish(p);
+        lost_ = true;
+      }
+      break;
+    case hal::ReadResult::timeout:
+      ++stats_.timeouts;
+      break;
+    case hal::ReadResult::ended:
+      return false;
+  }
+  for (auto& s : sinks_) s->poll();
+  return true;
+}
+
+}  // namespace glovebridge::bridge

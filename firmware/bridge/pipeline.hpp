@@ -1,0 +1,61 @@
+#pragma once
+// The one path for data: source -> normalise -> estimate -> sinks. The model
+// can be replaced while running (SIGHUP); a model that fails to load or
+// compile is refused and the one in use stays.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glovebridge/core/estimator.hpp"
+#include "glovebridge/hal/glove_source.hpp"
+#include "glovebridge/hal/pose_sink.hpp"
+#include "glovebridge/model/model_spec.hpp"
+
+namespace glovebridge::bridge {
+
+struct PipelineStats {
+  std::uint64_t poses = 0;
+  std::uint64_t timeouts = 0;
+  std::uint64_t losses = 0;
+  std::uint64_t model_reloads = 0;
+  std::uint64_t model_refusals = 0;
+};
+
+class Pipeline {
+ public:
+  // Throws std::runtime_error if `spec` does not compile.
+  Pipeline(std::unique_ptr<hal::GloveSource> source, const model::ModelSpec& spec,
+           bool default_model);
+
+  void add_sink(std::unique_ptr<hal::PoseSink> sink) { sinks_.push_back(std::move(sink)); }
+
+  // One turn: wait up to timeout_ms for a frame, estimate, publish, poll the
+  // sinks. Returns false once the source has ended.
+  bool turn(int timeout_ms);
+
+  // Replaces the model if `spec` compiles; otherwise keeps the current one and
+  // returns the reason.
+  std::string replace_model(const model::ModelSpec& spec, bool default_model);
+
+  const PipelineStats& stats() const { return stats_; }
+  const hal::GloveSource& source() const { return *source_; }
+  const std::vector<std::unique_ptr<hal::PoseSink>>& sinks() const { return sinks_; }
+  const core::Output& last_output() const { return out_; }
+
+ private:
+  std::unique_ptr<hal::GloveSource> source_;
+  std::vector<std::unique_ptr<hal::PoseSink>> sinks_;
+  // The compiled model lives on the heap: it is large (tens of KiB at full
+  // capacity) and the estimator only keeps a reference to it.
+  std::unique_ptr<core::Model> model_;
+  core::Estimator estimator_;
+  core::Output out_{};
+  hal::Pose last_pose_{};
+  std::uint32_t seq_ = 0;
+  bool default_model_ = false;
+  bool lost_ = false;
+  PipelineStats stats_;
+};
+
+}  // namespace glovebridge::bridge

@@ -1,0 +1,84 @@
+#include "glovebridge/sim/sim_glove.hpp"
+
+#include <time.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace glovebridge::sim {
+
+SimGlove::SimGlove(std::unique_ptr<HandMotion> motion, SimGloveConfig cfg, const hal::Clock& clock)
+    : motion_(std::move(motion)), cfg_(cfg), clock_(clock), rng_(cfg.seed) {
+  if (!(cfg_.rate_hz > 0)) cfg_.rate_hz = 75.0;
+}
+
+hal::ReadResult SimGlove::read(hal::RawFrame& out, int timeout_ms) {
+  if (!started_) {
+    start_us_ = clock_.now_us();
+    started_ = true;
+  }
+  const double t = static_cast<double>(index_) / cfg_.rate_hz;
+  const std::uint64_t due = start_us_ + static_cast<std::uint64_t>(std::llround(t * 1e6));
+  if (cfg_.realtime) {
+    const std::uint64_t now = clock_.now_us();
+    if (due > now) {
+      const std::uint64_t wait = due - now;
+      const std::uint64_t limit =
+          static_cast<std::uint64_t>(timeout_ms < 0 ? 0 : timeout_ms) * 1000;
+      const std::uint64_t sleep_us = wait < limit ? wait : limit;
+      timespec ts{static_cast<time_t>(sleep_us / 1000000),
+                  static_cast<long>((sleep_us % 1000000) * 1000)};
+      nanosleep(&ts, nullptr);
+      if (clock_.now_us() < due) return hal::ReadResult::timeout;
+    }
+  }
+  JointVector joints{};
+  if (!motion_->at(t, joints)) return hal::ReadResult::ended;
+  last_joints_ = joints;
+  const SensorVector s = apply_noise(sensors_from_joints(joints), cfg_.noise, rng_);
+  out.counts = counts_from_sensors(cfg_.calibration, s);
+  out.t_us = due;
+  ++index_;
+  ++stats_.frames;
+  return hal::ReadResult::frame;
+}
+
+std::string SimGlove::describe() const {
+  std::ostringstream o;
+  o << "simulated glove at " << cfg_.rate_hz << " Hz, noise " << cfg_.noise.sigma_deg << " deg"
+    << (cfg_.realtime ? "" : ", as fast as read");
+  return o.str();
+}
+
+std::string SimGlove::last_label() const {
+  return index_ == 0 ? "" : motion_->label(static_cast<double>(index_ - 1) / cfg_.rate_hz);
+}
+
+std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& e,
+                                                  const model::Calibration& cal,
+                                                  const hal::Clock& clock,
+                                                  const std::string& play_override) {
+  const bool play = !play_override.empty() || e.type == "sim-play";
+  if (play_override.empty() && e.type != "sim-synthetic" && e.type != "sim-play") return nullptr;
+  if (e.type == "sim-synthetic" || e.type == "sim-play")
+    e.check_keys({"rate_hz", "noise_deg", "period_s", "realtime", "seed", "file"});
+  SimGloveConfig cfg;
+  cfg.calibration = cal;
+  cfg.rate_hz = e.get_double("rate_hz", 75.0);
+  if (!(cfg.rate_hz > 0 && cfg.rate_hz <= 10000))
+    throw hal::BoardError(e.where() + ": rate_hz must be in (0, 10000]");
+  cfg.noise.sigma_deg = e.get_double("noise_deg", 0.0);
+  if (cfg.noise.sigma_deg < 0) throw hal::BoardError(e.where() + ": noise_deg must be >= 0");
+  cfg.realtime = e.get_int("realtime", 1) != 0;
+  cfg.seed = static_cast<std::uint64_t>(e.get_int("seed", 1));
+  std::unique_ptr<HandMotion> motion;
+  if (play) {
+    const std::string file = play_override.empty() ? e.require("file") : play_override;
+    motion = make_recording_player(read_joint_csv(file));
+  } else {
+    motion = make_synthetic_cycle(e.get_double("period_s", 2.0));
+  }
+  return std::make_unique<SimGlove>(std::move(motion), cfg, clock);
+}
+
+}  // namespace glovebridge::sim
