@@ -24,7 +24,7 @@ add_library(glovebridge_hal_inputs STATIC
   src/calibration_fit.cpp
   src/calibration_flow.cpp
   src/capture.cpp
-  src/factory.cpp)
+  src/source_factory.cpp)
 target_include_directories(glovebridge_hal_inputs PUBLIC include)
 target_link_libraries(glovebridge_hal_inputs
   PUBLIC glovebridge_hal_common

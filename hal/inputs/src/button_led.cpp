@@ -12,10 +12,14 @@ namespace glovebridge::hal::inputs {
 bool led_level(LedPattern p, int step, std::uint64_t t_us) {
   const std::uint64_t ms = t_us / 1000;
   switch (p) {
-    case LedPattern::off: return false;
-    case LedPattern::capturing: return true;
-    case LedPattern::running: return ms % 1000 < 100;
-    case LedPattern::fault: return ms % 200 < 100;
+    case LedPattern::off:
+      return false;
+    case LedPattern::capturing:
+      return true;
+    case LedPattern::running:
+      return ms % 1000 < 100;
+    case LedPattern::fault:
+      return ms % 200 < 100;
     case LedPattern::calibrate_step: {
       // N blinks of 150 ms on / 150 ms off, then 1 s dark.
       const std::uint64_t n = static_cast<std::uint64_t>(step < 1 ? 1 : step);

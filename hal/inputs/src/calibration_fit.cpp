@@ -28,7 +28,8 @@ const char* const kNames[kFingers] = {"thumb", "index", "middle", "ring", "littl
 CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points, double min_span) {
   std::set<double> angles;
   for (const auto& p : points) angles.insert(p.angle_deg);
-  if (angles.size() < 2) throw std::invalid_argument("calibration needs readings at two or more different angles");
+  if (angles.size() < 2)
+    throw std::invalid_argument("calibration needs readings at two or more different angles");
   CalibrationResult r;
   r.points = points;
   const double n = static_cast<double>(points.size());
@@ -74,7 +75,8 @@ void save_calibration(const CalibrationResult& r, const std::string& path) {
   j["offset"] = r.offset;
   j["rms_deg"] = r.rms_deg;
   j["points"] = nlohmann::json::array();
-  for (const auto& p : r.points) j["points"].push_back({{"angle_deg", p.angle_deg}, {"counts", p.counts}});
+  for (const auto& p : r.points)
+    j["points"].push_back({{"angle_deg", p.angle_deg}, {"counts", p.counts}});
   if (r.has_grip) j["grip_counts"] = r.grip;
   const std::string text = j.dump(2) + "\n";
 
@@ -130,7 +132,8 @@ CalibrationResult load_calibration(const std::string& path) {
     r.offset = j.at("offset").get<std::array<double, kFingers>>();
     if (j.contains("rms_deg")) r.rms_deg = j["rms_deg"].get<std::array<double, kFingers>>();
     for (const auto& p : j.value("points", nlohmann::json::array()))
-      r.points.push_back({p.at("angle_deg").get<double>(), p.at("counts").get<std::array<double, kFingers>>()});
+      r.points.push_back(
+          {p.at("angle_deg").get<double>(), p.at("counts").get<std::array<double, kFingers>>()});
     if (j.contains("grip_counts")) {
       r.grip = j["grip_counts"].get<std::array<double, kFingers>>();
       r.has_grip = true;

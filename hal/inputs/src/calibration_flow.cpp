@@ -7,10 +7,13 @@
 namespace glovebridge::hal::inputs {
 
 CalibrationFlow::CalibrationFlow(CalibrationOptions options) : opt_(std::move(options)) {
-  if (opt_.angles_deg.size() < 2) throw std::invalid_argument("calibration needs at least two angles");
+  if (opt_.angles_deg.size() < 2)
+    throw std::invalid_argument("calibration needs at least two angles");
 }
 
-int CalibrationFlow::steps() const { return static_cast<int>(opt_.angles_deg.size()) + (opt_.grip ? 1 : 0); }
+int CalibrationFlow::steps() const {
+  return static_cast<int>(opt_.angles_deg.size()) + (opt_.grip ? 1 : 0);
+}
 
 void CalibrationFlow::press(std::uint64_t t_us) {
   if (phase_ != Phase::waiting) return;  // presses while capturing are ignored
@@ -79,20 +82,27 @@ std::string CalibrationFlow::prompt() const {
                " deg, keep the PIP joints straight, then press";
       return head + "close the hand in a firm grip, then press";
     case Phase::settling:
-    case Phase::capturing: return head + "hold still...";
-    case Phase::done: return "calibration done";
-    case Phase::failed: return "calibration failed: " + error_;
+    case Phase::capturing:
+      return head + "hold still...";
+    case Phase::done:
+      return "calibration done";
+    case Phase::failed:
+      return "calibration failed: " + error_;
   }
   return "";
 }
 
 LedPattern CalibrationFlow::led() const {
   switch (phase_) {
-    case Phase::waiting: return LedPattern::calibrate_step;
+    case Phase::waiting:
+      return LedPattern::calibrate_step;
     case Phase::settling:
-    case Phase::capturing: return LedPattern::capturing;
-    case Phase::done: return LedPattern::running;
-    case Phase::failed: return LedPattern::fault;
+    case Phase::capturing:
+      return LedPattern::capturing;
+    case Phase::done:
+      return LedPattern::running;
+    case Phase::failed:
+      return LedPattern::fault;
   }
   return LedPattern::off;
 }
@@ -106,17 +116,20 @@ CalibrationResult run_calibration(GloveSource& source, Button& button, StatusLed
   LedDriver driver(led);
   std::string last_prompt;
   RawFrame f;
-  while (flow.phase() != CalibrationFlow::Phase::done && flow.phase() != CalibrationFlow::Phase::failed) {
+  while (flow.phase() != CalibrationFlow::Phase::done &&
+         flow.phase() != CalibrationFlow::Phase::failed) {
     if (stop && stop->load()) throw std::runtime_error("calibration aborted");
     if (flow.prompt() != last_prompt) {
       last_prompt = flow.prompt();
-      if (!flow.error().empty() && flow.phase() == CalibrationFlow::Phase::waiting) say(flow.error());
+      if (!flow.error().empty() && flow.phase() == CalibrationFlow::Phase::waiting)
+        say(flow.error());
       say(last_prompt);
     }
     // Drain the glove, then look at the button briefly; both bounded.
     ReadResult r = source.read(f, 10);
     if (r == ReadResult::frame) flow.frame(f);
-    if (r == ReadResult::ended) throw std::runtime_error("the glove source ended during calibration");
+    if (r == ReadResult::ended)
+      throw std::runtime_error("the glove source ended during calibration");
     if (r == ReadResult::lost) say("glove lost; waiting for it to come back");
     if (auto ev = button.wait(0); ev && ev->pressed) flow.press(clock.now_us());
     const std::uint64_t now = clock.now_us();

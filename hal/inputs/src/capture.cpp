@@ -13,7 +13,8 @@ int capture_frames(GloveSource& source, const CaptureOptions& o, std::ostream& o
   const std::uint64_t start = clock.now_us();
   std::uint64_t last_frame = start;
   long n = 0;
-  out << nlohmann::json{{"event", "start"}, {"source", source.describe()}}.dump() << "\n" << std::flush;
+  out << nlohmann::ordered_json{{"event", "start"}, {"source", source.describe()}}.dump() << "\n"
+      << std::flush;
   std::string reason;
   int code = kCaptureOk;
   RawFrame f;
@@ -40,11 +41,17 @@ int capture_frames(GloveSource& source, const CaptureOptions& o, std::ostream& o
     if (r == ReadResult::frame) {
       last_frame = clock.now_us();
       if (o.frames)
-        out << nlohmann::json{{"event", "frame"}, {"n", n}, {"t_us", f.t_us}, {"counts", f.counts}}.dump()
-            << "\n" << std::flush;
+        out << nlohmann::ordered_json{{"event", "frame"},
+                                      {"n", n},
+                                      {"t_us", f.t_us},
+                                      {"counts", f.counts}}
+                   .dump()
+            << "\n"
+            << std::flush;
       ++n;
     } else if (r == ReadResult::lost) {
-      out << nlohmann::json{{"event", "lost"}, {"t_us", clock.now_us()}}.dump() << "\n" << std::flush;
+      out << nlohmann::ordered_json{{"event", "lost"}, {"t_us", clock.now_us()}}.dump() << "\n"
+          << std::flush;
     } else if (r == ReadResult::ended) {
       reason = "ended";
       code = (o.count > 0 && n < o.count) ? kCaptureEnded : kCaptureOk;
@@ -52,10 +59,12 @@ int capture_frames(GloveSource& source, const CaptureOptions& o, std::ostream& o
     }
   }
   const SourceStats s = source.stats();
-  out << nlohmann::json{{"event", "end"},       {"reason", reason},     {"frames", s.frames},
-                        {"malformed", s.malformed}, {"resyncs", s.resyncs}, {"losses", s.losses}}
+  out << nlohmann::ordered_json{{"event", "end"},       {"reason", reason},
+                                {"frames", s.frames},   {"malformed", s.malformed},
+                                {"resyncs", s.resyncs}, {"losses", s.losses}}
              .dump()
-      << "\n" << std::flush;
+      << "\n"
+      << std::flush;
   return code;
 }
 

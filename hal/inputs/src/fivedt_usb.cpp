@@ -9,10 +9,18 @@ UsbGloveId decode_product_id(std::uint16_t pid) {
   // Bits 1-2 name the link. VRPN tests the port A mask first, which also matches
   // port B (0x06 & 0x02); we compare the two-bit field as a whole instead.
   switch ((pid >> 1) & 0x3) {
-    case 0: id.link = UsbLink5dt::wired; break;
-    case 1: id.link = UsbLink5dt::wireless_port_a; break;
-    case 3: id.link = UsbLink5dt::wireless_port_b; break;
-    default: id.link = UsbLink5dt::unknown; break;
+    case 0:
+      id.link = UsbLink5dt::wired;
+      break;
+    case 1:
+      id.link = UsbLink5dt::wireless_port_a;
+      break;
+    case 3:
+      id.link = UsbLink5dt::wireless_port_b;
+      break;
+    default:
+      id.link = UsbLink5dt::unknown;
+      break;
   }
   return id;
 }
@@ -21,10 +29,18 @@ std::string describe(const UsbGloveId& id) {
   std::string s = id.left_hand ? "left hand, " : "right hand, ";
   s += std::to_string(id.sensors) + " sensors, ";
   switch (id.link) {
-    case UsbLink5dt::wired: s += "wired"; break;
-    case UsbLink5dt::wireless_port_a: s += "wireless port A"; break;
-    case UsbLink5dt::wireless_port_b: s += "wireless port B"; break;
-    case UsbLink5dt::unknown: s += "unknown link"; break;
+    case UsbLink5dt::wired:
+      s += "wired";
+      break;
+    case UsbLink5dt::wireless_port_a:
+      s += "wireless port A";
+      break;
+    case UsbLink5dt::wireless_port_b:
+      s += "wireless port B";
+      break;
+    case UsbLink5dt::unknown:
+      s += "unknown link";
+      break;
   }
   return s;
 }

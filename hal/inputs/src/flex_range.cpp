@@ -37,7 +37,8 @@ void PoseAverager::add(const RawFrame& f) {
 std::array<std::uint16_t, kFingers> PoseAverager::mean() const {
   std::array<std::uint16_t, kFingers> m{};
   if (n_ == 0) return m;
-  for (std::size_t i = 0; i < m.size(); ++i) m[i] = static_cast<std::uint16_t>((sum_[i] + n_ / 2) / n_);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    m[i] = static_cast<std::uint16_t>((sum_[i] + n_ / 2) / n_);
   return m;
 }
 

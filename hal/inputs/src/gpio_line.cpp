@@ -43,7 +43,8 @@ GpioLineConfig parse_gpio_entry(const BoardEntry& e) {
   c.active_low = al == 1;
   c.bias = e.get_or("bias", c.bias);
   if (c.bias != "as-is" && c.bias != "disable" && c.bias != "pull-up" && c.bias != "pull-down")
-    throw BoardError(e.where() + ": bias=" + c.bias + " is not one of as-is disable pull-up pull-down");
+    throw BoardError(e.where() + ": bias=" + c.bias +
+                     " is not one of as-is disable pull-up pull-down");
   const long db = e.get_int("debounce_ms", c.debounce_ms);
   if (db < 0 || db > 1000) throw BoardError(e.where() + ": debounce_ms= must be 0..1000");
   c.debounce_ms = static_cast<int>(db);
@@ -70,8 +71,8 @@ GpioLine::GpioLine(const GpioLineConfig& c, bool output) {
     errno = saved;
     gpio_fail("request gpio " + c.chip + " line " + c.line);
   }
-  describe_ = std::string(gpiod_chip_name(chip_)) + " line " + std::to_string(gpiod_line_offset(line_)) +
-              (c.active_low ? " (active low)" : "");
+  describe_ = std::string(gpiod_chip_name(chip_)) + " line " +
+              std::to_string(gpiod_line_offset(line_)) + (c.active_low ? " (active low)" : "");
 }
 
 GpioLine::~GpioLine() {
@@ -90,7 +91,8 @@ GpioButton::GpioButton(const GpioLineConfig& c, const Clock* clock)
 }
 
 std::optional<ButtonEvent> GpioButton::wait(int timeout_ms) {
-  const std::uint64_t deadline = clock_->now_us() + static_cast<std::uint64_t>(std::max(timeout_ms, 0)) * 1000u;
+  const std::uint64_t deadline =
+      clock_->now_us() + static_cast<std::uint64_t>(std::max(timeout_ms, 0)) * 1000u;
   for (;;) {
     const std::uint64_t now = clock_->now_us();
     const auto at = debounce_.sample_at();
@@ -105,12 +107,14 @@ std::optional<ButtonEvent> GpioButton::wait(int timeout_ms) {
     if (now >= deadline) return std::nullopt;
     const std::uint64_t until = at ? std::min(deadline, *at) : deadline;
     const std::uint64_t wait_us = until - now;
-    timespec ts{static_cast<time_t>(wait_us / 1000000u), static_cast<long>((wait_us % 1000000u) * 1000u)};
+    timespec ts{static_cast<time_t>(wait_us / 1000000u),
+                static_cast<long>((wait_us % 1000000u) * 1000u)};
     int r = gpiod_line_event_wait(line_.get(), &ts);
     if (r < 0) gpio_fail("wait on gpio " + line_.describe());
     if (r == 1) {
       gpiod_line_event ev{};
-      if (gpiod_line_event_read(line_.get(), &ev) != 0) gpio_fail("read event on gpio " + line_.describe());
+      if (gpiod_line_event_read(line_.get(), &ev) != 0)
+        gpio_fail("read event on gpio " + line_.describe());
       ++edges_;
       debounce_.edge(clock_->now_us());
     }

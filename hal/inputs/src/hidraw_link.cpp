@@ -44,8 +44,8 @@ void HidrawLink::close() {
   fd_ = -1;
 }
 
-UsbReportLink::Status HidrawLink::read_report(std::uint8_t* buf, std::size_t cap,
-                                              std::size_t& len, int timeout_ms) {
+UsbReportLink::Status HidrawLink::read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len,
+                                              int timeout_ms) {
   pollfd p{fd_, POLLIN, 0};
   int r = ::poll(&p, 1, timeout_ms);
   if (r < 0) return errno == EINTR ? Status::timeout : Status::gone;

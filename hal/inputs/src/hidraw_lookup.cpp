@@ -26,7 +26,8 @@ std::optional<HidId> parse_hid_id(const std::string& value) {
   auto c2 = c1 == std::string::npos ? c1 : value.find(':', c1 + 1);
   if (c2 == std::string::npos) return std::nullopt;
   std::uint32_t bus = 0, vendor = 0, product = 0;
-  if (!parse_hex(value.substr(0, c1), bus) || !parse_hex(value.substr(c1 + 1, c2 - c1 - 1), vendor) ||
+  if (!parse_hex(value.substr(0, c1), bus) ||
+      !parse_hex(value.substr(c1 + 1, c2 - c1 - 1), vendor) ||
       !parse_hex(value.substr(c2 + 1), product) || vendor > 0xFFFF || product > 0xFFFF)
     return std::nullopt;
   return HidId{bus, static_cast<std::uint16_t>(vendor), static_cast<std::uint16_t>(product)};

@@ -74,9 +74,11 @@ std::string resolve_iio_device(const IioAdcOptions& o, std::string& why) {
 IioAdcSource::IioAdcSource(IioAdcOptions options, const Clock* clock)
     : opt_(std::move(options)), clock_(clock ? clock : &own_clock_) {
   if (opt_.bits < 1 || opt_.bits > 24) throw std::invalid_argument("bits must be 1..24");
-  if (!(opt_.rate_hz > 0 && opt_.rate_hz <= 10000)) throw std::invalid_argument("rate_hz must be in (0, 10000]");
+  if (!(opt_.rate_hz > 0 && opt_.rate_hz <= 10000))
+    throw std::invalid_argument("rate_hz must be in (0, 10000]");
   if (opt_.range)
-    if (auto why = validate(*opt_.range); !why.empty()) throw std::invalid_argument("range: " + why);
+    if (auto why = validate(*opt_.range); !why.empty())
+      throw std::invalid_argument("range: " + why);
   period_us_ = static_cast<std::uint64_t>(std::llround(1e6 / opt_.rate_hz));
 }
 
@@ -137,7 +139,8 @@ ReadResult IioAdcSource::read(RawFrame& out, int timeout_ms) {
   }
   const std::uint64_t t = clock_->now_us();
   next_sample_us_ += period_us_;
-  if (next_sample_us_ + period_us_ < t) next_sample_us_ = t + period_us_;  // fell behind: skip ahead
+  if (next_sample_us_ + period_us_ < t)
+    next_sample_us_ = t + period_us_;  // fell behind: skip ahead
 
   bool malformed = false;
   for (std::size_t i = 0; i < fd_.size(); ++i) {
@@ -152,7 +155,8 @@ ReadResult IioAdcSource::read(RawFrame& out, int timeout_ms) {
     }
     if (n < 0) {
       // ENODEV and friends: the driver was unbound or the device unplugged.
-      last_error_ = dir_ + " channel " + std::to_string(opt_.channel[i]) + ": " + std::strerror(errno);
+      last_error_ =
+          dir_ + " channel " + std::to_string(opt_.channel[i]) + ": " + std::strerror(errno);
       close_all();
       next_retry_us_ = t + static_cast<std::uint64_t>(opt_.retry_ms) * 1000u;
       if (delivered_) {
@@ -180,10 +184,12 @@ ReadResult IioAdcSource::read(RawFrame& out, int timeout_ms) {
 }
 
 std::string IioAdcSource::describe() const {
-  std::string s = "IIO ADC " + (dir_.empty() ? (opt_.device.empty() ? "name=" + opt_.name : opt_.device) : dir_);
+  std::string s = "IIO ADC " +
+                  (dir_.empty() ? (opt_.device.empty() ? "name=" + opt_.name : opt_.device) : dir_);
   s += " channels";
   for (int c : opt_.channel) s += " " + std::to_string(c);
-  s += ", " + std::to_string(opt_.bits) + "-bit at " + std::to_string(static_cast<int>(opt_.rate_hz)) + " Hz";
+  s += ", " + std::to_string(opt_.bits) + "-bit at " +
+       std::to_string(static_cast<int>(opt_.rate_hz)) + " Hz";
   if (opt_.range) s += ", open/fist range applied";
   return s;
 }

@@ -72,7 +72,8 @@ bool LibusbLink::open(std::string& why) {
     int itf = -1;
     unsigned char ep = 0;
     if (!find_interrupt_in(list[i], itf, ep)) {
-      why = "device " + hex4(d.idVendor) + ":" + hex4(d.idProduct) + " has no interrupt IN endpoint";
+      why =
+          "device " + hex4(d.idVendor) + ":" + hex4(d.idProduct) + " has no interrupt IN endpoint";
       continue;
     }
     libusb_device_handle* h = nullptr;
@@ -106,12 +107,13 @@ void LibusbLink::close() {
   handle_ = nullptr;
 }
 
-UsbReportLink::Status LibusbLink::read_report(std::uint8_t* buf, std::size_t cap,
-                                              std::size_t& len, int timeout_ms) {
+UsbReportLink::Status LibusbLink::read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len,
+                                              int timeout_ms) {
   int transferred = 0;
   // libusb treats a timeout of 0 as "wait forever": never pass it.
   unsigned int t = timeout_ms < 1 ? 1u : static_cast<unsigned int>(timeout_ms);
-  int r = libusb_interrupt_transfer(handle_, endpoint_, buf, static_cast<int>(cap), &transferred, t);
+  int r =
+      libusb_interrupt_transfer(handle_, endpoint_, buf, static_cast<int>(cap), &transferred, t);
   if (r == 0 || (r == LIBUSB_ERROR_TIMEOUT && transferred > 0)) {
     len = static_cast<std::size_t>(transferred);
     return Status::report;
@@ -128,9 +130,10 @@ UsbReportLink::Status LibusbLink::read_report(std::uint8_t* buf, std::size_t cap
 
 std::string LibusbLink::describe() const {
   if (handle_)
-    return "libusb " + hex4(opt_.vendor) + ":" + hex4(open_product_) + " ep 0x" + hex4(endpoint_).substr(2);
-  return "libusb " + hex4(opt_.vendor) + ":" + (opt_.product ? hex4(*opt_.product) : std::string("any")) +
-         " (not connected)";
+    return "libusb " + hex4(opt_.vendor) + ":" + hex4(open_product_) + " ep 0x" +
+           hex4(endpoint_).substr(2);
+  return "libusb " + hex4(opt_.vendor) + ":" +
+         (opt_.product ? hex4(*opt_.product) : std::string("any")) + " (not connected)";
 }
 
 }  // namespace glovebridge::hal::inputs

@@ -39,7 +39,8 @@ void SerialFramer::drop_byte() {
 
 bool SerialFramer::matches(const std::vector<std::uint8_t>& prefix, std::size_t avail) const {
   const std::size_t k = std::min(avail, prefix.size());
-  return std::equal(prefix.begin(), prefix.begin() + static_cast<std::ptrdiff_t>(k), buf_.begin() + static_cast<std::ptrdiff_t>(head_));
+  return std::equal(prefix.begin(), prefix.begin() + static_cast<std::ptrdiff_t>(k),
+                    buf_.begin() + static_cast<std::ptrdiff_t>(head_));
 }
 
 bool SerialFramer::next(RawFrame& out) {

@@ -140,7 +140,8 @@ ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
     if ((state_ == State::wait_reset || state_ == State::wait_info) &&
         now - state_since_us_ >= ms_to_us(opt_.handshake_timeout_ms)) {
       ++counters_.handshake_failures;
-      last_error_ = state_ == State::wait_reset ? "no 'U' after reset 'A'" : "no info block after 'G'";
+      last_error_ =
+          state_ == State::wait_reset ? "no 'U' after reset 'A'" : "no info block after 'G'";
       start_handshake(now);
     }
     if (state_ == State::streaming) {
@@ -210,10 +211,12 @@ SourceStats SerialGloveSource::stats() const {
 
 std::string SerialGloveSource::describe() const {
   const PacketLayout& l = framer_.layout();
-  std::string s = "5DT serial " + l.model + " on " + opt_.device + " at " + std::to_string(opt_.baud) + " baud";
+  std::string s =
+      "5DT serial " + l.model + " on " + opt_.device + " at " + std::to_string(opt_.baud) + " baud";
   if (!l.verified) s += " (layout unverified)";
-  if (info_) s += ", glove \"" + info_->name + "\" v" + std::to_string(info_->version_major) + "." +
-                  std::to_string(info_->version_minor) + (info_->right_hand ? " right" : " left");
+  if (info_)
+    s += ", glove \"" + info_->name + "\" v" + std::to_string(info_->version_major) + "." +
+         std::to_string(info_->version_minor) + (info_->right_hand ? " right" : " left");
   return s;
 }
 

@@ -49,7 +49,9 @@ std::vector<PacketLayout> make_table() {
     // (0, 3, 6, 9, 12) stand for the fingers, as on the USB glove.
     PacketLayout l;
     l.model = "dg16";
-    l.note = "5DT Data Glove 16, 36-byte '<D' packet per VRPN vrpn_5dt16; trailer and sensor order unverified";
+    l.note =
+        "5DT Data Glove 16, 36-byte '<D' packet per VRPN vrpn_5dt16; trailer and sensor order "
+        "unverified";
     l.baud = 19200;
     l.header = {'<', 'D'};
     l.length = 36;
@@ -64,7 +66,9 @@ std::vector<PacketLayout> make_table() {
     // 5DT Data Glove 5 Ultra serial / wireless kit: 115200 8N1, layout not public.
     PacketLayout l;
     l.model = "dg5-ultra";
-    l.note = "5DT Data Glove 5 Ultra serial: layout NOT public and NOT verified; give header=/length=/fields= in the board";
+    l.note =
+        "5DT Data Glove 5 Ultra serial: layout NOT public and NOT verified; give "
+        "header=/length=/fields= in the board";
     l.baud = 115200;
     t.push_back(l);
   }
@@ -89,9 +93,11 @@ std::string validate_layout(const PacketLayout& l) {
   if (l.length < l.header.size() + 1) return "length shorter than the header";
   if (l.length > 255) return "length above 255";
   if (l.value_width != 1 && l.value_width != 2) return "value width must be 1 or 2 bytes";
-  if (l.value_bits < 1 || l.value_bits > 8 * l.value_width) return "value bits do not fit the field";
+  if (l.value_bits < 1 || l.value_bits > 8 * l.value_width)
+    return "value bits do not fit the field";
   for (std::size_t off : l.finger_offset)
-    if (off + static_cast<std::size_t>(l.value_width) > l.length) return "a finger field lies outside the packet";
+    if (off + static_cast<std::size_t>(l.value_width) > l.length)
+      return "a finger field lies outside the packet";
   if (l.checksum != Checksum::none) {
     if (l.checksum_at >= l.length) return "checksum byte outside the packet";
     if (l.checksum_from >= l.checksum_to || l.checksum_to > l.length) return "bad checksum range";
@@ -102,7 +108,8 @@ std::string validate_layout(const PacketLayout& l) {
   return "";
 }
 
-std::uint8_t compute_checksum(Checksum kind, const std::uint8_t* p, std::size_t from, std::size_t to) {
+std::uint8_t compute_checksum(Checksum kind, const std::uint8_t* p, std::size_t from,
+                              std::size_t to) {
   std::uint8_t c = 0;
   for (std::size_t i = from; i < to; ++i) {
     if (kind == Checksum::xor8) c = static_cast<std::uint8_t>(c ^ p[i]);

@@ -11,12 +11,15 @@ namespace glovebridge::hal::inputs {
 
 UsbReplaySource::UsbReplaySource(std::vector<RecordedReport> reports, std::string name,
                                  ReplayOptions options, const Clock* clock)
-    : reports_(std::move(reports)), name_(std::move(name)), opt_(options),
+    : reports_(std::move(reports)),
+      name_(std::move(name)),
+      opt_(options),
       clock_(clock ? clock : &own_clock_) {}
 
 ReadResult UsbReplaySource::read(RawFrame& out, int timeout_ms) {
   const std::uint64_t start = clock_->now_us();
-  const std::uint64_t deadline = start + static_cast<std::uint64_t>(std::max(timeout_ms, 0)) * 1000u;
+  const std::uint64_t deadline =
+      start + static_cast<std::uint64_t>(std::max(timeout_ms, 0)) * 1000u;
   if (!started_) {
     started_ = true;
     base_us_ = start;
@@ -50,7 +53,8 @@ ReadResult UsbReplaySource::read(RawFrame& out, int timeout_ms) {
     }
     ++pos_;
     loss_reported_ = false;
-    if (decode_usb_report(std::span<const std::uint8_t>(r.bytes), out) == ReportStatus::bad_length) {
+    if (decode_usb_report(std::span<const std::uint8_t>(r.bytes), out) ==
+        ReportStatus::bad_length) {
       ++stats_.malformed;
       continue;
     }

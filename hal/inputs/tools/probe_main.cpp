@@ -18,11 +18,11 @@
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/inputs/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/capture.hpp"
-#include "glovebridge/hal/inputs/factory.hpp"
+#include "glovebridge/hal/inputs/source_factory.hpp"
 
 namespace hal = glovebridge::hal;
 namespace in = glovebridge::hal::inputs;
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 namespace {
 
@@ -32,7 +32,8 @@ void on_signal(int) { g_stop = true; }
 void emit(const json& j) { std::cout << j.dump() << "\n" << std::flush; }
 
 // A board from --board FILE, or a one-line board from --source / --gpio text.
-hal::Board board_from(const std::string& file, const std::string& source, const std::vector<std::string>& gpio) {
+hal::Board board_from(const std::string& file, const std::string& source,
+                      const std::vector<std::string>& gpio) {
   if (!file.empty()) return hal::load_board(file);
   std::string text = "board cli\n";
   text += "source " + (source.empty() ? std::string("none") : source) + "\n";
@@ -57,16 +58,22 @@ int main(int argc, char** argv) {
   std::vector<std::string> gpio_text;
   auto add_board = [&](CLI::App* c) {
     c->add_option("--board", board_file, "board file (boards/*.board)");
-    c->add_option("--source", source_text, "a source line without a board, e.g. \"5dt-usb-hidraw product=0x10\"");
-    c->add_option("--gpio", gpio_text, "a gpio line without a board, e.g. \"button chip=gpiochip0 line=3\"");
+    c->add_option("--source", source_text,
+                  "a source line without a board, e.g. \"5dt-usb-hidraw product=0x10\"");
+    c->add_option("--gpio", gpio_text,
+                  "a gpio line without a board, e.g. \"button chip=gpiochip0 line=3\"");
   };
 
   in::CaptureOptions cap;
-  auto* c_capture = app.add_subcommand("capture", "print frames from the glove source as JSON lines");
+  auto* c_capture =
+      app.add_subcommand("capture", "print frames from the glove source as JSON lines");
   add_board(c_capture);
-  c_capture->add_option("--count", cap.count, "stop after N frames (0 = no limit)")->capture_default_str();
-  c_capture->add_option("--duration-ms", cap.duration_ms, "stop after D ms (0 = no limit)")->capture_default_str();
-  c_capture->add_option("--idle-ms", cap.idle_ms, "exit 2 after I ms without a frame (0 = never)")->capture_default_str();
+  c_capture->add_option("--count", cap.count, "stop after N frames (0 = no limit)")
+      ->capture_default_str();
+  c_capture->add_option("--duration-ms", cap.duration_ms, "stop after D ms (0 = no limit)")
+      ->capture_default_str();
+  c_capture->add_option("--idle-ms", cap.idle_ms, "exit 2 after I ms without a frame (0 = never)")
+      ->capture_default_str();
   bool stats_only = false;
   c_capture->add_flag("--stats-only", stats_only, "print only the start, lost and end lines");
 
@@ -74,7 +81,8 @@ int main(int argc, char** argv) {
   auto* c_button = app.add_subcommand("button", "print debounced button events");
   add_board(c_button);
   c_button->add_option("--presses", presses, "exit 0 after N presses")->capture_default_str();
-  c_button->add_option("--timeout-ms", timeout_ms, "exit 2 if not done by then")->capture_default_str();
+  c_button->add_option("--timeout-ms", timeout_ms, "exit 2 if not done by then")
+      ->capture_default_str();
 
   std::string led_set, led_pattern;
   long led_ms = 3000;
@@ -87,9 +95,11 @@ int main(int argc, char** argv) {
 
   std::string cal_out;
   bool use_enter = false;
-  auto* c_cal = app.add_subcommand("calibrate", "eq. 4 calibration with the button (or Enter) and LED");
+  auto* c_cal =
+      app.add_subcommand("calibrate", "eq. 4 calibration with the button (or Enter) and LED");
   add_board(c_cal);
-  c_cal->add_option("--out", cal_out, "where to store the result (JSON, written atomically)")->required();
+  c_cal->add_option("--out", cal_out, "where to store the result (JSON, written atomically)")
+      ->required();
   c_cal->add_flag("--enter", use_enter, "use the Enter key instead of the board's button");
 
   std::vector<std::string> check_files;
@@ -106,7 +116,10 @@ int main(int argc, char** argv) {
           hal::Board b = hal::load_board(f);
           for (const auto& e : b.entries) {
             const bool mine = hal::check_input_entry(b, e);
-            emit({{"board", f}, {"line", e.line}, {"entry", e.keyword + " " + e.type}, {"inputs", mine}});
+            emit({{"board", f},
+                  {"line", e.line},
+                  {"entry", e.keyword + " " + e.type},
+                  {"inputs", mine}});
           }
         } catch (const hal::BoardError& ex) {
           ++bad;
@@ -120,7 +133,9 @@ int main(int argc, char** argv) {
 
     if (c_capture->parsed()) {
       auto src = hal::make_input_source(board);
-      if (!src) throw hal::BoardError(board.source().where() + ": unknown source type " + board.source().type);
+      if (!src)
+        throw hal::BoardError(board.source().where() + ": unknown source type " +
+                              board.source().type);
       cap.frames = !stats_only;
       return in::capture_frames(*src, cap, std::cout, &g_stop);
     }
@@ -128,7 +143,8 @@ int main(int argc, char** argv) {
       auto button = hal::make_gpio_button(gpio_entry(board, "button"));
       emit({{"event", "start"}, {"button", button->describe()}});
       const hal::MonotonicClock clock;
-      const std::uint64_t deadline = clock.now_us() + static_cast<std::uint64_t>(timeout_ms) * 1000u;
+      const std::uint64_t deadline =
+          clock.now_us() + static_cast<std::uint64_t>(timeout_ms) * 1000u;
       int seen = 0;
       while (seen < presses && !g_stop) {
         const std::uint64_t now = clock.now_us();
@@ -136,7 +152,8 @@ int main(int argc, char** argv) {
           emit({{"event", "end"}, {"reason", "timeout"}, {"presses", seen}});
           return 2;
         }
-        auto ev = button->wait(static_cast<int>(std::min<std::uint64_t>((deadline - now) / 1000 + 1, 100)));
+        auto ev = button->wait(
+            static_cast<int>(std::min<std::uint64_t>((deadline - now) / 1000 + 1, 100)));
         if (!ev) continue;
         emit({{"event", ev->pressed ? "press" : "release"}, {"t_us", ev->t_us}});
         if (ev->pressed) ++seen;
@@ -170,7 +187,9 @@ int main(int argc, char** argv) {
     }
     if (c_cal->parsed()) {
       auto src = hal::make_input_source(board);
-      if (!src) throw hal::BoardError(board.source().where() + ": unknown source type " + board.source().type);
+      if (!src)
+        throw hal::BoardError(board.source().where() + ": unknown source type " +
+                              board.source().type);
       std::unique_ptr<in::Button> button;
       if (use_enter)
         button = std::make_unique<in::TerminalButton>(0);
@@ -179,10 +198,18 @@ int main(int argc, char** argv) {
       std::unique_ptr<in::StatusLed> led;
       if (const auto* e = board.find("gpio", "led")) led = hal::make_gpio_led(*e);
       try {
-        auto r = in::run_calibration(*src, *button, led.get(), {},
-                                     [](const std::string& s) { emit({{"event", "prompt"}, {"text", s}}); }, &g_stop);
+        auto r = in::run_calibration(
+            *src, *button, led.get(), {},
+            [](const std::string& s) {
+              emit({{"event", "prompt"}, {"text", s}});
+            },
+            &g_stop);
         in::save_calibration(r, cal_out);
-        emit({{"event", "calibrated"}, {"out", cal_out}, {"gain", r.gain}, {"offset", r.offset}, {"rms_deg", r.rms_deg}});
+        emit({{"event", "calibrated"},
+              {"out", cal_out},
+              {"gain", r.gain},
+              {"offset", r.offset},
+              {"rms_deg", r.rms_deg}});
         return 0;
       } catch (const std::runtime_error& ex) {
         emit({{"event", "failed"}, {"error", ex.what()}});

@@ -13,23 +13,24 @@
 namespace glovebridge::hal::inputs {
 
 struct CalibrationPoint {
-  double angle_deg = 0;                           // the MCP angle held
-  std::array<double, kFingers> counts{};          // mean reading at that angle
+  double angle_deg = 0;                   // the MCP angle held
+  std::array<double, kFingers> counts{};  // mean reading at that angle
 };
 
 struct CalibrationResult {
-  std::array<double, kFingers> gain{};    // degrees per count
-  std::array<double, kFingers> offset{};  // degrees
-  std::array<double, kFingers> rms_deg{}; // residual of the line, per finger
-  std::vector<CalibrationPoint> points;   // what it was fitted from
-  std::array<double, kFingers> grip{};    // mean reading in the closing grip (for the range)
+  std::array<double, kFingers> gain{};     // degrees per count
+  std::array<double, kFingers> offset{};   // degrees
+  std::array<double, kFingers> rms_deg{};  // residual of the line, per finger
+  std::vector<CalibrationPoint> points;    // what it was fitted from
+  std::array<double, kFingers> grip{};     // mean reading in the closing grip (for the range)
   bool has_grip = false;
 };
 
 // Throws std::invalid_argument naming the finger when the fit is impossible: fewer
 // than two distinct angles, or a sensor that did not move (< `min_span` counts
 // between its lowest and highest reading).
-CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points, double min_span = 20.0);
+CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points,
+                                  double min_span = 20.0);
 
 // Writes `result` as JSON to `path` atomically: a temporary file in the same
 // folder, fsync, rename over the target, fsync the folder. A crash leaves either

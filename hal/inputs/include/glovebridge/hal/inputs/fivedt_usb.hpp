@@ -35,8 +35,8 @@ std::string describe(const UsbGloveId& id);
 
 enum class ReportStatus {
   ok,
-  bad_length,   // not 64 bytes: dropped and counted by the caller
-  clamped,      // ok, but some word held more than 12 bits and was clamped to 4095
+  bad_length,  // not 64 bytes: dropped and counted by the caller
+  clamped,     // ok, but some word held more than 12 bits and was clamped to 4095
 };
 
 // Decodes one input report into `out.counts` (t_us is left alone). On bad_length

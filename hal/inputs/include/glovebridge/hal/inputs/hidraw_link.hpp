@@ -26,8 +26,7 @@ class HidrawLink final : public UsbReportLink {
   bool open(std::string& why) override;
   void close() override;
   bool is_open() const override { return fd_ >= 0; }
-  Status read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len,
-                     int timeout_ms) override;
+  Status read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len, int timeout_ms) override;
   std::string describe() const override;
   // The product id of the open glove (from sysfs), if known.
   std::optional<std::uint16_t> product() const { return open_product_; }

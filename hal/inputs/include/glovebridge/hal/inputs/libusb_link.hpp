@@ -27,8 +27,7 @@ class LibusbLink final : public UsbReportLink {
   bool open(std::string& why) override;
   void close() override;
   bool is_open() const override { return handle_ != nullptr; }
-  Status read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len,
-                     int timeout_ms) override;
+  Status read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len, int timeout_ms) override;
   std::string describe() const override;
 
  private:

@@ -31,7 +31,7 @@ std::optional<Dg5Info> parse_dg5_info(const std::uint8_t (&block)[kDg5InfoSize])
 
 struct SerialSourceOptions {
   std::string device;
-  int baud = 0;  // 0 = the layout's rate
+  int baud = 0;            // 0 = the layout's rate
   bool poll_mode = false;  // command gloves: 'C' per packet instead of 'D'
   int silence_ms = 2000;
   int retry_ms = 500;
@@ -39,8 +39,8 @@ struct SerialSourceOptions {
 };
 
 struct SerialSourceCounters {
-  std::uint64_t handshakes = 0;         // completed A/U + G handshakes
-  std::uint64_t handshake_failures = 0; // no 'U' or no good info block in time
+  std::uint64_t handshakes = 0;          // completed A/U + G handshakes
+  std::uint64_t handshake_failures = 0;  // no 'U' or no good info block in time
   std::uint64_t opens = 0;
 };
 

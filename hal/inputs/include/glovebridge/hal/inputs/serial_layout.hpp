@@ -24,17 +24,17 @@ enum class Checksum { none, xor8, sum8 };
 
 struct PacketLayout {
   std::string model;
-  std::string note;               // provenance, one line
-  bool verified = false;          // true only when checked against a real glove
+  std::string note;       // provenance, one line
+  bool verified = false;  // true only when checked against a real glove
   int baud = 19200;
-  std::vector<std::uint8_t> header;  // bytes a packet starts with
-  std::size_t length = 0;            // whole packet, header included
-  int value_bits = 8;                // resolution of one sensor field
-  int value_width = 1;               // bytes per sensor field (2 = big-endian)
+  std::vector<std::uint8_t> header;                   // bytes a packet starts with
+  std::size_t length = 0;                             // whole packet, header included
+  int value_bits = 8;                                 // resolution of one sensor field
+  int value_width = 1;                                // bytes per sensor field (2 = big-endian)
   std::array<std::size_t, kFingers> finger_offset{};  // byte offset of thumb..little
   Checksum checksum = Checksum::none;
-  std::size_t checksum_at = 0;        // byte holding the checksum
-  std::size_t checksum_from = 0;      // checksum covers bytes [from, to)
+  std::size_t checksum_at = 0;    // byte holding the checksum
+  std::size_t checksum_from = 0;  // checksum covers bytes [from, to)
   std::size_t checksum_to = 0;
   // Byte that must hold one of `check_values` (e.g. the wireless capability byte).
   std::optional<std::size_t> check_at;

@@ -35,8 +35,8 @@ class UsbReplaySource final : public GloveSource {
   std::size_t pos_ = 0;
   bool started_ = false;
   bool loss_reported_ = false;
-  std::uint64_t base_us_ = 0;     // clock time of the first report
-  std::uint64_t offset_us_ = 0;   // recorded time added by earlier loops
+  std::uint64_t base_us_ = 0;    // clock time of the first report
+  std::uint64_t offset_us_ = 0;  // recorded time added by earlier loops
   SourceStats stats_;
 };
 

@@ -1,4 +1,4 @@
-#include "glovebridge/hal/inputs/factory.hpp"
+#include "glovebridge/hal/inputs/source_factory.hpp"
 
 #include <filesystem>
 #include <sstream>
@@ -58,15 +58,16 @@ std::string board_path(const BoardEntry& e, const std::string& p) {
   return (fs::path(e.file).parent_path() / p).lexically_normal().string();
 }
 
-const std::vector<std::string> kSerialLayoutKeys = {"header", "length", "fields", "width", "bits",
-                                                    "checksum", "checksum_at", "checksum_range"};
+const std::vector<std::string> kSerialLayoutKeys = {
+    "header", "length", "fields", "width", "bits", "checksum", "checksum_at", "checksum_range"};
 
 std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
   UsbSourceOptions so;
   so.silence_ms = positive_ms(e, "silence_ms", so.silence_ms);
   so.retry_ms = positive_ms(e, "retry_ms", so.retry_ms);
   if (hidraw) {
-    e.check_keys({"vendor", "product", "device", "sysfs", "dev", "silence_ms", "retry_ms"});
+    e.check_keys(
+        {"vendor", "product", "device", "sysfs", "dev", "silence_ms", "retry_ms", "realtime"});
     HidrawLinkOptions o;
     o.vendor = usb_id(e, "vendor").value_or(o.vendor);
     o.product = usb_id(e, "product");
@@ -75,7 +76,7 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
     o.dev_root = board_path(e, e.get_or("dev", o.dev_root));
     return std::make_unique<UsbGloveSource>(std::make_unique<HidrawLink>(o), so);
   }
-  e.check_keys({"vendor", "product", "silence_ms", "retry_ms"});
+  e.check_keys({"vendor", "product", "silence_ms", "retry_ms", "realtime"});
   LibusbLinkOptions o;
   o.vendor = usb_id(e, "vendor").value_or(o.vendor);
   o.product = usb_id(e, "product");
@@ -99,7 +100,8 @@ std::unique_ptr<GloveSource> make_replay(const BoardEntry& e) {
 }
 
 std::unique_ptr<GloveSource> make_serial(const BoardEntry& e) {
-  std::vector<std::string> keys = {"model", "device", "baud", "mode", "silence_ms", "retry_ms"};
+  std::vector<std::string> keys = {"model",      "device",   "baud",    "mode",
+                                   "silence_ms", "retry_ms", "realtime"};
   keys.insert(keys.end(), kSerialLayoutKeys.begin(), kSerialLayoutKeys.end());
   e.check_keys(keys);
   PacketLayout layout = serial_layout_for(e);
@@ -109,7 +111,8 @@ std::unique_ptr<GloveSource> make_serial(const BoardEntry& e) {
   if (!baud_supported(o.baud)) bad(e, "baud=" + std::to_string(o.baud) + " is not a standard rate");
   const std::string mode = e.get_or("mode", "stream");
   if (mode != "stream" && mode != "poll") bad(e, "mode=" + mode + " is not stream or poll");
-  if (mode == "poll" && !layout.command_protocol) bad(e, "mode=poll needs a glove that takes commands (model=dg5)");
+  if (mode == "poll" && !layout.command_protocol)
+    bad(e, "mode=poll needs a glove that takes commands (model=dg5)");
   o.poll_mode = mode == "poll";
   o.silence_ms = positive_ms(e, "silence_ms", o.silence_ms);
   o.retry_ms = positive_ms(e, "retry_ms", o.retry_ms);
@@ -157,10 +160,14 @@ PacketLayout serial_layout_for(const BoardEntry& e) {
     }
   }
   if (auto c = e.get("checksum")) {
-    if (*c == "none") l.checksum = Checksum::none;
-    else if (*c == "xor") l.checksum = Checksum::xor8;
-    else if (*c == "sum") l.checksum = Checksum::sum8;
-    else bad(e, "checksum=" + *c + " is not none, xor or sum");
+    if (*c == "none")
+      l.checksum = Checksum::none;
+    else if (*c == "xor")
+      l.checksum = Checksum::xor8;
+    else if (*c == "sum")
+      l.checksum = Checksum::sum8;
+    else
+      bad(e, "checksum=" + *c + " is not none, xor or sum");
   }
   if (e.get("checksum_at")) l.checksum_at = static_cast<std::size_t>(e.get_int("checksum_at", 0));
   if (auto r = e.get("checksum_range")) {
@@ -173,14 +180,13 @@ PacketLayout serial_layout_for(const BoardEntry& e) {
     l.checksum_from = static_cast<std::size_t>(from);
     l.checksum_to = static_cast<std::size_t>(to);
   }
-  if (!l.complete())
-    bad(e, "model=" + model + ": " + l.note);
+  if (!l.complete()) bad(e, "model=" + model + ": " + l.note);
   if (auto why = validate_layout(l); !why.empty()) bad(e, "packet layout: " + why);
   return l;
 }
 
 IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
-  e.check_keys({"device", "name", "sysfs", "bits", "rate_hz", "channels", "retry_ms"});
+  e.check_keys({"device", "name", "sysfs", "bits", "rate_hz", "channels", "retry_ms", "realtime"});
   IioAdcOptions o;
   // "iio:device0" is a name under the sysfs root; a path is relative to the board.
   o.device = e.get_or("device", "");
@@ -216,14 +222,17 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
     a->check_keys({"channel", "open", "fist"});
     a->require("channel");
     const long ch = a->get_int("channel", 0);
-    if (ch < 0 || ch > 255) throw BoardError(a->where() + ": adc " + a->type + ": channel= must be 0..255");
+    if (ch < 0 || ch > 255)
+      throw BoardError(a->where() + ": adc " + a->type + ": channel= must be 0..255");
     o.channel[i] = static_cast<int>(ch);
     const bool has_open = a->get("open").has_value(), has_fist = a->get("fist").has_value();
-    if (has_open != has_fist) throw BoardError(a->where() + ": adc " + a->type + ": give both open= and fist= or neither");
+    if (has_open != has_fist)
+      throw BoardError(a->where() + ": adc " + a->type + ": give both open= and fist= or neither");
     if (has_open) {
       long op = a->get_int("open", 0), fi = a->get_int("fist", 0);
       if (op < 0 || op > 4095 || fi < 0 || fi > 4095)
-        throw BoardError(a->where() + ": adc " + a->type + ": open=/fist= are 12-bit counts 0..4095");
+        throw BoardError(a->where() + ": adc " + a->type +
+                         ": open=/fist= are 12-bit counts 0..4095");
       range.open[i] = static_cast<std::uint16_t>(op);
       range.fist[i] = static_cast<std::uint16_t>(fi);
       ++with_range;
@@ -232,7 +241,8 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
   for (std::size_t i = 0; i < kFingers; ++i)
     for (std::size_t j = i + 1; j < kFingers; ++j)
       if (o.channel[i] == o.channel[j])
-        bad(e, std::string(names[i]) + " and " + names[j] + " share channel " + std::to_string(o.channel[i]));
+        bad(e, std::string(names[i]) + " and " + names[j] + " share channel " +
+                   std::to_string(o.channel[i]));
   if (with_range != 0 && with_range != kFingers) bad(e, "open=/fist= given for some fingers only");
   if (with_range == kFingers) {
     if (auto why = validate(range); !why.empty()) bad(e, why);
@@ -244,8 +254,8 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
 }  // namespace inputs
 
 const std::vector<std::string>& input_source_types() {
-  static const std::vector<std::string> t = {"5dt-usb-hidraw", "5dt-usb-libusb", "5dt-usb-replay", "5dt-serial",
-                                             "iio-adc"};
+  static const std::vector<std::string> t = {"5dt-usb-hidraw", "5dt-usb-libusb", "5dt-usb-replay",
+                                             "5dt-serial", "iio-adc"};
   return t;
 }
 
@@ -259,9 +269,17 @@ static std::unique_ptr<GloveSource> make_source(const Board* board, const BoardE
   return nullptr;
 }
 
-std::unique_ptr<GloveSource> make_input_source(const BoardEntry& entry) { return make_source(nullptr, entry); }
+std::unique_ptr<GloveSource> make_input_source(const BoardEntry& entry) {
+  return make_source(nullptr, entry);
+}
 
-std::unique_ptr<GloveSource> make_input_source(const Board& board) { return make_source(&board, board.source()); }
+std::unique_ptr<GloveSource> make_input_source(const Board& board) {
+  return make_source(&board, board.source());
+}
+
+std::unique_ptr<GloveSource> make_input_source(const Board& board, const BoardEntry& entry) {
+  return make_source(&board, entry);
+}
 
 std::unique_ptr<inputs::Button> make_gpio_button(const BoardEntry& e) {
   if (e.keyword != "gpio" || e.type != "button") return nullptr;
@@ -287,7 +305,8 @@ bool check_input_entry(const Board& board, const BoardEntry& e) {
     // Consumed by an iio-adc source, which checks them when it is built.
     const BoardEntry* src = nullptr;
     for (const auto* s : board.all("source")) src = s;
-    if (!src || src->type != "iio-adc") throw BoardError(e.where() + ": adc lines need an iio-adc source");
+    if (!src || src->type != "iio-adc")
+      throw BoardError(e.where() + ": adc lines need an iio-adc source");
     inputs::iio_options_for(&board, *src);
     return true;
   }

@@ -1,0 +1,165 @@
+// Every board file in boards/ loads, and every entry that belongs to the inputs
+// is accepted by its factory; bad entries are refused naming file:line and why.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "glovebridge/hal/inputs/source_factory.hpp"
+#include "glovebridge/hal/inputs/usb_glove_source.hpp"
+#include "glovebridge/sim/usb_reports.hpp"
+#include "temp_dir.hpp"
+
+using namespace glovebridge::hal;
+using glovebridge::testing::TempDir;
+
+namespace {
+// Sources other parts build (the lead's simulator); an entry of theirs is not ours to refuse.
+const std::set<std::string> kOtherSources = {"sim-synthetic", "sim-play"};
+
+std::string refusal(const std::string& text) {
+  try {
+    Board b = parse_board(text, "bad.board");
+    for (const auto& e : b.entries) check_input_entry(b, e);
+  } catch (const BoardError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Boards, EveryBoardFileIsAccepted) {
+  int boards = 0, ours = 0;
+  for (const auto& f : std::filesystem::directory_iterator(GLOVEBRIDGE_BOARDS_DIR)) {
+    if (f.path().extension() != ".board") continue;
+    ++boards;
+    SCOPED_TRACE(f.path().string());
+    Board b = load_board(f.path().string());
+    EXPECT_FALSE(b.description.empty());
+    const BoardEntry& src = b.source();
+    if (kOtherSources.count(src.type)) continue;
+    auto s = make_input_source(b);
+    ASSERT_TRUE(s) << src.where() << ": " << src.type << " not built";
+    EXPECT_FALSE(s->describe().empty());
+    for (const auto& e : b.entries) {
+      if (e.keyword == "sink" || e.keyword == "set") continue;  // the outputs' and the bridge's
+      EXPECT_TRUE(check_input_entry(b, e)) << e.where() << ": " << e.keyword << " " << e.type;
+      ++ours;
+    }
+  }
+  EXPECT_GE(boards, 4);
+  EXPECT_GE(ours, 6);
+}
+
+TEST(Boards, TheNamedBoardsExist) {
+  for (const char* n : {"rpi4", "rpi-zero2w", "beaglebone-black"}) {
+    const std::string p = std::string(GLOVEBRIDGE_BOARDS_DIR) + "/" + n + ".board";
+    EXPECT_EQ(load_board(p).name, n);
+  }
+}
+
+TEST(Boards, UnknownTypeIsNotOurs) {
+  Board b = parse_board("board x\nsource lidar\n", "x.board");
+  EXPECT_EQ(make_input_source(b.source()), nullptr);
+  EXPECT_FALSE(check_input_entry(b, b.entries[0]));
+}
+
+TEST(Boards, BadEntriesNameTheLineAndTheReason) {
+  const std::string h = "board b\ndescription d\n";
+  struct Case {
+    std::string body, message;
+  };
+  const Case cases[] = {
+      {"source 5dt-usb-hidraw produkt=0x10\n",
+       "bad.board:3: source 5dt-usb-hidraw: unknown option produkt="},
+      {"source 5dt-usb-hidraw product=0x10000\n",
+       "bad.board:3: source 5dt-usb-hidraw: product= must be 0..0xffff"},
+      {"source 5dt-usb-libusb vendor=five\n", "bad.board:3: vendor=five is not an integer"},
+      {"source 5dt-usb-hidraw silence_ms=0\n",
+       "bad.board:3: source 5dt-usb-hidraw: silence_ms= must be 1..600000"},
+      {"source 5dt-serial device=/dev/ttyUSB0\n", "bad.board:3: source 5dt-serial: missing model="},
+      {"source 5dt-serial model=dg7 device=/dev/ttyUSB0\n",
+       "bad.board:3: source 5dt-serial: model=dg7 is not one of dg5 dg5-wireless dg16 dg5-ultra"},
+      {"source 5dt-serial model=dg5\n", "bad.board:3: source 5dt-serial: missing device="},
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 baud=12345\n",
+       "bad.board:3: source 5dt-serial: baud=12345 is not a standard rate"},
+      {"source 5dt-serial model=dg5-wireless device=/dev/ttyS0 mode=poll\n",
+       "bad.board:3: source 5dt-serial: mode=poll needs a glove that takes commands (model=dg5)"},
+      {"source 5dt-serial model=dg5-ultra device=/dev/ttyS0\n",
+       "bad.board:3: source 5dt-serial: model=dg5-ultra: 5DT Data Glove 5 Ultra serial: layout NOT "
+       "public and NOT "
+       "verified; give header=/length=/fields= in the board"},
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 checksum=crc\n",
+       "bad.board:3: source 5dt-serial: checksum=crc is not none, xor or sum"},
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 fields=1,2,3,4,9\n",
+       "bad.board:3: source 5dt-serial: packet layout: a finger field lies outside the packet"},
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 fields=1,2,3\n",
+       "bad.board:3: source 5dt-serial: fields= needs 5 byte offsets, thumb to little"},
+      {"source iio-adc name=mcp3008\n",
+       "bad.board:3: source iio-adc: no adc lines in the board and no channels= on the source "
+       "line"},
+      {"source iio-adc channels=0,1,2,3,4\n",
+       "bad.board:3: source iio-adc: give exactly one of device= or name="},
+      {"source iio-adc name=a bits=40 channels=0,1,2,3,4\n",
+       "bad.board:3: source iio-adc: bits= must be 1..24"},
+      {"source iio-adc name=a\nadc thumb channel=0\nadc index channel=1\nadc middle channel=2\nadc "
+       "ring channel=3\n",
+       "bad.board:3: source iio-adc: no 'adc little' line in the board"},
+      {"source iio-adc name=a\nadc thumb channel=0\nadc index channel=1\nadc middle channel=2\nadc "
+       "ring channel=3\n"
+       "adc little channel=3\n",
+       "bad.board:3: source iio-adc: ring and little share channel 3"},
+      {"source iio-adc name=a\nadc thumb channel=0 open=100\nadc index channel=1\nadc middle "
+       "channel=2\n"
+       "adc ring channel=3\nadc little channel=4\n",
+       "bad.board:4: adc thumb: give both open= and fist= or neither"},
+      {"source iio-adc name=a\nadc thumb channel=0 gain=2\nadc index channel=1\nadc middle "
+       "channel=2\n"
+       "adc ring channel=3\nadc little channel=4\n",
+       "bad.board:4: adc thumb: unknown option gain="},
+      {"source 5dt-usb-hidraw\nadc thumb channel=0\n",
+       "bad.board:4: adc lines need an iio-adc source"},
+      {"source 5dt-usb-hidraw\ngpio button chip=gpiochip0\n",
+       "bad.board:4: gpio button: missing line="},
+      {"source 5dt-usb-replay file=does-not-exist.reports\n",
+       "bad.board:3: source 5dt-usb-replay: does-not-exist.reports: cannot open report file"},
+  };
+  for (const auto& c : cases) EXPECT_EQ(refusal(h + c.body), c.message) << c.body;
+}
+
+TEST(Boards, SerialLayoutKeysBuildAVerifiedLayoutWithoutCode) {
+  // What adding the Ultra's layout will look like once someone has verified it.
+  Board b = parse_board(
+      "board u\nsource 5dt-serial model=dg5-ultra device=/dev/ttyS0 header=0x55,0xAA length=13 "
+      "width=2 bits=12 "
+      "fields=2,4,6,8,10 checksum=xor checksum_at=12 checksum_range=0-12\n",
+      "u.board");
+  auto l = inputs::serial_layout_for(b.source());
+  EXPECT_EQ(l.header, (std::vector<std::uint8_t>{0x55, 0xAA}));
+  EXPECT_EQ(l.length, 13u);
+  EXPECT_EQ(l.value_width, 2);
+  EXPECT_EQ(l.checksum, inputs::Checksum::xor8);
+  EXPECT_EQ(l.baud, 115200);
+  EXPECT_TRUE(make_input_source(b.source()));
+}
+
+TEST(Boards, ReplayFileIsRelativeToTheBoard) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "boards/rec");
+  glovebridge::sim::ReportGenOptions o;
+  o.count = 3;
+  glovebridge::sim::write_report_file(dir / "boards/rec/a.reports",
+                                      glovebridge::sim::generate_reports(o));
+  std::ofstream(dir / "boards/r.board")
+      << "board r\nsource 5dt-usb-replay file=rec/a.reports realtime=0\n";
+  auto s = make_input_source(load_board(dir / "boards/r.board"));
+  ASSERT_TRUE(s);
+  RawFrame f;
+  EXPECT_EQ(s->read(f, 0), ReadResult::frame);
+}
+
+TEST(Boards, BridgeFastFlagIsAcceptedByLiveSources) {
+  // The bridge adds realtime=0 to any source under --fast.
+  Board b = parse_board("board f\nsource 5dt-usb-hidraw product=0x10 realtime=0\n", "f.board");
+  EXPECT_TRUE(make_input_source(b));
+}

@@ -1,0 +1,228 @@
+// Eq. 4 calibration: the least-squares fit, the atomic store, the button/LED
+// flow, and the whole flow end to end on a PTY glove with a pipe as the button.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "glovebridge/hal/inputs/calibration_flow.hpp"
+#include "glovebridge/hal/inputs/serial_glove_source.hpp"
+#include "glovebridge/sim/serial_glove_pty.hpp"
+#include "temp_dir.hpp"
+
+using namespace glovebridge::hal;
+using namespace glovebridge::hal::inputs;
+using glovebridge::testing::TempDir;
+
+namespace {
+// A glove whose finger f reads counts = base[f] + slope[f] * angle.
+const double kBase[5] = {500, 800, 1000, 700, 600};
+const double kSlope[5] = {20, 25, 30, 22, 18};
+CalibrationPoint at(double angle, double noise = 0) {
+  CalibrationPoint p;
+  p.angle_deg = angle;
+  for (std::size_t f = 0; f < 5; ++f)
+    p.counts[f] = kBase[f] + kSlope[f] * angle + noise * ((f % 2) ? 1 : -1);
+  return p;
+}
+}  // namespace
+
+TEST(CalibrationFit, RecoversAnExactLine) {
+  auto r = fit_calibration({at(0), at(30), at(60), at(90)});
+  for (std::size_t f = 0; f < 5; ++f) {
+    EXPECT_NEAR(r.gain[f], 1.0 / kSlope[f], 1e-12);
+    EXPECT_NEAR(r.offset[f], -kBase[f] / kSlope[f], 1e-9);
+    EXPECT_NEAR(r.rms_deg[f], 0, 1e-9);
+  }
+}
+
+TEST(CalibrationFit, LeastSquaresWithNoiseMatchesTheClosedForm) {
+  // Points off the line by +-d alternating: the fit is the normal-equation one.
+  std::vector<CalibrationPoint> pts = {at(0, 10), at(30, -10), at(60, 10), at(90, -10)};
+  auto r = fit_calibration(pts);
+  for (std::size_t f = 0; f < 5; ++f) {
+    double mx = 0, my = 0;
+    for (auto& p : pts) {
+      mx += p.counts[f] / 4;
+      my += p.angle_deg / 4;
+    }
+    double sxy = 0, sxx = 0;
+    for (auto& p : pts) {
+      sxy += (p.counts[f] - mx) * (p.angle_deg - my);
+      sxx += (p.counts[f] - mx) * (p.counts[f] - mx);
+    }
+    EXPECT_NEAR(r.gain[f], sxy / sxx, 1e-12);
+    EXPECT_NEAR(r.offset[f], my - sxy / sxx * mx, 1e-9);
+    EXPECT_GT(r.rms_deg[f], 0.1);
+  }
+}
+
+TEST(CalibrationFit, RefusesADeadSensorAndTooFewAngles) {
+  auto pts = std::vector<CalibrationPoint>{at(0), at(30), at(60), at(90)};
+  for (auto& p : pts) p.counts[3] = 1234;  // ring sensor never moves
+  try {
+    fit_calibration(pts);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ring"), std::string::npos);
+  }
+  EXPECT_THROW(fit_calibration({at(30), at(30)}), std::invalid_argument);
+}
+
+TEST(CalibrationStore, AtomicWriteAndReadBack) {
+  TempDir dir;
+  auto r = fit_calibration({at(0), at(30), at(60), at(90)});
+  r.grip = {3000, 3100, 3200, 3300, 3400};
+  r.has_grip = true;
+  const std::string path = dir / "calibration.json";
+  std::ofstream(path) << "old contents";
+  save_calibration(r, path);
+  auto back = load_calibration(path);
+  EXPECT_EQ(back.gain, r.gain);
+  EXPECT_EQ(back.offset, r.offset);
+  EXPECT_EQ(back.points.size(), 4u);
+  EXPECT_TRUE(back.has_grip);
+  EXPECT_EQ(back.grip, r.grip);
+  // Nothing but the target is left in the folder (no temp files).
+  int files = 0;
+  for (auto& e : std::filesystem::directory_iterator(dir.path())) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(save_calibration(r, dir / "no/such/folder/c.json"), std::runtime_error);
+  std::ofstream(dir / "bad.json") << "{\"format\":\"other\"}";
+  EXPECT_THROW(load_calibration(dir / "bad.json"), std::runtime_error);
+}
+
+TEST(CalibrationFlow, StepsPromptsAndLed) {
+  CalibrationOptions o;
+  o.settle_ms = 100;
+  o.capture_ms = 200;
+  o.min_frames = 3;
+  CalibrationFlow flow(o);
+  EXPECT_EQ(flow.steps(), 5);
+  std::uint64_t t = 0;
+  auto run_step = [&](double angle, bool give_frames) {
+    EXPECT_EQ(flow.phase(), CalibrationFlow::Phase::waiting);
+    EXPECT_EQ(flow.led(), LedPattern::calibrate_step);
+    flow.press(t);
+    EXPECT_EQ(flow.led(), LedPattern::capturing);
+    for (int i = 0; i < 40; ++i, t += 10000) {  // 400 ms at 100 Hz
+      RawFrame f;
+      for (std::size_t k = 0; k < 5; ++k)
+        f.counts[k] = static_cast<std::uint16_t>(std::lround(kBase[k] + kSlope[k] * angle));
+      // Frames during the settle time must not count: make them wrong.
+      if (flow.phase() == CalibrationFlow::Phase::settling) f.counts.fill(4000);
+      if (give_frames) flow.frame(f);
+      flow.tick(t);
+    }
+  };
+  EXPECT_NE(flow.prompt().find("step 1/5"), std::string::npos);
+  EXPECT_NE(flow.prompt().find("0 deg"), std::string::npos);
+  run_step(0, true);
+  EXPECT_EQ(flow.step(), 2);
+  run_step(30, false);  // the glove stalled: the step is asked again
+  EXPECT_EQ(flow.step(), 2);
+  EXPECT_NE(flow.error().find("only 0 frames"), std::string::npos);
+  run_step(30, true);
+  run_step(60, true);
+  run_step(90, true);
+  EXPECT_NE(flow.prompt().find("grip"), std::string::npos);
+  run_step(110, true);
+  ASSERT_EQ(flow.phase(), CalibrationFlow::Phase::done) << flow.error();
+  EXPECT_EQ(flow.led(), LedPattern::running);
+  const auto& r = *flow.result();
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(r.gain[k], 1.0 / kSlope[k], 2e-3);
+  EXPECT_TRUE(r.has_grip);
+  EXPECT_NEAR(r.grip[2], kBase[2] + kSlope[2] * 110, 1);
+  EXPECT_EQ(r.points.size(), 4u);  // the grip is not a point of the line
+}
+
+TEST(CalibrationFlow, DeadSensorEndsInFault) {
+  CalibrationOptions o;
+  o.grip = false;
+  o.settle_ms = 0;
+  o.capture_ms = 50;
+  o.min_frames = 1;
+  CalibrationFlow flow(o);
+  std::uint64_t t = 0;
+  for (int step = 0; step < 4; ++step) {
+    flow.press(t);
+    for (int i = 0; i < 10; ++i, t += 10000) {
+      RawFrame f;
+      f.counts = {static_cast<std::uint16_t>(100 + 300 * step), 2000, 2000, 2000, 2000};
+      flow.frame(f);
+      flow.tick(t);
+    }
+  }
+  EXPECT_EQ(flow.phase(), CalibrationFlow::Phase::failed);
+  EXPECT_EQ(flow.led(), LedPattern::fault);
+  EXPECT_NE(flow.error().find("index"), std::string::npos);
+}
+
+TEST(CalibrationFlow, EndToEndOnAPtyGloveWithAPipeButton) {
+  // The wired DG5 emulator holds each pose's 8-bit readings; the test presses
+  // "Enter" on a pipe for each step. The fitted line must match the readings
+  // the glove gave (8-bit scaled to 12-bit), i.e. the whole chain is exact.
+  TempDir dir;
+  glovebridge::sim::SerialGloveOptions go;
+  go.link = dir / "tty";
+  go.rate_hz = 200;
+  glovebridge::sim::SerialGlovePty glove(go);
+  auto pose = [](double angle) {
+    std::array<std::uint16_t, 5> v{};
+    for (std::size_t k = 0; k < 5; ++k) v[k] = static_cast<std::uint16_t>(20 + k * 5 + angle * 2);
+    return v;
+  };
+  glove.set_values(pose(0));
+  glove.start();
+  SerialSourceOptions so;
+  so.device = glove.path();
+  so.retry_ms = 50;
+  SerialGloveSource src(*find_layout("dg5"), so);
+  int p[2];
+  ASSERT_EQ(::pipe(p), 0);
+  TerminalButton button(p[0]);
+
+  CalibrationOptions o;
+  o.settle_ms = 50;
+  o.capture_ms = 150;
+  std::vector<std::string> said;
+  std::optional<CalibrationResult> result;
+  std::string failure;
+  std::thread runner([&] {
+    try {
+      result = run_calibration(src, button, nullptr, o,
+                               [&](const std::string& s) { said.push_back(s); });
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+  });
+  const double angles[5] = {0, 30, 60, 90, 100};
+  for (double a : angles) {
+    glove.set_values(pose(a));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_EQ(::write(p[1], "\n", 1), 1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  }
+  runner.join();
+  ::close(p[0]);
+  ::close(p[1]);
+  ASSERT_TRUE(result) << failure;
+  for (std::size_t k = 0; k < 5; ++k) {
+    // counts(angle) = round((20 + 5k + 2 angle) * 4095 / 255): nearly 32.1 counts per degree.
+    const double c0 = std::round((20.0 + 5.0 * static_cast<double>(k)) * 4095 / 255);
+    const double c90 = std::round((20.0 + 5.0 * static_cast<double>(k) + 180) * 4095 / 255);
+    EXPECT_NEAR(result->gain[k], 90.0 / (c90 - c0), 1e-3) << k;
+    EXPECT_NEAR(result->gain[k] * c0 + result->offset[k], 0, 0.2) << k;
+    EXPECT_LT(result->rms_deg[k], 0.2);
+  }
+  EXPECT_TRUE(result->has_grip);
+  ASSERT_FALSE(said.empty());
+  EXPECT_NE(said.front().find("step 1/5"), std::string::npos);
+  EXPECT_EQ(said.back(), "calibration done");
+}

@@ -1,0 +1,245 @@
+// The serial glove source against the PTY emulator: real termios, the real
+// command handshake, every model, noise, unplug and replug.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "glovebridge/hal/inputs/serial_glove_source.hpp"
+#include "glovebridge/sim/serial_glove_pty.hpp"
+#include "temp_dir.hpp"
+
+using namespace glovebridge::hal;
+using namespace glovebridge::hal::inputs;
+using namespace glovebridge::sim;
+using glovebridge::testing::TempDir;
+
+namespace {
+
+std::uint16_t s12(std::uint16_t v) { return static_cast<std::uint16_t>((v * 4095 + 127) / 255); }
+
+SerialSourceOptions opts(const std::string& path) {
+  SerialSourceOptions o;
+  o.device = path;
+  o.retry_ms = 50;
+  o.handshake_timeout_ms = 300;
+  return o;
+}
+
+// Reads until a frame comes or `ms` pass; the glove thread runs meanwhile.
+ReadResult read_until_frame(GloveSource& s, RawFrame& f, int ms) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+  ReadResult r = ReadResult::timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    r = s.read(f, 20);
+    if (r == ReadResult::frame || r == ReadResult::lost) return r;
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(SerialPty, Dg5HandshakeThenStream) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.link = dir / "ttyGLOVE";
+  go.name = "unit-glove";
+  go.right_hand = false;
+  SerialGlovePty glove(go);
+  glove.set_values({10, 50, 100, 200, 250});
+  glove.start();
+
+  SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
+  RawFrame f;
+  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame) << src.last_error();
+  EXPECT_EQ(f.counts,
+            (std::array<std::uint16_t, 5>{s12(10), s12(50), s12(100), s12(200), s12(250)}));
+  EXPECT_EQ(glove.commands_seen(), "AGD");  // reset, info, stream
+  ASSERT_TRUE(src.info());
+  EXPECT_EQ(src.info()->name, "unit-glove");
+  EXPECT_FALSE(src.info()->right_hand);
+  EXPECT_TRUE(src.info()->pitch_roll);
+  EXPECT_EQ(src.info()->version_major, 1);
+  EXPECT_EQ(src.info()->version_minor, 2);
+  EXPECT_EQ(src.counters().handshakes, 1u);
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  EXPECT_EQ(src.stats().malformed, 0u);
+  EXPECT_EQ(src.framer_stats().skipped_bytes, 0u);
+}
+
+TEST(SerialPty, Dg5PollModeAsksForEachPacket) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.link = dir / "tty";
+  SerialGlovePty glove(go);
+  glove.set_values({1, 2, 3, 4, 5});
+  glove.start();
+  auto o = opts(glove.path());
+  o.poll_mode = true;
+  SerialGloveSource src(*find_layout("dg5"), o);
+  RawFrame f;
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(read_until_frame(src, f, 2000), ReadResult::frame);
+  EXPECT_FALSE(glove.streaming());
+  const std::string cmds = glove.commands_seen();
+  EXPECT_EQ(cmds.substr(0, 3), "AGC");
+  EXPECT_GE(std::count(cmds.begin(), cmds.end(), 'C'), 5);
+  EXPECT_EQ(cmds.find('D'), std::string::npos);
+}
+
+TEST(SerialPty, Dg5WithPadByte) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.model = SerialModel::dg5_pad;
+  go.link = dir / "tty";
+  SerialGlovePty glove(go);
+  glove.set_values({0x55, 0x80, 0x55, 0x80, 0x55});  // pad and header values in the data too
+  glove.start();
+  SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
+  RawFrame f;
+  for (int i = 0; i < 30; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  EXPECT_EQ(f.counts[0], s12(0x55));
+  EXPECT_EQ(f.counts[1], s12(0x80));
+  EXPECT_GE(src.framer_stats().pads, 29u);
+  EXPECT_EQ(src.framer_stats().skipped_bytes, 0u);
+}
+
+TEST(SerialPty, WirelessStreamsWithoutCommands) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.model = SerialModel::dg5_wireless;
+  go.link = dir / "tty";
+  SerialGlovePty glove(go);
+  glove.set_values({200, 150, 100, 50, 0});
+  glove.start();
+  SerialGloveSource src(*find_layout("dg5-wireless"), opts(glove.path()));
+  RawFrame f;
+  for (int i = 0; i < 10; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  EXPECT_EQ(f.counts[0], s12(200));
+  EXPECT_EQ(f.counts[4], 0);
+  EXPECT_EQ(glove.commands_seen(), "");  // the source must not talk to a send-only glove
+  EXPECT_EQ(src.counters().handshakes, 0u);
+}
+
+TEST(SerialPty, Dg16WithInterleavedInfoPackets) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.model = SerialModel::dg16;
+  go.link = dir / "tty";
+  go.info_every = 5;
+  go.rate_hz = 200;
+  SerialGlovePty glove(go);
+  glove.set_values({100, 1000, 2000, 3000, 4095});
+  glove.start();
+  SerialGloveSource src(*find_layout("dg16"), opts(glove.path()));
+  RawFrame f;
+  for (int i = 0; i < 30; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  EXPECT_EQ(f.counts, (std::array<std::uint16_t, 5>{100, 1000, 2000, 3000, 4095}));
+  EXPECT_GE(src.framer_stats().others, 4u);
+  EXPECT_EQ(src.framer_stats().skipped_bytes, 0u);
+}
+
+TEST(SerialPty, NoisyLineIsCountedAndNeverStops) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.link = dir / "tty";
+  go.rate_hz = 300;
+  SerialGlovePty glove(go);
+  glove.set_values({1, 2, 3, 4, 5});
+  glove.start();
+  SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
+  RawFrame f;
+  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+  // Between the glove's packets: random bursts, and packets with a bad checksum.
+  std::mt19937 rng(3);
+  int frames = 0;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<std::uint8_t> junk(1 + rng() % 10);
+    for (auto& b : junk) b = static_cast<std::uint8_t>(rng());
+    glove.write_raw(junk);
+    glove.write_raw(glove.packet({9, 9, 9, 9, 9}, /*corrupt=*/true));
+    if (read_until_frame(src, f, 500) == ReadResult::frame) ++frames;
+  }
+  EXPECT_GE(frames, 55);
+  const auto& fs = src.framer_stats();
+  EXPECT_GE(fs.checksum_failures, 60u);  // at least every corrupt packet
+  EXPECT_GT(fs.resyncs, 30u);
+  EXPECT_EQ(src.stats().malformed, fs.checksum_failures + fs.check_failures);
+  EXPECT_EQ(src.stats().losses, 0u);
+  // The corrupt packets carried 9s; no good frame may show them.
+  EXPECT_NE(f.counts[0], s12(9));
+}
+
+TEST(SerialPty, UnplugIsLostReplugRedoesTheHandshake) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.link = dir / "tty";
+  SerialGlovePty glove(go);
+  glove.set_values({40, 40, 40, 40, 40});
+  glove.start();
+  SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
+  RawFrame f;
+  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+
+  glove.unplug();
+  EXPECT_EQ(read_until_frame(src, f, 3000), ReadResult::lost);
+  EXPECT_EQ(src.stats().losses, 1u);
+  // While it is away: timeouts, not more losses.
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(src.read(f, 20), ReadResult::timeout);
+  EXPECT_EQ(src.stats().losses, 1u);
+
+  glove.set_values({41, 41, 41, 41, 41});
+  glove.replug();
+  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame) << src.last_error();
+  EXPECT_EQ(f.counts[0], s12(41));
+  EXPECT_EQ(src.counters().handshakes, 2u);
+  EXPECT_EQ(src.stats().losses, 1u);
+}
+
+TEST(SerialPty, SilentGloveIsLostAfterTheSilenceTime) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.link = dir / "tty";
+  SerialGlovePty glove(go);
+  glove.start();
+  auto o = opts(glove.path());
+  o.silence_ms = 300;  // shorter than the default 2 s to keep the test quick
+  SerialGloveSource src(*find_layout("dg5"), o);
+  RawFrame f;
+  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+  glove.stop();  // the line stays up but nothing more is sent
+  EXPECT_EQ(read_until_frame(src, f, 3000), ReadResult::lost);
+  EXPECT_NE(src.last_error().find("no good packet for 300 ms"), std::string::npos);
+  glove.start();  // it answers again: a fresh handshake and frames
+  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+  EXPECT_EQ(src.counters().handshakes, 2u);
+}
+
+TEST(SerialPty, DeadGloveFailsTheHandshakeWithoutBlocking) {
+  TempDir dir;
+  SerialGloveOptions go;
+  go.model = SerialModel::dg5_wireless;  // ignores 'A': a wired-protocol handshake never completes
+  go.link = dir / "tty";
+  SerialGlovePty glove(go);  // not started: never sends anything
+  auto o = opts(glove.path());
+  o.handshake_timeout_ms = 100;
+  SerialGloveSource src(*find_layout("dg5"), o);
+  RawFrame f;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(src.read(f, 20), ReadResult::timeout);
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0)
+          .count();
+  // 20 reads of at most 20 ms each (plus scheduling slack): read() honours its timeout.
+  EXPECT_LT(ms, 2000);
+  EXPECT_GE(src.counters().handshake_failures, 1u);
+  EXPECT_EQ(src.stats().losses, 0u);
+  EXPECT_NE(src.last_error().find("no 'U'"), std::string::npos);
+}
+
+TEST(SerialPty, MissingDeviceIsATimeoutWithTheReason) {
+  SerialGloveSource src(*find_layout("dg5"), opts("/nonexistent/ttyUSB9"));
+  RawFrame f;
+  EXPECT_EQ(src.read(f, 10), ReadResult::timeout);
+  EXPECT_NE(src.last_error().find("/nonexistent/ttyUSB9"), std::string::npos);
+}
