@@ -21,6 +21,7 @@ add_library(glovebridge_hal_inputs STATIC
   src/iio_adc_source.cpp
   src/button_led.cpp
   src/gpio_line.cpp
+  src/atomic_file.cpp
   src/calibration_fit.cpp
   src/calibration_flow.cpp
   src/capture.cpp

@@ -173,3 +173,17 @@ TEST(LibusbSource, NoGloveOnThisMachineIsATimeoutWithAReason) {
   EXPECT_EQ(src.stats().losses, 0u);
   EXPECT_NE(src.describe().find("5d70:0010"), std::string::npos);
 }
+
+TEST(HidrawSource, NodeThatNeverReportsIsNotALoss) {
+  Rig rig;
+  rig.tree.plug("hidraw0", 0x5D70, 0x0010);
+  RawFrame f;
+  EXPECT_EQ(rig.src->read(f, 0), ReadResult::timeout);  // opens it
+  rig.clock.advance_us(2100000);
+  EXPECT_EQ(rig.src->read(f, 0), ReadResult::timeout);  // silent: closed, not lost
+  EXPECT_EQ(rig.src->stats().losses, 0u);
+  EXPECT_NE(rig.src->last_error().find("no report for 2000 ms"), std::string::npos);
+  rig.clock.advance_us(200000);
+  rig.tree.send("hidraw0", make_usb_report({3, 3, 3, 3, 3}));
+  ASSERT_EQ(rig.src->read(f, 50), ReadResult::frame);  // reopened and reading
+}

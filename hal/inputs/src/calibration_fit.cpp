@@ -1,27 +1,19 @@
 #include "glovebridge/hal/inputs/calibration_fit.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
+#include "glovebridge/hal/inputs/atomic_file.hpp"
+
 namespace glovebridge::hal::inputs {
 namespace {
 
 const char* const kNames[kFingers] = {"thumb", "index", "middle", "ring", "little"};
-
-[[noreturn]] void sys_fail(const std::string& what) {
-  throw std::runtime_error(what + ": " + std::strerror(errno));
-}
 
 }  // namespace
 
@@ -78,41 +70,23 @@ void save_calibration(const CalibrationResult& r, const std::string& path) {
   for (const auto& p : r.points)
     j["points"].push_back({{"angle_deg", p.angle_deg}, {"counts", p.counts}});
   if (r.has_grip) j["grip_counts"] = r.grip;
-  const std::string text = j.dump(2) + "\n";
+  write_file_atomically(path, j.dump(2) + "\n");
+}
 
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  int fd = ::mkstemp(tmpl.data());
-  if (fd < 0) sys_fail(tmpl);
-  std::size_t done = 0;
-  while (done < text.size()) {
-    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      ::unlink(tmpl.c_str());
-      sys_fail(tmpl);
+void save_calibration_readings(const CalibrationResult& r, const std::string& path) {
+  std::string csv = "# eq. 4 readings captured by the glovebridge calibration flow\n";
+  csv += "mcp_deg,thumb,index,middle,ring,little\n";
+  char buf[64];
+  for (const auto& p : r.points) {
+    std::snprintf(buf, sizeof buf, "%g", p.angle_deg);
+    csv += buf;
+    for (double c : p.counts) {
+      std::snprintf(buf, sizeof buf, ",%.3f", c);
+      csv += buf;
     }
-    done += static_cast<std::size_t>(n);
+    csv += "\n";
   }
-  if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
-    ::close(fd);
-    ::unlink(tmpl.c_str());
-    sys_fail(tmpl);
-  }
-  ::close(fd);
-  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
-    ::unlink(tmpl.c_str());
-    sys_fail("rename to " + path);
-  }
-  // The rename is durable only once the folder entry is on disk.
-  int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  write_file_atomically(path, csv);
 }
 
 CalibrationResult load_calibration(const std::string& path) {

@@ -25,6 +25,7 @@ ReadResult UsbGloveSource::read(RawFrame& out, int timeout_ms) {
       if (link_->open(last_error_)) {
         last_error_.clear();
         last_report_us_ = now;  // the silence clock starts at the connection
+        reported_ = false;
       }
     }
     if (!link_->is_open()) {
@@ -47,6 +48,7 @@ ReadResult UsbGloveSource::read(RawFrame& out, int timeout_ms) {
       if (len != kUsbReportSize) {
         ++stats_.malformed;
         last_report_us_ = t;  // the glove is alive, just talking nonsense
+        reported_ = true;
         if (t >= deadline) return ReadResult::timeout;
         continue;
       }
@@ -54,15 +56,21 @@ ReadResult UsbGloveSource::read(RawFrame& out, int timeout_ms) {
         ++clamped_;
       out.t_us = t;
       last_report_us_ = t;
+      reported_ = true;
       ++stats_.frames;
       return ReadResult::frame;
     }
     const bool silent = t - last_report_us_ >= static_cast<std::uint64_t>(opt_.silence_ms) * 1000u;
     if (st == UsbReportLink::Status::gone || silent) {
-      last_error_ = st == UsbReportLink::Status::gone ? "device gone" : "no report for 2 s";
+      last_error_ = st == UsbReportLink::Status::gone
+                        ? "device gone"
+                        : "no report for " + std::to_string(opt_.silence_ms) + " ms";
       link_->close();
-      ++stats_.losses;
       next_retry_us_ = t + static_cast<std::uint64_t>(opt_.retry_ms) * 1000u;
+      // A node that opened but never sent a report was not a working glove:
+      // keep looking without calling it a loss.
+      if (!reported_) return ReadResult::timeout;
+      ++stats_.losses;
       return ReadResult::lost;
     }
     return ReadResult::timeout;

@@ -38,4 +38,9 @@ CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points,
 void save_calibration(const CalibrationResult& result, const std::string& path);
 CalibrationResult load_calibration(const std::string& path);
 
+// The readings alone as the CSV `glovectl calibrate --readings` takes
+// (mcp_deg,thumb,index,middle,ring,little), also written atomically, so the
+// fitting tool can put the calibration into a model file.
+void save_calibration_readings(const CalibrationResult& result, const std::string& path);
+
 }  // namespace glovebridge::hal::inputs

@@ -3,6 +3,7 @@
 // both backends share: a report that is not 64 bytes is dropped and counted; a
 // glove that sends nothing for `silence_ms` (2 s) or whose link reports "gone" is
 // lost once, closed, and looked for again every `retry_ms` until it is back.
+// A node that opens but never reports is closed and retried without a loss.
 #include <memory>
 
 #include "glovebridge/hal/clock.hpp"
@@ -38,6 +39,7 @@ class UsbGloveSource final : public GloveSource {
   std::uint64_t clamped_ = 0;
   std::uint64_t last_report_us_ = 0;
   std::uint64_t next_retry_us_ = 0;
+  bool reported_ = false;  // a report came since the link was opened
   std::string last_error_;
 };
 

@@ -1,0 +1,5 @@
+# glovectl subcommands from the glove inputs (hal/inputs): capture, calibrate-live.
+list(APPEND GLOVECTL_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_capture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_calibrate_live.cpp)
+list(APPEND GLOVECTL_LIBRARIES glovebridge_hal_inputs)
