@@ -14,6 +14,11 @@ option(GLOVEBRIDGE_WERROR "Treat warnings as errors" ON)
 option(GLOVEBRIDGE_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports -Wrestrict false positives inside libstdc++'s std::string at -O2/-O3
+# (GCC bugs 105329 and 105651, fixed in GCC 13); they are not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(GLOVEBRIDGE_WERROR)
   add_compile_options(-Werror)
 endif()

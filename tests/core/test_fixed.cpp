@@ -21,10 +21,11 @@ TEST(Fixed, SaturatesInsteadOfWrapping) {
 TEST(Fixed, MultiplyRoundsToNearest) {
   // 1.5 * 2.25 = 3.375 exactly.
   EXPECT_EQ(mul<16>(Q16::from_raw(3 << 15), Q16::from_raw(9 << 14)).raw, 27 << 13);
-  // 1 LSB * 0.5 = 0.5 LSB rounds away from zero; -1 LSB * 0.5 likewise.
+  // Ties go toward +infinity: 0.5 LSB -> 1, -0.5 LSB -> 0, -1.5 LSB -> -1.
   EXPECT_EQ(mul<16>(Q16::from_raw(1), Q16::from_raw(1 << 15)).raw, 1);
-  EXPECT_EQ(mul<16>(Q16::from_raw(-1), Q16::from_raw(1 << 15)).raw, -1);
-  EXPECT_EQ(convert<12>(Q16::from_raw(-24)).raw, -2);  // -1.5 LSB of Q12 -> -2
+  EXPECT_EQ(mul<16>(Q16::from_raw(-1), Q16::from_raw(1 << 15)).raw, 0);
+  EXPECT_EQ(convert<12>(Q16::from_raw(-24)).raw, -1);
+  EXPECT_EQ(convert<12>(Q16::from_raw(-25)).raw, -2);  // -1.5625 -> -2
 }
 
 TEST(Fixed, MultiplyMatchesRealArithmetic) {

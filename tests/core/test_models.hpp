@@ -28,7 +28,8 @@ inline model::ModelSpec curved_model(int motions, int points, unsigned seed) {
   spec.calibration.offset.fill(-30.0);
   for (int p = 0; p < motions; ++p) {
     model::Motion m;
-    m.name = "m" + std::to_string(p);
+    m.name = "m";  // appended, not "m" + to_string: GCC 12 -Wrestrict false positive at -O3
+    m.name += std::to_string(p);
     std::array<double, model::kFingers> end{}, bend{};
     for (int f = 0; f < model::kFingers; ++f) {
       end[f] = 40 + 160 * u(rng);

@@ -3,12 +3,13 @@
 namespace glovebridge::core {
 namespace {
 
-// Coefficients are Q12; x = S/256 is Q24 and its raw bits are S's Q16 raw bits.
-// acc * x is below 2^31 * 2^25 = 2^56; the sum is saturated back to 32 bits.
+// Coefficients are Q12; x = S/256 is Q24 and its raw bits are S's Q16 raw bits,
+// |x| <= 2. With |a[k]| < 2^31 the accumulator stays below 15 * 2^31 < 2^35, so
+// acc * x < 2^60 never overflows and one saturation at the end suffices.
 std::int32_t horner_q12(const std::array<std::int32_t, 4>& a, std::int32_t x_q24) {
   std::int64_t acc = a[3];
-  for (int k = 2; k >= 0; --k) acc = saturate32(round_shift(acc * x_q24, 24) + a[k]);
-  return static_cast<std::int32_t>(acc);
+  for (int k = 2; k >= 0; --k) acc = round_shift(acc * x_q24, 24) + a[k];
+  return saturate32(acc);
 }
 
 Q16 q12_to_q16(std::int32_t v) { return Q16::from_raw(saturate32(std::int64_t{v} * 16)); }
@@ -27,14 +28,16 @@ void blend_coefficients(const Model& model, const Ratios& r, const Sensors& s, A
   const int n = model.motion_count;
   for (int f = 0; f < kFingers; ++f) {
     for (int j = 0; j < kCubicSlots; ++j) {
-      // Eq. 8: ratio Q16 * coefficient Q12 summed in 64 bits, back to Q12.
+      // Eq. 8: ratio Q16 * coefficient Q12 summed in 64 bits, back to Q12. The
+      // ratios are >= 0 and sum to 1, so each mix lies between the motions'
+      // coefficients and fits 32 bits without a saturation.
       std::array<std::int64_t, 4> sum{};
       for (int p = 0; p < n; ++p) {
         const auto& a = model.motion[p].cubic[f][j].a;
         for (int k = 0; k < 4; ++k) sum[k] += std::int64_t{r[p].raw} * a[k].raw;
       }
       std::array<std::int32_t, 4> mixed{};
-      for (int k = 0; k < 4; ++k) mixed[k] = saturate32(round_shift(sum[k], 16));
+      for (int k = 0; k < 4; ++k) mixed[k] = static_cast<std::int32_t>(round_shift(sum[k], 16));
       out[f * kSlots + j] = q12_to_q16(horner_q12(mixed, s[f].raw));
     }
   }

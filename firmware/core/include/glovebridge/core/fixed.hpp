@@ -15,10 +15,11 @@ constexpr std::int32_t saturate32(std::int64_t v) {
   return v > kRawMax ? kRawMax : (v < kRawMin ? kRawMin : static_cast<std::int32_t>(v));
 }
 
-// v / 2^shift rounded to nearest (ties away from zero); shift in 1..62.
+// v / 2^shift rounded to nearest, ties toward +infinity; shift in 1..62.
+// Branch-free: C++20 defines >> of a negative value as an arithmetic shift.
+// |v| must stay below 2^63 - 2^(shift-1), which every caller's range ensures.
 constexpr std::int64_t round_shift(std::int64_t v, int shift) {
-  const std::int64_t half = std::int64_t{1} << (shift - 1);
-  return v >= 0 ? (v + half) >> shift : -((-v + half) >> shift);
+  return (v + (std::int64_t{1} << (shift - 1))) >> shift;
 }
 
 template <int F>

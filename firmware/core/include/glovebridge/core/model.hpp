@@ -31,12 +31,22 @@ struct Cubic {
   Q16 s_max{Q16::from_int(kSensorLimitDeg)};
 };
 
+// Points are grouped in chunks of kChunkPoints for the distance search: a chunk
+// whose bounding ball is too far away to hold a nearer point is skipped whole.
+inline constexpr int kChunkPoints = 8;
+inline constexpr int kMaxChunks = (kMaxPoints + kChunkPoints - 1) / kChunkPoints;
+
 struct Motion {
   std::uint8_t point_count = 0;
   std::array<std::array<Q16, kFingers>, kMaxPoints> point{};  // trajectory T_p in S-space
   // Derived by prepare_segments(): segment k runs from point k to point k+1.
   std::array<std::array<std::int32_t, kFingers>, kMaxPoints> segment{};  // Q16 deg
   std::array<std::int32_t, kMaxPoints> segment_length{};                 // Q16 deg
+  // Derived too: chunk c holds points [8c, 8c + 8) and the segments leaving
+  // them; its ball (centre, radius in Q16 deg, radius rounded up) contains all
+  // of them, including the first point of the next chunk.
+  std::array<std::array<std::int32_t, kFingers>, kMaxChunks> chunk_centre{};
+  std::array<std::int32_t, kMaxChunks> chunk_radius{};
   std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
 };
 
@@ -54,8 +64,8 @@ struct Model {
   std::array<Q16, kFingers> base_a{}, base_b{}, base_c{}, base_d{};
 };
 
-// Fills Motion::segment and segment_length from the points. Call after the
-// points change; model::compile() does.
+// Fills Motion::segment, segment_length and the chunk balls from the points.
+// Call after the points change; model::compile() does.
 void prepare_segments(Motion& m);
 
 }  // namespace glovebridge::core
