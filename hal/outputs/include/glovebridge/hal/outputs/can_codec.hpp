@@ -1,0 +1,85 @@
+#pragma once
+// The glovebridge CAN frame layout (docs/CAN.md; hal/outputs/can/glovebridge.dbc
+// describes the same frames for standard tools). All integers little-endian.
+//
+// Classic CAN, per pose, in this order (the status frame last, so a receiver can
+// take it as "this pose is complete"):
+//   base+1..base+5  finger (thumb..little): 3 x int16 centidegrees, curl u8, seq8
+//   base+6          mix 4..7 (only when more than 4 motions): 4 x u8 ratio, seq8
+//   base+0          status/heartbeat: seq u16, status, motion count, ratios 0..3
+// CAN FD: one 48-byte frame at base+8 carrying the whole pose.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "glovebridge/hal/outputs/can_frame.hpp"
+#include "glovebridge/hal/pose.hpp"
+#include "glovebridge/hal/raw_frame.hpp"
+
+namespace glovebridge::hal::can {
+
+inline constexpr std::uint32_t kDefaultBaseId = 0x300;
+inline constexpr std::uint32_t kStatusOffset = 0;
+inline constexpr std::uint32_t kFingerOffset = 1;  // + finger index 0..4
+inline constexpr std::uint32_t kMixOffset = 6;
+inline constexpr std::uint32_t kFdPoseOffset = 8;
+inline constexpr std::uint32_t kIdSpan = 9;  // ids base..base+8 are ours
+inline constexpr int kFdPoseLength = 48;
+inline constexpr int kMaxFramesPerPose = 7;
+
+struct Layout {
+  std::uint32_t base_id = kDefaultBaseId;
+  bool extended = false;  // 29-bit identifiers
+  bool fd = false;        // one CAN FD frame per pose instead of 6 or 7 classic ones
+  bool brs = false;       // FD: ask for the bit-rate switch
+};
+
+// Throws std::invalid_argument when base..base+8 does not fit the id width.
+void check_layout(const Layout& layout);
+
+struct FrameSet {
+  std::array<CanFrame, kMaxFramesPerPose> frames{};
+  int count = 0;
+};
+
+// Values out of range are saturated; the encoded status then has kStatusClamped.
+FrameSet encode_pose(const Pose& pose, const Layout& layout);
+
+struct DecodedPose {
+  std::uint16_t seq = 0;
+  std::uint8_t status = 0;
+  std::uint8_t motion_count = 0;
+  std::array<float, kJoints> angle_deg{};
+  std::array<float, kMaxMotionsOut> ratio{};
+  std::array<float, kFingers> curl{};
+  bool fd = false;
+};
+
+struct DecoderStats {
+  std::uint64_t poses = 0;
+  std::uint64_t incomplete = 0;  // status frame came without all its finger frames
+  std::uint64_t malformed = 0;   // our id with a wrong length or out-of-range value
+  std::uint64_t foreign = 0;     // frames with ids that are not ours
+};
+
+// Reassembles poses from frames in bus order.
+class Decoder {
+ public:
+  explicit Decoder(Layout layout) : layout_(layout) {}
+  // Returns a pose when `frame` completes one. A malformed frame of ours sets
+  // `error` (what was wrong, with the byte offset) and is skipped.
+  std::optional<DecodedPose> feed(const CanFrame& frame, std::string* error = nullptr);
+  const DecoderStats& stats() const { return stats_; }
+
+ private:
+  Layout layout_;
+  DecoderStats stats_;
+  std::array<std::array<std::int16_t, 3>, kFingers> angles_{};
+  std::array<std::uint8_t, kFingers> curl_{};
+  std::array<int, kFingers> finger_seq_{-1, -1, -1, -1, -1};
+  std::array<std::uint8_t, 4> mix2_{};
+  int mix2_seq_ = -1;
+};
+
+}  // namespace glovebridge::hal::can

@@ -1,0 +1,29 @@
+#pragma once
+// candump log lines, the format `candump -l` / `candump -L` write and
+// `canplayer` / `log2asc` read:
+//   (1436509052.249713) vcan0 123#11223344          classic, 11-bit id (3 hex digits)
+//   (1436509052.249713) vcan0 12345678#1122         classic, 29-bit id (8 hex digits)
+//   (1436509052.249713) vcan0 123##1112233          CAN FD: '##', flags nibble, data
+// (can-utils lib.c, sprint_canframe / parse_canframe).
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "glovebridge/hal/outputs/can_frame.hpp"
+
+namespace glovebridge::hal {
+
+struct CandumpRecord {
+  std::uint64_t t_us = 0;
+  std::string iface;
+  CanFrame frame;
+};
+
+std::string format_candump(const CandumpRecord& record);
+
+// Parses one line (without its newline). On failure returns false and sets
+// `error` to "column N: problem". Remote frames ("R") are refused: glovebridge
+// never sends them.
+bool parse_candump(std::string_view line, CandumpRecord& out, std::string& error);
+
+}  // namespace glovebridge::hal

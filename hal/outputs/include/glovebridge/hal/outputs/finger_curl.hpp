@@ -1,0 +1,31 @@
+#pragma once
+// Curl: how far a joint or a finger is bent, 0 (straight) to 1 (fully flexed).
+// Joystick axes (HID report 2), the CAN finger frames and the OpenGloves line all
+// carry curl rather than degrees, so they share this one mapping (docs/OPENGLOVES.md
+// gives the table and the reasoning).
+#include <array>
+#include <cstdint>
+
+#include "glovebridge/hal/pose.hpp"
+#include "glovebridge/hal/raw_frame.hpp"
+
+namespace glovebridge::hal {
+
+// Angle (degrees) at which each of the 15 joints counts as fully curled, in pose order
+// (thumb cmc mcp ip, then mcp pip dip for index..little).
+inline constexpr std::array<float, kJoints> kFullCurlDeg = {
+    50.0f, 60.0f,  80.0f,  // thumb: cmc, mcp, ip
+    90.0f, 100.0f, 70.0f,  // index: mcp, pip, dip
+    90.0f, 100.0f, 70.0f,  // middle
+    90.0f, 100.0f, 70.0f,  // ring
+    90.0f, 100.0f, 70.0f,  // little
+};
+
+// Curl of one joint (index 0..14), clamped to [0, 1]; NaN counts as 0.
+float joint_curl(const Pose& pose, int joint);
+// Curl of a finger (0 thumb .. 4 little): the mean of its three joint curls.
+float finger_curl(const Pose& pose, int finger);
+// A curl in [0, 1] as an integer on 0..max (OpenGloves and the joystick use 4095).
+std::uint16_t curl_to_int(float curl, std::uint16_t max = kMaxCount);
+
+}  // namespace glovebridge::hal

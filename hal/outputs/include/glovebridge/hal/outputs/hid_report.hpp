@@ -1,0 +1,73 @@
+#pragma once
+// The glovebridge HID interface: one report descriptor with two application
+// collections, and a pure encoder/decoder for their input reports.
+//
+//   report 1 (vendor page 0xFF00, 51 bytes): 15 joint angles as int16
+//            centidegrees, 8 mix ratios, motion count, status, sequence;
+//   report 2 (Generic Desktop joystick, 11 bytes): 5 axes, one curl per finger.
+//
+// docs/HID.md documents every byte; tests check this descriptor item by item.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <variant>
+
+#include "glovebridge/hal/pose.hpp"
+#include "glovebridge/hal/raw_frame.hpp"
+
+namespace glovebridge::hal::hid {
+
+inline constexpr std::uint8_t kPoseReportId = 1;
+inline constexpr std::uint8_t kCurlReportId = 2;
+inline constexpr std::size_t kPoseReportSize = 51;  // including the report id byte
+inline constexpr std::size_t kCurlReportSize = 11;
+inline constexpr std::size_t kMaxReportSize = kPoseReportSize;  // configfs report_length
+
+// Byte offsets inside report 1.
+inline constexpr std::size_t kPoseAnglesAt = 1;        // 15 x int16 LE
+inline constexpr std::size_t kPoseRatiosAt = 31;       // 8 x uint16 LE, 10000 = 1.0
+inline constexpr std::size_t kPoseMotionCountAt = 47;  // uint8
+inline constexpr std::size_t kPoseStatusAt = 48;       // uint8, hal::StatusBits
+inline constexpr std::size_t kPoseSeqAt = 49;          // uint16 LE, low 16 bits of Pose::seq
+
+// The report descriptor, byte for byte.
+std::span<const std::uint8_t> report_descriptor();
+
+// USB identity used for the gadget and looked for by `glovectl hid`.
+inline constexpr std::uint16_t kDefaultVendorId = 0x1d6b;   // Linux Foundation
+inline constexpr std::uint16_t kDefaultProductId = 0x0104;  // Multifunction Composite Gadget
+
+using PoseReport = std::array<std::uint8_t, kPoseReportSize>;
+using CurlReport = std::array<std::uint8_t, kCurlReportSize>;
+
+// Encoders. Values out of range are saturated and the encoded status then carries
+// kStatusClamped (the pose itself is not changed).
+PoseReport encode_pose_report(const Pose& pose);
+CurlReport encode_curl_report(const Pose& pose);
+
+struct DecodedPose {
+  std::uint16_t seq = 0;
+  std::uint8_t status = 0;
+  std::uint8_t motion_count = 0;
+  std::array<float, kJoints> angle_deg{};
+  std::array<float, kMaxMotionsOut> ratio{};
+};
+struct DecodedCurl {
+  std::array<std::uint16_t, kFingers> curl{};  // 0..4095, thumb..little
+};
+struct DecodeError {
+  std::size_t offset = 0;  // byte offset of the problem inside the report
+  std::string what;
+};
+using Decoded = std::variant<DecodedPose, DecodedCurl, DecodeError>;
+
+// Decodes one input report (first byte = report id). Never throws.
+Decoded decode_report(std::span<const std::uint8_t> report);
+
+// Length of the report with this id, or 0 for an unknown id (used to split a
+// byte stream of concatenated reports, as the file stand-in writes them).
+std::size_t report_size(std::uint8_t report_id);
+
+}  // namespace glovebridge::hal::hid

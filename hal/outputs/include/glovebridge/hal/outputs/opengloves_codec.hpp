@@ -1,0 +1,43 @@
+#pragma once
+// The OpenGloves driver's "alpha" encoding (LucidVR/opengloves-driver,
+// server/src/communication/encoding/alpha/alpha_encoding_service.cpp; the
+// info keys as in senseshift/opengloves-lib src/opengloves/alpha.hpp):
+//   A..E          whole-finger curl, thumb..pinky, integer 0..4095
+//   (XAA)..(XAD)  joint 0..3 curl of finger X in A..E, integer 0..4095
+//   (ZV)n(ZG)n(ZH)n  info reply to the driver's "Z": firmware version,
+//                    device type (0 = LucidGloves), hand (0 left, 1 right)
+// One newline-terminated ASCII line per message. docs/OPENGLOVES.md has the
+// mapping from joint angles to these curls.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "glovebridge/hal/pose.hpp"
+#include "glovebridge/hal/raw_frame.hpp"
+
+namespace glovebridge::hal::opengloves {
+
+inline constexpr int kMaxAnalog = 4095;  // the driver's default max_analog_value
+inline constexpr int kFirmwareVersion = 1;
+inline constexpr int kDeviceTypeLucidGloves = 0;
+enum class Hand : int { left = 0, right = 1 };
+
+// The four driver joints of each finger, from our three angles: OpenVR bones
+// metacarpal, proximal, middle, distal (thumb: metacarpal, proximal, distal, tip).
+std::array<std::array<std::uint16_t, 4>, kFingers> joint_values(const Pose& pose);
+std::array<std::uint16_t, kFingers> finger_values(const Pose& pose);
+
+// "A..(AAA)..(AAB)..(AAC)..(AAD)..B..\n"; with `joints` false just "A..B..C..D..E..\n".
+std::string encode_line(const Pose& pose, bool joints);
+std::string info_reply(Hand hand, int firmware_version = kFirmwareVersion);
+
+// Parses one line into key -> value, the driver's way: a key is one capital
+// letter or a parenthesised group; its value is the digits that follow (may be
+// empty for button keys). Returns std::nullopt and sets `error` ("column N: ...")
+// for a character that is neither.
+std::optional<std::map<std::string, int>> parse_line(std::string_view line, std::string& error);
+
+}  // namespace glovebridge::hal::opengloves

@@ -1,0 +1,74 @@
+#pragma once
+// OpenGloves output on a serial line: one alpha-encoded line per pose at
+// 115200 baud 8N1, and the info reply when the driver asks with "Z".
+//
+// Two ways to get a line:
+// - `device`: open an existing tty (a USB serial gadget /dev/ttyGS0, a UART, or
+//   the slave side of a PTY someone else made); reopened if it goes away;
+// - `pty`: create a PTY here and publish its slave path (optionally through a
+//   symlink), so a reader on the same machine (the simulator, a test, or socat
+//   bridging to a PC) opens that. The master stays open for the sink's life.
+//
+// Never stalls: a line that cannot be written completely keeps its remainder,
+// which always goes before anything else (a receiver never sees a torn line);
+// meanwhile only the newest pose's line waits, and each one it replaces counts
+// as dropped.
+#include <cstdint>
+#include <string>
+
+#include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/outputs/opengloves_codec.hpp"
+#include "glovebridge/hal/pose_sink.hpp"
+
+namespace glovebridge::hal {
+
+struct OpenGlovesOptions {
+  std::string device;  // tty to open; empty with `create_pty`
+  bool create_pty = false;
+  std::string pty_link;  // with create_pty: symlink to the slave path
+  opengloves::Hand hand = opengloves::Hand::right;
+  bool joints = true;  // send the (XAA)..(XAD) joint keys
+  std::uint64_t reopen_interval_us = 1'000'000;
+};
+
+struct OpenGlovesCounters {
+  std::uint64_t info_requests = 0;  // "Z" lines answered
+  std::uint64_t ignored_lines = 0;  // other lines from the driver (force feedback, haptics)
+  std::uint64_t partial_writes = 0;
+};
+
+class OpenGlovesSink final : public PoseSink {
+ public:
+  OpenGlovesSink(OpenGlovesOptions options, const Clock& clock);  // throws std::runtime_error
+  ~OpenGlovesSink() override;
+
+  void publish(const Pose& pose) override;
+  void poll() override;
+  SinkStats stats() const override { return stats_; }
+  std::string describe() const override;
+
+  // The path a reader opens: the PTY slave, or the device itself.
+  const std::string& reader_path() const { return reader_path_; }
+  const OpenGlovesCounters& counters() const { return counters_; }
+
+ private:
+  int open_device();
+  void read_requests();
+  void flush();
+  void close_fd();
+
+  OpenGlovesOptions opt_;
+  const Clock& clock_;
+  int fd_ = -1;
+  std::string reader_path_;
+  std::string in_;           // bytes from the driver not yet ending in a newline
+  std::string in_progress_;  // unsent tail of a line already started
+  std::string next_line_;    // the newest pose's line, not started
+  bool have_next_ = false;
+  std::string reply_;  // an info reply waiting to go (sent between lines)
+  std::uint64_t last_open_try_us_ = 0;
+  SinkStats stats_;
+  OpenGlovesCounters counters_;
+};
+
+}  // namespace glovebridge::hal

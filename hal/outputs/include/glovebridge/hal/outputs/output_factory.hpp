@@ -1,0 +1,21 @@
+#pragma once
+// Builds a pose sink from a board-file `sink` line. Types (docs/HID.md, CAN.md,
+// OPENGLOVES.md list every option):
+//   sink hid-gadget [manage=yes] [device=/dev/hidg0] [udc=] [vid=] [pid=] [serial=] [curl=yes]
+//   sink hid-file   path=FILE | socket=PATH [curl=yes]
+//   sink can        iface=can0 [base=0x300] [extended=no] [fd=no] [brs=no] [fallback-log=FILE]
+//   sink can-log    path=FILE [iface=can0] [base=0x300] [extended=no] [fd=no] [brs=no]
+//   sink opengloves device=/dev/ttyGS0 | pty=yes [link=PATH] [hand=right] [joints=yes]
+#include <memory>
+
+#include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/pose_sink.hpp"
+
+namespace glovebridge::hal {
+
+// nullptr for a type this factory does not know (the bridge asks several
+// factories); throws BoardError naming entry.where() for a bad option or a
+// device that cannot be set up.
+std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry);
+
+}  // namespace glovebridge::hal

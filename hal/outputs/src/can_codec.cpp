@@ -1,0 +1,221 @@
+#include "glovebridge/hal/outputs/can_codec.hpp"
+
+#include <cstdio>
+#include <span>
+#include <stdexcept>
+
+#include "glovebridge/hal/outputs/finger_curl.hpp"
+#include "glovebridge/hal/outputs/wire_units.hpp"
+
+namespace glovebridge::hal::can {
+namespace {
+
+std::uint8_t ratio_byte(float r, bool& clamped) {
+  return static_cast<std::uint8_t>(
+      wire::saturate_round(r * wire::kRatioByteScale, 0, wire::kRatioByteScale, clamped));
+}
+std::uint8_t curl_byte(float c) {
+  bool ignored = false;  // curl is already clamped to [0, 1]
+  return static_cast<std::uint8_t>(
+      wire::saturate_round(c * wire::kRatioByteScale, 0, wire::kRatioByteScale, ignored));
+}
+
+CanFrame make_frame(const Layout& l, std::uint32_t offset, int len) {
+  CanFrame f;
+  f.id = l.base_id + offset;
+  f.extended = l.extended;
+  f.fd = l.fd;
+  f.brs = l.fd && l.brs;
+  f.len = static_cast<std::uint8_t>(len);
+  return f;
+}
+
+}  // namespace
+
+void check_layout(const Layout& l) {
+  const std::uint32_t max_id = l.extended ? 0x1FFFFFFFu : 0x7FFu;
+  if (l.base_id > max_id - (kIdSpan - 1)) {
+    throw std::invalid_argument("CAN base id 0x" +
+                                [&] {
+                                  char buf[16];
+                                  std::snprintf(buf, sizeof buf, "%X", l.base_id);
+                                  return std::string(buf);
+                                }() +
+                                " leaves no room for its 9 ids in " + (l.extended ? "29" : "11") +
+                                " bits");
+  }
+}
+
+FrameSet encode_pose(const Pose& pose, const Layout& l) {
+  FrameSet out;
+  bool clamped = false;
+  std::array<std::int16_t, kJoints> cd{};
+  for (int j = 0; j < kJoints; ++j) {
+    cd[static_cast<std::size_t>(j)] =
+        wire::to_centideg(pose.angle_deg[static_cast<std::size_t>(j)], clamped);
+  }
+  const int count = pose.motion_count > kMaxMotionsOut ? kMaxMotionsOut : pose.motion_count;
+  if (pose.motion_count > kMaxMotionsOut) clamped = true;
+  std::array<std::uint8_t, kMaxMotionsOut> ratio{};
+  for (int m = 0; m < count; ++m) {
+    ratio[static_cast<std::size_t>(m)] =
+        ratio_byte(pose.ratio[static_cast<std::size_t>(m)], clamped);
+  }
+  std::array<std::uint8_t, kFingers> curl{};
+  for (int f = 0; f < kFingers; ++f)
+    curl[static_cast<std::size_t>(f)] = curl_byte(finger_curl(pose, f));
+  const auto seq16 = static_cast<std::uint16_t>(pose.seq & 0xffffu);
+  const auto seq8 = static_cast<std::uint8_t>(pose.seq & 0xffu);
+  const auto status = static_cast<std::uint8_t>(pose.status | (clamped ? kStatusClamped : 0));
+
+  if (l.fd) {
+    CanFrame f = make_frame(l, kFdPoseOffset, kFdPoseLength);
+    for (int j = 0; j < kJoints; ++j) {
+      wire::put_le16(f.data, 2 * static_cast<std::size_t>(j),
+                     static_cast<std::uint16_t>(cd[static_cast<std::size_t>(j)]));
+    }
+    wire::put_le16(f.data, 30, seq16);
+    f.data[32] = status;
+    f.data[33] = static_cast<std::uint8_t>(count);
+    for (int m = 0; m < kMaxMotionsOut; ++m)
+      f.data[34 + static_cast<std::size_t>(m)] = ratio[static_cast<std::size_t>(m)];
+    for (int k = 0; k < kFingers; ++k)
+      f.data[42 + static_cast<std::size_t>(k)] = curl[static_cast<std::size_t>(k)];
+    out.frames[0] = f;
+    out.count = 1;
+    return out;
+  }
+
+  for (int k = 0; k < kFingers; ++k) {
+    CanFrame f = make_frame(l, kFingerOffset + static_cast<std::uint32_t>(k), 8);
+    for (int j = 0; j < 3; ++j) {
+      wire::put_le16(f.data, 2 * static_cast<std::size_t>(j),
+                     static_cast<std::uint16_t>(cd[static_cast<std::size_t>(3 * k + j)]));
+    }
+    f.data[6] = curl[static_cast<std::size_t>(k)];
+    f.data[7] = seq8;
+    out.frames[static_cast<std::size_t>(out.count++)] = f;
+  }
+  if (count > 4) {
+    CanFrame f = make_frame(l, kMixOffset, 8);
+    for (int m = 0; m < 4; ++m)
+      f.data[static_cast<std::size_t>(m)] = ratio[4 + static_cast<std::size_t>(m)];
+    f.data[7] = seq8;
+    out.frames[static_cast<std::size_t>(out.count++)] = f;
+  }
+  CanFrame s = make_frame(l, kStatusOffset, 8);
+  wire::put_le16(s.data, 0, seq16);
+  s.data[2] = status;
+  s.data[3] = static_cast<std::uint8_t>(count);
+  for (int m = 0; m < 4; ++m)
+    s.data[4 + static_cast<std::size_t>(m)] = ratio[static_cast<std::size_t>(m)];
+  out.frames[static_cast<std::size_t>(out.count++)] = s;
+  return out;
+}
+
+std::optional<DecodedPose> Decoder::feed(const CanFrame& f, std::string* error) {
+  auto bad = [&](std::size_t offset, const std::string& why) -> std::optional<DecodedPose> {
+    ++stats_.malformed;
+    if (error != nullptr) *error = "byte " + std::to_string(offset) + ": " + why;
+    return std::nullopt;
+  };
+  if (f.extended != layout_.extended || f.id < layout_.base_id ||
+      f.id >= layout_.base_id + kIdSpan) {
+    ++stats_.foreign;
+    return std::nullopt;
+  }
+  const std::uint32_t off = f.id - layout_.base_id;
+  const std::span<const std::uint8_t> d(f.data.data(), f.len);
+  auto angle = [&](std::size_t at, std::int16_t& out) {
+    out = static_cast<std::int16_t>(wire::get_le16(d, at));
+    return out >= -wire::kCentidegMax && out <= wire::kCentidegMax;
+  };
+  auto ratio_ok = [&](std::size_t from, std::size_t n) -> int {
+    for (std::size_t i = from; i < from + n; ++i) {
+      if (d[i] > wire::kRatioByteScale) return static_cast<int>(i);
+    }
+    return -1;
+  };
+
+  if (off == kFdPoseOffset) {
+    if (f.len != kFdPoseLength) {
+      return bad(f.len, "FD pose frame has " + std::to_string(f.len) + " bytes, expected 48");
+    }
+    DecodedPose p;
+    p.fd = true;
+    for (int j = 0; j < kJoints; ++j) {
+      std::int16_t cd = 0;
+      if (!angle(2 * static_cast<std::size_t>(j), cd))
+        return bad(2 * static_cast<std::size_t>(j), "angle out of range");
+      p.angle_deg[static_cast<std::size_t>(j)] = wire::from_centideg(cd);
+    }
+    p.seq = wire::get_le16(d, 30);
+    p.status = d[32];
+    p.motion_count = d[33];
+    if (p.motion_count > kMaxMotionsOut) return bad(33, "motion count above 8");
+    if (const int at = ratio_ok(34, 13); at >= 0)
+      return bad(static_cast<std::size_t>(at), "ratio/curl above 200");
+    for (int m = 0; m < kMaxMotionsOut; ++m)
+      p.ratio[static_cast<std::size_t>(m)] = d[34 + static_cast<std::size_t>(m)] / 200.0f;
+    for (int k = 0; k < kFingers; ++k)
+      p.curl[static_cast<std::size_t>(k)] = d[42 + static_cast<std::size_t>(k)] / 200.0f;
+    ++stats_.poses;
+    return p;
+  }
+  if (off == 7) return bad(0, "id base+7 is reserved");
+  if (f.len != 8) return bad(f.len, "frame has " + std::to_string(f.len) + " bytes, expected 8");
+
+  if (off >= kFingerOffset && off < kFingerOffset + kFingers) {
+    const std::size_t k = off - kFingerOffset;
+    std::array<std::int16_t, 3> a{};
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (!angle(2 * j, a[j])) return bad(2 * j, "angle out of range");
+    }
+    if (d[6] > wire::kRatioByteScale) return bad(6, "curl above 200");
+    angles_[k] = a;
+    curl_[k] = d[6];
+    finger_seq_[k] = d[7];
+    return std::nullopt;
+  }
+  if (off == kMixOffset) {
+    if (const int at = ratio_ok(0, 4); at >= 0)
+      return bad(static_cast<std::size_t>(at), "ratio above 200");
+    for (std::size_t m = 0; m < 4; ++m) mix2_[m] = d[m];
+    mix2_seq_ = d[7];
+    return std::nullopt;
+  }
+  // The status frame closes a pose.
+  DecodedPose p;
+  p.seq = wire::get_le16(d, 0);
+  p.status = d[2];
+  p.motion_count = d[3];
+  if (p.motion_count > kMaxMotionsOut) return bad(3, "motion count above 8");
+  if (const int at = ratio_ok(4, 4); at >= 0)
+    return bad(static_cast<std::size_t>(at), "ratio above 200");
+  const int seq8 = p.seq & 0xff;
+  bool complete = true;
+  for (int k = 0; k < kFingers; ++k)
+    complete = complete && finger_seq_[static_cast<std::size_t>(k)] == seq8;
+  if (p.motion_count > 4) complete = complete && mix2_seq_ == seq8;
+  finger_seq_.fill(-1);
+  mix2_seq_ = -1;
+  if (!complete) {
+    ++stats_.incomplete;
+    return std::nullopt;
+  }
+  for (int k = 0; k < kFingers; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      p.angle_deg[static_cast<std::size_t>(3 * k + j)] =
+          wire::from_centideg(angles_[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)]);
+    }
+    p.curl[static_cast<std::size_t>(k)] = curl_[static_cast<std::size_t>(k)] / 200.0f;
+  }
+  for (std::size_t m = 0; m < 4; ++m) p.ratio[m] = d[4 + m] / 200.0f;
+  if (p.motion_count > 4) {
+    for (std::size_t m = 0; m < 4; ++m) p.ratio[4 + m] = mix2_[m] / 200.0f;
+  }
+  ++stats_.poses;
+  return p;
+}
+
+}  // namespace glovebridge::hal::can

@@ -1,0 +1,97 @@
+#include "glovebridge/hal/outputs/can_sink.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace glovebridge::hal {
+
+CanSink::CanSink(std::unique_ptr<CanPort> port, can::Layout layout, const Clock& clock,
+                 std::uint64_t reopen_interval_us)
+    : port_(std::move(port)),
+      layout_(layout),
+      clock_(clock),
+      reopen_interval_us_(reopen_interval_us) {
+  can::check_layout(layout_);
+  if (const int rc = port_->open(); rc != 0) mark_gone(rc);
+}
+
+void CanSink::mark_gone(int err) {
+  if (state_ != CanLinkState::gone) ++counters_.gone;
+  state_ = CanLinkState::gone;
+  counters_.last_error = err;
+  gone_since_us_ = clock_.now_us();
+}
+
+bool CanSink::reopen_due() {
+  if (clock_.now_us() - gone_since_us_ < reopen_interval_us_) return false;
+  gone_since_us_ = clock_.now_us();
+  if (const int rc = port_->open(); rc != 0) {
+    counters_.last_error = rc;
+    return false;
+  }
+  ++counters_.reopens;
+  state_ = CanLinkState::up;
+  return true;
+}
+
+void CanSink::publish(const Pose& pose) {
+  if (pending_frames() > 0) ++stats_.dropped;
+  pending_ = can::encode_pose(pose, layout_);
+  next_ = 0;
+  flush();
+}
+
+void CanSink::poll() {
+  if (pending_frames() > 0 || state_ == CanLinkState::gone) flush();
+}
+
+void CanSink::flush() {
+  if (state_ == CanLinkState::gone && !reopen_due()) return;
+  while (pending_frames() > 0) {
+    const int rc = port_->send(pending_.frames[static_cast<std::size_t>(next_)]);
+    if (rc == 0) {
+      state_ = CanLinkState::up;
+      ++counters_.frames;
+      if (++next_ == pending_.count) ++stats_.sent;
+      continue;
+    }
+    counters_.last_error = rc;
+    if (rc == ENOBUFS || rc == EAGAIN) {
+      ++counters_.queue_full;
+      return;
+    }
+    if (rc == ENETDOWN) {
+      if (state_ != CanLinkState::down) ++counters_.link_down;
+      state_ = CanLinkState::down;
+      return;
+    }
+    if (rc == ENODEV || rc == ENXIO || rc == EBADF) {
+      ++stats_.errors;
+      mark_gone(rc);
+      return;
+    }
+    ++stats_.errors;
+    next_ = pending_.count;  // lose this pose: retrying would fail the same way
+    return;
+  }
+}
+
+std::string CanSink::describe() const {
+  std::string s = "can -> " + port_->describe();
+  char base[32];
+  std::snprintf(base, sizeof base, " base 0x%X%s%s", layout_.base_id,
+                layout_.extended ? " extended" : "", layout_.fd ? " fd" : "");
+  s += base;
+  switch (state_) {
+    case CanLinkState::up:
+      return s + " (up)";
+    case CanLinkState::down:
+      return s + " (link down)";
+    case CanLinkState::gone:
+      return s + " (unavailable: " + std::strerror(counters_.last_error) + ")";
+  }
+  return s;
+}
+
+}  // namespace glovebridge::hal

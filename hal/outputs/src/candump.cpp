@@ -1,0 +1,134 @@
+#include "glovebridge/hal/outputs/candump.hpp"
+
+#include <cstdio>
+
+namespace glovebridge::hal {
+namespace {
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+bool fail(std::string& error, std::size_t column, const std::string& why) {
+  error = "column " + std::to_string(column + 1) + ": " + why;
+  return false;
+}
+
+}  // namespace
+
+std::string format_candump(const CandumpRecord& r) {
+  char head[64];
+  std::snprintf(head, sizeof head, "(%010llu.%06llu) ",
+                static_cast<unsigned long long>(r.t_us / 1000000),
+                static_cast<unsigned long long>(r.t_us % 1000000));
+  std::string s = head;
+  s += r.iface;
+  s += ' ';
+  char id[16];
+  if (r.frame.extended) {
+    std::snprintf(id, sizeof id, "%08X", r.frame.id & 0x1FFFFFFFu);
+  } else {
+    std::snprintf(id, sizeof id, "%03X", r.frame.id & 0x7FFu);
+  }
+  s += id;
+  s += '#';
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  if (r.frame.fd) {
+    s += '#';
+    s += kHex[r.frame.brs ? 1 : 0];  // CANFD_BRS = 0x01
+  }
+  for (int i = 0; i < r.frame.len; ++i) {
+    s += kHex[r.frame.data[static_cast<std::size_t>(i)] >> 4];
+    s += kHex[r.frame.data[static_cast<std::size_t>(i)] & 0xF];
+  }
+  return s;
+}
+
+bool parse_candump(std::string_view line, CandumpRecord& out, std::string& error) {
+  out = CandumpRecord{};
+  std::size_t i = 0;
+  if (line.empty() || line[0] != '(') return fail(error, 0, "expected '(' starting the timestamp");
+  ++i;
+  std::uint64_t sec = 0, usec = 0;
+  std::size_t digits = 0;
+  while (i < line.size() && line[i] >= '0' && line[i] <= '9') {
+    sec = sec * 10 + static_cast<std::uint64_t>(line[i++] - '0');
+    ++digits;
+  }
+  if (digits == 0 || i >= line.size() || line[i] != '.') {
+    return fail(error, i, "expected seconds.microseconds");
+  }
+  ++i;
+  digits = 0;
+  while (i < line.size() && line[i] >= '0' && line[i] <= '9') {
+    usec = usec * 10 + static_cast<std::uint64_t>(line[i++] - '0');
+    ++digits;
+  }
+  if (digits != 6) return fail(error, i, "expected 6 digits of microseconds");
+  if (i >= line.size() || line[i] != ')') return fail(error, i, "expected ')'");
+  ++i;
+  out.t_us = sec * 1000000 + usec;
+  if (i >= line.size() || line[i] != ' ') return fail(error, i, "expected a space");
+  ++i;
+  const std::size_t iface_at = i;
+  while (i < line.size() && line[i] != ' ') ++i;
+  if (i == iface_at || i >= line.size()) return fail(error, iface_at, "expected an interface name");
+  out.iface = std::string(line.substr(iface_at, i - iface_at));
+  ++i;
+  const std::size_t id_at = i;
+  std::uint32_t id = 0;
+  while (i < line.size() && line[i] != '#') {
+    const int v = hex_value(line[i]);
+    if (v < 0) return fail(error, i, "bad hex digit in the identifier");
+    id = (id << 4) | static_cast<std::uint32_t>(v);
+    ++i;
+  }
+  const std::size_t id_len = i - id_at;
+  if (i >= line.size()) return fail(error, i, "expected '#'");
+  if (id_len == 3) {
+    if (id > 0x7FF) return fail(error, id_at, "11-bit identifier above 0x7FF");
+  } else if (id_len == 8) {
+    if (id > 0x1FFFFFFF) return fail(error, id_at, "29-bit identifier above 0x1FFFFFFF");
+    out.frame.extended = true;
+  } else {
+    return fail(error, id_at, "identifier must have 3 or 8 hex digits");
+  }
+  out.frame.id = id;
+  ++i;  // '#'
+  std::size_t max_len = 8;
+  if (i < line.size() && line[i] == '#') {
+    ++i;
+    if (i >= line.size()) return fail(error, i, "expected the CAN FD flags nibble");
+    const int flags = hex_value(line[i]);
+    if (flags < 0) return fail(error, i, "bad CAN FD flags nibble");
+    out.frame.fd = true;
+    out.frame.brs = (flags & 0x1) != 0;
+    max_len = 64;
+    ++i;
+  } else if (i < line.size() && (line[i] == 'R' || line[i] == 'r')) {
+    return fail(error, i, "remote frames are not supported");
+  }
+  std::size_t n = 0;
+  while (i < line.size()) {
+    if (line[i] == '.') {  // candump allows '.' between bytes
+      ++i;
+      continue;
+    }
+    if (i + 1 >= line.size()) return fail(error, i, "odd number of data hex digits");
+    const int hi = hex_value(line[i]), lo = hex_value(line[i + 1]);
+    if (hi < 0 || lo < 0) return fail(error, hi < 0 ? i : i + 1, "bad hex digit in the data");
+    if (n >= max_len) return fail(error, i, "more than " + std::to_string(max_len) + " data bytes");
+    out.frame.data[n++] = static_cast<std::uint8_t>((hi << 4) | lo);
+    i += 2;
+  }
+  if (out.frame.fd && !valid_fd_length(static_cast<int>(n))) {
+    return fail(error, i, std::to_string(n) + " is not a valid CAN FD length");
+  }
+  out.frame.len = static_cast<std::uint8_t>(n);
+  return true;
+}
+
+}  // namespace glovebridge::hal

@@ -1,0 +1,26 @@
+#include "glovebridge/hal/outputs/finger_curl.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glovebridge::hal {
+
+float joint_curl(const Pose& pose, int joint) {
+  const float a = pose.angle_deg[static_cast<std::size_t>(joint)];
+  if (std::isnan(a)) return 0.0f;
+  return std::clamp(a / kFullCurlDeg[static_cast<std::size_t>(joint)], 0.0f, 1.0f);
+}
+
+float finger_curl(const Pose& pose, int finger) {
+  float sum = 0.0f;
+  for (int j = 0; j < 3; ++j) sum += joint_curl(pose, finger * 3 + j);
+  return sum / 3.0f;
+}
+
+std::uint16_t curl_to_int(float curl, std::uint16_t max) {
+  if (std::isnan(curl)) return 0;
+  const float c = std::clamp(curl, 0.0f, 1.0f);
+  return static_cast<std::uint16_t>(std::lround(c * static_cast<float>(max)));
+}
+
+}  // namespace glovebridge::hal

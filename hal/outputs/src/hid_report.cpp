@@ -1,0 +1,173 @@
+#include "glovebridge/hal/outputs/hid_report.hpp"
+
+#include "glovebridge/hal/outputs/finger_curl.hpp"
+#include "glovebridge/hal/outputs/wire_units.hpp"
+
+namespace glovebridge::hal::hid {
+namespace {
+
+// Item prefixes are (tag << 4) | (type << 2) | size; see HID 1.11 section 6.2.2.
+// Every global item a collection relies on is set again inside it, so that
+// neither collection inherits units or ranges from the other.
+constexpr std::uint8_t kDescriptor[] = {
+    // ---- Report 1: vendor-defined glove pose ----
+    0x06, 0x00, 0xFF,              // Usage Page (Vendor Defined 0xFF00)
+    0x09, 0x01,                    // Usage (0x01, glove pose)
+    0xA1, 0x01,                    // Collection (Application)
+    0x85, 0x01,                    //   Report ID (1)
+    0x19, 0x10,                    //   Usage Minimum (0x10, thumb_cmc)
+    0x29, 0x1E,                    //   Usage Maximum (0x1E, little_dip)
+    0x16, 0xB0, 0xB9,              //   Logical Minimum (-18000)
+    0x26, 0x50, 0x46,              //   Logical Maximum (18000)
+    0x36, 0xB0, 0xB9,              //   Physical Minimum (-18000)
+    0x46, 0x50, 0x46,              //   Physical Maximum (18000)
+    0x65, 0x14,                    //   Unit (English Rotation: degrees)
+    0x55, 0x0E,                    //   Unit Exponent (-2)
+    0x75, 0x10,                    //   Report Size (16)
+    0x95, 0x0F,                    //   Report Count (15)
+    0x81, 0x02,                    //   Input (Data, Variable, Absolute)
+    0x19, 0x20,                    //   Usage Minimum (0x20, ratio of motion 0)
+    0x29, 0x27,                    //   Usage Maximum (0x27, ratio of motion 7)
+    0x15, 0x00,                    //   Logical Minimum (0)
+    0x26, 0x10, 0x27,              //   Logical Maximum (10000)
+    0x35, 0x00,                    //   Physical Minimum (0)
+    0x46, 0x10, 0x27,              //   Physical Maximum (10000)
+    0x65, 0x00,                    //   Unit (None)
+    0x55, 0x0C,                    //   Unit Exponent (-4)
+    0x75, 0x10,                    //   Report Size (16)
+    0x95, 0x08,                    //   Report Count (8)
+    0x81, 0x02,                    //   Input (Data, Variable, Absolute)
+    0x09, 0x28,                    //   Usage (0x28, motion count)
+    0x15, 0x00,                    //   Logical Minimum (0)
+    0x25, 0x08,                    //   Logical Maximum (8)
+    0x35, 0x00,                    //   Physical Minimum (0)
+    0x45, 0x00,                    //   Physical Maximum (0: same as logical)
+    0x55, 0x00,                    //   Unit Exponent (0)
+    0x75, 0x08,                    //   Report Size (8)
+    0x95, 0x01,                    //   Report Count (1)
+    0x81, 0x02,                    //   Input (Data, Variable, Absolute)
+    0x09, 0x29,                    //   Usage (0x29, status bits)
+    0x26, 0xFF, 0x00,              //   Logical Maximum (255)
+    0x81, 0x02,                    //   Input (Data, Variable, Absolute)
+    0x09, 0x2A,                    //   Usage (0x2A, sequence counter)
+    0x27, 0xFF, 0xFF, 0x00, 0x00,  // Logical Maximum (65535)
+    0x75, 0x10,                    //   Report Size (16)
+    0x81, 0x02,                    //   Input (Data, Variable, Absolute)
+    0xC0,                          // End Collection
+    // ---- Report 2: Generic Desktop joystick, one curl per finger ----
+    0x05, 0x01,        // Usage Page (Generic Desktop)
+    0x09, 0x04,        // Usage (Joystick)
+    0xA1, 0x01,        // Collection (Application)
+    0x85, 0x02,        //   Report ID (2)
+    0x09, 0x30,        //   Usage (X: thumb curl)
+    0x09, 0x31,        //   Usage (Y: index curl)
+    0x09, 0x32,        //   Usage (Z: middle curl)
+    0x09, 0x33,        //   Usage (Rx: ring curl)
+    0x09, 0x34,        //   Usage (Ry: little curl)
+    0x15, 0x00,        //   Logical Minimum (0)
+    0x26, 0xFF, 0x0F,  //   Logical Maximum (4095)
+    0x35, 0x00,        //   Physical Minimum (0)
+    0x45, 0x00,        //   Physical Maximum (0: same as logical)
+    0x65, 0x00,        //   Unit (None)
+    0x55, 0x00,        //   Unit Exponent (0)
+    0x75, 0x10,        //   Report Size (16)
+    0x95, 0x05,        //   Report Count (5)
+    0x81, 0x02,        //   Input (Data, Variable, Absolute)
+    0xC0,              // End Collection
+};
+
+}  // namespace
+
+std::span<const std::uint8_t> report_descriptor() { return kDescriptor; }
+
+std::size_t report_size(std::uint8_t report_id) {
+  switch (report_id) {
+    case kPoseReportId:
+      return kPoseReportSize;
+    case kCurlReportId:
+      return kCurlReportSize;
+    default:
+      return 0;
+  }
+}
+
+PoseReport encode_pose_report(const Pose& pose) {
+  PoseReport r{};
+  bool clamped = false;
+  r[0] = kPoseReportId;
+  for (int j = 0; j < kJoints; ++j) {
+    const auto cd = wire::to_centideg(pose.angle_deg[static_cast<std::size_t>(j)], clamped);
+    wire::put_le16(r, kPoseAnglesAt + 2 * static_cast<std::size_t>(j),
+                   static_cast<std::uint16_t>(cd));
+  }
+  const int count = pose.motion_count > kMaxMotionsOut ? kMaxMotionsOut : pose.motion_count;
+  for (int m = 0; m < kMaxMotionsOut; ++m) {
+    // Ratios past motion_count are not meaningful: send them as 0.
+    const float v = m < count ? pose.ratio[static_cast<std::size_t>(m)] : 0.0f;
+    const int q = wire::saturate_round(v * wire::kRatioScale, 0, wire::kRatioScale, clamped);
+    wire::put_le16(r, kPoseRatiosAt + 2 * static_cast<std::size_t>(m),
+                   static_cast<std::uint16_t>(q));
+  }
+  if (pose.motion_count > kMaxMotionsOut) clamped = true;
+  r[kPoseMotionCountAt] = static_cast<std::uint8_t>(count);
+  r[kPoseStatusAt] = static_cast<std::uint8_t>(pose.status | (clamped ? kStatusClamped : 0));
+  wire::put_le16(r, kPoseSeqAt, static_cast<std::uint16_t>(pose.seq & 0xffffu));
+  return r;
+}
+
+CurlReport encode_curl_report(const Pose& pose) {
+  CurlReport r{};
+  r[0] = kCurlReportId;
+  for (int f = 0; f < kFingers; ++f) {
+    wire::put_le16(r, 1 + 2 * static_cast<std::size_t>(f), curl_to_int(finger_curl(pose, f)));
+  }
+  return r;
+}
+
+Decoded decode_report(std::span<const std::uint8_t> report) {
+  if (report.empty()) return DecodeError{0, "empty report"};
+  const std::size_t want = report_size(report[0]);
+  if (want == 0) return DecodeError{0, "unknown report id " + std::to_string(report[0])};
+  if (report.size() != want) {
+    return DecodeError{report.size() < want ? report.size() : want,
+                       "report " + std::to_string(report[0]) + " has " +
+                           std::to_string(report.size()) + " bytes, expected " +
+                           std::to_string(want)};
+  }
+  if (report[0] == kCurlReportId) {
+    DecodedCurl c;
+    for (int f = 0; f < kFingers; ++f) {
+      const std::size_t at = 1 + 2 * static_cast<std::size_t>(f);
+      const std::uint16_t v = wire::get_le16(report, at);
+      if (v > kMaxCount) return DecodeError{at, "curl " + std::to_string(v) + " above 4095"};
+      c.curl[static_cast<std::size_t>(f)] = v;
+    }
+    return c;
+  }
+  DecodedPose p;
+  for (int j = 0; j < kJoints; ++j) {
+    const std::size_t at = kPoseAnglesAt + 2 * static_cast<std::size_t>(j);
+    const auto cd = static_cast<std::int16_t>(wire::get_le16(report, at));
+    if (cd < -wire::kCentidegMax || cd > wire::kCentidegMax) {
+      return DecodeError{at, "angle " + std::to_string(cd) + " outside +-18000 centidegrees"};
+    }
+    p.angle_deg[static_cast<std::size_t>(j)] = wire::from_centideg(cd);
+  }
+  for (int m = 0; m < kMaxMotionsOut; ++m) {
+    const std::size_t at = kPoseRatiosAt + 2 * static_cast<std::size_t>(m);
+    const std::uint16_t q = wire::get_le16(report, at);
+    if (q > wire::kRatioScale)
+      return DecodeError{at, "ratio " + std::to_string(q) + " above 10000"};
+    p.ratio[static_cast<std::size_t>(m)] = static_cast<float>(q) / wire::kRatioScale;
+  }
+  p.motion_count = report[kPoseMotionCountAt];
+  if (p.motion_count > kMaxMotionsOut) {
+    return DecodeError{kPoseMotionCountAt,
+                       "motion count " + std::to_string(p.motion_count) + " above 8"};
+  }
+  p.status = report[kPoseStatusAt];
+  p.seq = wire::get_le16(report, kPoseSeqAt);
+  return p;
+}
+
+}  // namespace glovebridge::hal::hid

@@ -1,0 +1,109 @@
+#include "glovebridge/hal/outputs/opengloves_codec.hpp"
+
+#include "glovebridge/hal/outputs/finger_curl.hpp"
+
+namespace glovebridge::hal::opengloves {
+
+std::array<std::array<std::uint16_t, 4>, kFingers> joint_values(const Pose& pose) {
+  std::array<std::array<std::uint16_t, 4>, kFingers> out{};
+  for (int f = 0; f < kFingers; ++f) {
+    const std::uint16_t a = curl_to_int(joint_curl(pose, 3 * f + 0), kMaxAnalog);
+    const std::uint16_t b = curl_to_int(joint_curl(pose, 3 * f + 1), kMaxAnalog);
+    const std::uint16_t c = curl_to_int(joint_curl(pose, 3 * f + 2), kMaxAnalog);
+    auto& j = out[static_cast<std::size_t>(f)];
+    if (f == 0) {
+      // Thumb: bones metacarpal (CMC), proximal (MCP), distal (IP), tip (follows IP).
+      j = {a, b, c, c};
+    } else {
+      // Finger: the metacarpal bone has no joint of ours; it follows the MCP,
+      // then proximal (MCP), middle (PIP), distal (DIP).
+      j = {a, a, b, c};
+    }
+  }
+  return out;
+}
+
+std::array<std::uint16_t, kFingers> finger_values(const Pose& pose) {
+  std::array<std::uint16_t, kFingers> out{};
+  for (int f = 0; f < kFingers; ++f) {
+    out[static_cast<std::size_t>(f)] = curl_to_int(finger_curl(pose, f), kMaxAnalog);
+  }
+  return out;
+}
+
+std::string encode_line(const Pose& pose, bool joints) {
+  const auto whole = finger_values(pose);
+  const auto parts = joint_values(pose);
+  std::string s;
+  s.reserve(160);
+  for (int f = 0; f < kFingers; ++f) {
+    const char key = static_cast<char>('A' + f);
+    s += key;
+    s += std::to_string(whole[static_cast<std::size_t>(f)]);
+    if (!joints) continue;
+    for (int j = 0; j < 4; ++j) {
+      s += '(';
+      s += key;
+      s += 'A';
+      s += static_cast<char>('A' + j);
+      s += ')';
+      s += std::to_string(parts[static_cast<std::size_t>(f)][static_cast<std::size_t>(j)]);
+    }
+  }
+  s += '\n';
+  return s;
+}
+
+std::string info_reply(Hand hand, int firmware_version) {
+  return "(ZV)" + std::to_string(firmware_version) + "(ZG)" +
+         std::to_string(kDeviceTypeLucidGloves) + "(ZH)" + std::to_string(static_cast<int>(hand)) +
+         "\n";
+}
+
+std::optional<std::map<std::string, int>> parse_line(std::string_view line, std::string& error) {
+  std::map<std::string, int> out;
+  std::size_t i = 0;
+  auto is_key = [](char c) { return c >= 'A' && c <= 'Z'; };
+  while (i < line.size()) {
+    const char c = line[i];
+    if (c == '\n' || c == '\r') {
+      ++i;
+      continue;
+    }
+    std::string key;
+    if (c == '(') {
+      const std::size_t start = i;
+      ++i;
+      while (i < line.size() && is_key(line[i])) ++i;
+      if (i >= line.size() || line[i] != ')' || i == start + 1) {
+        error = "column " + std::to_string(start + 1) + ": unterminated or empty (KEY)";
+        return std::nullopt;
+      }
+      ++i;
+      key = std::string(line.substr(start, i - start));
+    } else if (is_key(c)) {
+      key = std::string(1, c);
+      ++i;
+    } else {
+      error =
+          "column " + std::to_string(i + 1) + ": unexpected character '" + std::string(1, c) + "'";
+      return std::nullopt;
+    }
+    int value = -1;  // a key with no digits (a button) reads as -1
+    if (i < line.size() && line[i] >= '0' && line[i] <= '9') {
+      value = 0;
+      while (i < line.size() && line[i] >= '0' && line[i] <= '9') {
+        if (value > 100000000) {
+          error = "column " + std::to_string(i + 1) + ": value too long";
+          return std::nullopt;
+        }
+        value = value * 10 + (line[i] - '0');
+        ++i;
+      }
+    }
+    out[key] = value;
+  }
+  return out;
+}
+
+}  // namespace glovebridge::hal::opengloves

@@ -1,0 +1,175 @@
+#include "glovebridge/hal/outputs/opengloves_sink.hpp"
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace glovebridge::hal {
+namespace {
+
+// Raw 8N1 at 115200: no echo, no line editing, no CR/LF translation. On a PTY
+// the speed is only nominal, but setting it keeps one code path.
+int make_raw(int fd) {
+  termios t{};
+  if (::tcgetattr(fd, &t) != 0) return errno;
+  ::cfmakeraw(&t);
+  ::cfsetispeed(&t, B115200);
+  ::cfsetospeed(&t, B115200);
+  t.c_cflag |= CLOCAL | CREAD;
+  if (::tcsetattr(fd, TCSANOW, &t) != 0) return errno;
+  return 0;
+}
+
+}  // namespace
+
+OpenGlovesSink::OpenGlovesSink(OpenGlovesOptions options, const Clock& clock)
+    : opt_(std::move(options)), clock_(clock) {
+  if (opt_.create_pty) {
+    fd_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+    if (fd_ < 0 || ::grantpt(fd_) != 0 || ::unlockpt(fd_) != 0) {
+      const int err = errno;
+      close_fd();
+      throw std::runtime_error(std::string("opengloves: cannot create a pty: ") +
+                               std::strerror(err));
+    }
+    char name[128];
+    if (::ptsname_r(fd_, name, sizeof name) != 0) {
+      close_fd();
+      throw std::runtime_error("opengloves: ptsname failed");
+    }
+    reader_path_ = name;
+    // The line discipline settings live on the slave; set them there once so the
+    // reader gets raw bytes even if it never configures the port itself.
+    const int slave = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
+    if (slave >= 0) {
+      make_raw(slave);
+      ::close(slave);
+    }
+    if (!opt_.pty_link.empty()) {
+      ::unlink(opt_.pty_link.c_str());
+      if (::symlink(name, opt_.pty_link.c_str()) != 0) {
+        const int err = errno;
+        close_fd();
+        throw std::runtime_error("opengloves: cannot link " + opt_.pty_link + " -> " + name + ": " +
+                                 std::strerror(err));
+      }
+    }
+  } else {
+    reader_path_ = opt_.device;
+    open_device();  // a missing device is retried later, like a replugged adapter
+  }
+}
+
+OpenGlovesSink::~OpenGlovesSink() {
+  close_fd();
+  if (opt_.create_pty && !opt_.pty_link.empty()) ::unlink(opt_.pty_link.c_str());
+}
+
+void OpenGlovesSink::close_fd() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+int OpenGlovesSink::open_device() {
+  last_open_try_us_ = clock_.now_us();
+  fd_ = ::open(opt_.device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) return errno;
+  if (::isatty(fd_)) make_raw(fd_);
+  return 0;
+}
+
+void OpenGlovesSink::publish(const Pose& pose) {
+  if (have_next_) ++stats_.dropped;
+  next_line_ = opengloves::encode_line(pose, opt_.joints);
+  have_next_ = true;
+  poll();
+}
+
+void OpenGlovesSink::poll() {
+  if (fd_ < 0) {
+    if (opt_.create_pty) return;
+    if (clock_.now_us() - last_open_try_us_ < opt_.reopen_interval_us) return;
+    if (open_device() != 0) return;
+  }
+  read_requests();
+  flush();
+}
+
+void OpenGlovesSink::read_requests() {
+  char buf[256];
+  for (;;) {
+    const ssize_t n = ::read(fd_, buf, sizeof buf);
+    if (n <= 0) {
+      // EAGAIN: nothing to read. EIO on a PTY master: no reader has the slave
+      // open right now, which is normal between SteamVR sessions.
+      if (n < 0 && errno != EAGAIN && errno != EIO && !opt_.create_pty) {
+        ++stats_.errors;
+        close_fd();
+      }
+      return;
+    }
+    in_.append(buf, static_cast<std::size_t>(n));
+    std::size_t nl;
+    while ((nl = in_.find_first_of("\r\n")) != std::string::npos) {
+      const std::string line = in_.substr(0, nl);
+      in_.erase(0, nl + 1);
+      if (line.empty()) continue;
+      if (line == "Z") {
+        ++counters_.info_requests;
+        reply_ = opengloves::info_reply(opt_.hand);
+      } else {
+        ++counters_.ignored_lines;
+      }
+    }
+    if (in_.size() > 1024) in_.clear();  // a runaway line without newline: not the driver
+  }
+}
+
+void OpenGlovesSink::flush() {
+  while (fd_ >= 0) {
+    if (in_progress_.empty()) {
+      if (!reply_.empty()) {
+        in_progress_.swap(reply_);
+        reply_.clear();
+      } else if (have_next_) {
+        in_progress_.swap(next_line_);
+        have_next_ = false;
+        ++stats_.sent;  // counted when started: the remainder always follows
+      } else {
+        return;
+      }
+    }
+    const ssize_t n = ::write(fd_, in_progress_.data(), in_progress_.size());
+    if (n == static_cast<ssize_t>(in_progress_.size())) {
+      in_progress_.clear();
+      continue;
+    }
+    if (n > 0) {
+      ++counters_.partial_writes;
+      in_progress_.erase(0, static_cast<std::size_t>(n));
+      return;
+    }
+    if (n < 0 && errno == EAGAIN) return;
+    if (n < 0 && errno == EIO && opt_.create_pty) return;  // no reader: keep the master
+    ++stats_.errors;
+    in_progress_.clear();
+    if (!opt_.create_pty) close_fd();  // unplugged adapter: reopen later
+    return;
+  }
+}
+
+std::string OpenGlovesSink::describe() const {
+  std::string s = "opengloves -> " + reader_path_;
+  if (opt_.create_pty)
+    s += " (pty" + (opt_.pty_link.empty() ? "" : ", link " + opt_.pty_link) + ")";
+  if (fd_ < 0) s += " (not open)";
+  return s;
+}
+
+}  // namespace glovebridge::hal

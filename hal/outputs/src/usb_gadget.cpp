@@ -1,0 +1,139 @@
+#include "glovebridge/hal/outputs/usb_gadget.hpp"
+
+#include <sys/sysmacros.h>
+#include <usbg/function/hid.h>
+#include <usbg/usbg.h>
+
+#include <memory>
+#include <vector>
+
+namespace glovebridge::hal {
+namespace {
+
+// usbg_state owns every handle the library gives out.
+struct StateCloser {
+  void operator()(usbg_state* s) const { usbg_cleanup(s); }
+};
+using State = std::unique_ptr<usbg_state, StateCloser>;
+
+[[noreturn]] void fail(const std::string& what, int rc) {
+  throw GadgetError("usb gadget: " + what + ": " + usbg_strerror(static_cast<usbg_error>(rc)));
+}
+
+State open_state(const GadgetConfig& c) {
+  usbg_state* s = nullptr;
+  const int rc = usbg_init(c.configfs.c_str(), &s);
+  if (rc != USBG_SUCCESS) {
+    fail("cannot open configfs at " + c.configfs +
+             " (is it mounted and is the libcomposite module loaded?)",
+         rc);
+  }
+  return State(s);
+}
+
+bool remove_existing(usbg_state* s, const std::string& name) {
+  usbg_gadget* g = usbg_get_gadget(s, name.c_str());
+  if (g == nullptr) return false;
+  // Unbinding first makes the host see a clean disconnect; a gadget that is not
+  // bound answers with an error we can ignore.
+  usbg_disable_gadget(g);
+  const int rc = usbg_rm_gadget(g, USBG_RM_RECURSE);
+  if (rc != USBG_SUCCESS) fail("cannot remove gadget " + name, rc);
+  return true;
+}
+
+std::string create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) {
+  remove_existing(s, c.name);
+
+  usbg_gadget_attrs g_attrs{};
+  g_attrs.bcdUSB = 0x0200;
+  g_attrs.bDeviceClass = 0;  // class per interface
+  g_attrs.bMaxPacketSize0 = 64;
+  g_attrs.idVendor = c.vendor_id;
+  g_attrs.idProduct = c.product_id;
+  g_attrs.bcdDevice = 0x0100;
+  std::string manufacturer = c.manufacturer, product = c.product, serial = c.serial;
+  usbg_gadget_strs g_strs{manufacturer.data(), product.data(), serial.data()};
+
+  usbg_gadget* g = nullptr;
+  int rc = usbg_create_gadget(s, c.name.c_str(), &g_attrs, &g_strs, &g);
+  if (rc != USBG_SUCCESS) fail("cannot create gadget " + c.name, rc);
+
+  // The kernel copies the descriptor when it is written; the library wants a
+  // mutable pointer, so hand it a copy.
+  const auto desc = hid::report_descriptor();
+  std::vector<char> desc_copy(desc.begin(), desc.end());
+  usbg_f_hid_attrs f_attrs{};
+  f_attrs.protocol = 0;  // none (not a boot keyboard or mouse)
+  f_attrs.subclass = 0;  // no boot interface
+  f_attrs.report_length = static_cast<unsigned>(hid::kMaxReportSize);
+  f_attrs.report_desc.desc = desc_copy.data();
+  f_attrs.report_desc.len = static_cast<unsigned>(desc_copy.size());
+
+  usbg_function* f = nullptr;
+  rc = usbg_create_function(g, USBG_F_HID, "usb0", &f_attrs, &f);
+  if (rc != USBG_SUCCESS) {
+    usbg_rm_gadget(g, USBG_RM_RECURSE);
+    fail("cannot create the hid function (is usb_f_hid available?)", rc);
+  }
+
+  std::string label = "glovebridge";
+  usbg_config_attrs c_attrs{};
+  c_attrs.bmAttributes = 0x80;                                        // bus powered
+  c_attrs.bMaxPower = static_cast<std::uint8_t>(c.max_power_ma / 2);  // in 2 mA units
+  usbg_config_strs c_strs{label.data()};
+  usbg_config* cfg = nullptr;
+  rc = usbg_create_config(g, 1, "c", &c_attrs, &c_strs, &cfg);
+  if (rc == USBG_SUCCESS) rc = usbg_add_config_function(cfg, "hid.usb0", f);
+  if (rc != USBG_SUCCESS) {
+    usbg_rm_gadget(g, USBG_RM_RECURSE);
+    fail("cannot create the configuration", rc);
+  }
+
+  usbg_udc* udc = c.udc.empty() ? usbg_get_first_udc(s) : usbg_get_udc(s, c.udc.c_str());
+  if (udc == nullptr) {
+    usbg_rm_gadget(g, USBG_RM_RECURSE);
+    throw GadgetError("usb gadget: no USB device controller " +
+                      (c.udc.empty() ? std::string("found in /sys/class/udc") : "named " + c.udc) +
+                      " (on a PC for testing: modprobe dummy_hcd)");
+  }
+  rc = usbg_enable_gadget(g, udc);
+  if (rc != USBG_SUCCESS) {
+    usbg_rm_gadget(g, USBG_RM_RECURSE);
+    fail("cannot bind the gadget to its UDC", rc);
+  }
+  udc_name = usbg_get_udc_name(udc);
+
+  dev_t dev{};
+  rc = usbg_f_hid_get_dev(usbg_to_hid_function(f), &dev);
+  if (rc != USBG_SUCCESS) fail("cannot read the hid function's device number", rc);
+  return "/dev/hidg" + std::to_string(minor(dev));
+}
+
+}  // namespace
+
+std::string gadget_up(const GadgetConfig& config) {
+  State s = open_state(config);
+  std::string udc;
+  return create(config, s.get(), udc);
+}
+
+bool gadget_down(const GadgetConfig& config) {
+  State s = open_state(config);
+  return remove_existing(s.get(), config.name);
+}
+
+UsbHidGadget::UsbHidGadget(GadgetConfig config) : config_(std::move(config)) {
+  State s = open_state(config_);
+  device_path_ = create(config_, s.get(), udc_);
+}
+
+UsbHidGadget::~UsbHidGadget() {
+  try {
+    gadget_down(config_);
+  } catch (const GadgetError&) {
+    // Nothing sensible to do while unwinding; the next start removes a stale gadget.
+  }
+}
+
+}  // namespace glovebridge::hal

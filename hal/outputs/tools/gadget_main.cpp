@@ -1,0 +1,73 @@
+// glovebridge-gadget: create or remove the glovebridge USB HID gadget through
+// configfs, for init scripts and tests (the bridge can also manage it itself
+// with `sink hid-gadget manage=yes`).
+//
+//   glovebridge-gadget up [--udc NAME] [--vid 0x1d6b] [--pid 0x0104] [--name glovebridge]
+//   glovebridge-gadget down [--name glovebridge]
+//   glovebridge-gadget descriptor            # print the report descriptor as hex
+//
+// Exit codes: 0 ok, 1 failure (message on stderr), 2 usage; `down` with no gadget is 0.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "glovebridge/hal/outputs/hid_report.hpp"
+#include "glovebridge/hal/outputs/usb_gadget.hpp"
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: glovebridge-gadget up|down|descriptor [--udc NAME] [--vid N] [--pid N]\n"
+               "                          [--name NAME] [--configfs PATH] [--serial S]\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace glovebridge::hal;
+  if (argc < 2) return usage();
+  const std::string cmd = argv[1];
+  GadgetConfig c;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 >= argc) return usage();
+    const std::string v = argv[++i];
+    if (a == "--udc") {
+      c.udc = v;
+    } else if (a == "--vid") {
+      c.vendor_id = static_cast<std::uint16_t>(std::strtoul(v.c_str(), nullptr, 0));
+    } else if (a == "--pid") {
+      c.product_id = static_cast<std::uint16_t>(std::strtoul(v.c_str(), nullptr, 0));
+    } else if (a == "--name") {
+      c.name = v;
+    } else if (a == "--configfs") {
+      c.configfs = v;
+    } else if (a == "--serial") {
+      c.serial = v;
+    } else {
+      return usage();
+    }
+  }
+  try {
+    if (cmd == "up") {
+      std::printf("%s\n", gadget_up(c).c_str());
+      return 0;
+    }
+    if (cmd == "down") {
+      if (!gadget_down(c)) std::fprintf(stderr, "no gadget named %s\n", c.name.c_str());
+      return 0;
+    }
+    if (cmd == "descriptor") {
+      for (auto b : hid::report_descriptor()) std::printf("%02x", b);
+      std::printf("\n");
+      return 0;
+    }
+  } catch (const GadgetError& e) {
+    std::fprintf(stderr, "glovebridge-gadget: %s\n", e.what());
+    return 1;
+  }
+  return usage();
+}
