@@ -1,0 +1,27 @@
+# tests/outputs: the sinks' encoders, write policies and simulator stand-ins.
+add_executable(outputs_tests
+  hid_report_test.cpp
+  hid_sink_test.cpp
+  can_codec_test.cpp
+  can_sink_test.cpp
+  opengloves_test.cpp)
+target_link_libraries(outputs_tests PRIVATE glovebridge_hal_outputs GTest::gtest_main util)
+gtest_discover_tests(outputs_tests DISCOVERY_TIMEOUT 30)
+
+# The DBC against the encoder, through an independent decoder (canmatrix).
+add_executable(outputs_can_dbc_gen can_dbc_gen.cpp)
+target_link_libraries(outputs_can_dbc_gen PRIVATE glovebridge_hal_outputs)
+add_test(NAME outputs.can_dbc_canmatrix
+         COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:outputs_can_dbc_gen>
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/can_dbc_check.py
+                 -DDBC=${GLOVEBRIDGE_DBC} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/dbc
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_dbc_check.cmake)
+
+# can-utils' own log2asc must read the candump logs the sink writes (classic and FD).
+find_program(LOG2ASC log2asc)
+if(LOG2ASC)
+  add_test(NAME outputs.candump_log2asc
+           COMMAND sh -c "${LOG2ASC} -I dbc/classic.log vcan0 | grep -c ' Rx ' | grep -qx 416 && ${LOG2ASC} -I dbc/fd.log vcan0 | grep -c 'CANFD' | grep -qx 64"
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(outputs.candump_log2asc PROPERTIES DEPENDS outputs.can_dbc_canmatrix)
+endif()

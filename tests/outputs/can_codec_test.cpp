@@ -1,0 +1,174 @@
+// The CAN frame layout and the candump log format.
+#include "glovebridge/hal/outputs/can_codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include "glovebridge/hal/outputs/candump.hpp"
+#include "glovebridge/hal/outputs/finger_curl.hpp"
+#include "test_poses.hpp"
+
+namespace glovebridge::hal {
+namespace {
+
+void expect_same(const can::DecodedPose& d, const Pose& p) {
+  EXPECT_EQ(d.seq, p.seq & 0xffff);
+  EXPECT_EQ(d.status, p.status);
+  EXPECT_EQ(d.motion_count, p.motion_count);
+  for (int j = 0; j < kJoints; ++j) EXPECT_NEAR(d.angle_deg[j], p.angle_deg[j], 0.0051f) << j;
+  for (int m = 0; m < p.motion_count; ++m) EXPECT_NEAR(d.ratio[m], p.ratio[m], 0.0026f) << m;
+  for (int f = 0; f < kFingers; ++f) EXPECT_NEAR(d.curl[f], finger_curl(p, f), 0.0026f) << f;
+}
+
+std::optional<can::DecodedPose> feed_all(can::Decoder& dec, const can::FrameSet& fs) {
+  std::optional<can::DecodedPose> out;
+  for (int i = 0; i < fs.count; ++i) {
+    std::string err;
+    auto r = dec.feed(fs.frames[i], &err);
+    EXPECT_TRUE(err.empty()) << err;
+    if (r) {
+      EXPECT_FALSE(out.has_value()) << "two poses from one frame set";
+      out = r;
+    }
+  }
+  return out;
+}
+
+TEST(CanCodec, ClassicFramesRoundTrip) {
+  can::Layout l;
+  can::Decoder dec(l);
+  for (std::uint32_t n = 0; n < 300; ++n) {
+    const Pose p = testing::make_pose(n, 1 + static_cast<int>(n % 8));
+    const auto fs = can::encode_pose(p, l);
+    EXPECT_EQ(fs.count, p.motion_count > 4 ? 7 : 6);
+    EXPECT_EQ(fs.frames[fs.count - 1].id, l.base_id) << "status frame must be last";
+    const auto d = feed_all(dec, fs);
+    ASSERT_TRUE(d.has_value()) << n;
+    expect_same(*d, p);
+  }
+  EXPECT_EQ(dec.stats().poses, 300u);
+  EXPECT_EQ(dec.stats().incomplete, 0u);
+}
+
+TEST(CanCodec, FdSingleFrameRoundTripsWithExtendedIds) {
+  can::Layout l{0x18FF0000u, true, true, true};
+  can::Decoder dec(l);
+  for (std::uint32_t n = 0; n < 100; ++n) {
+    const Pose p = testing::make_pose(n, 1 + static_cast<int>(n % 8));
+    const auto fs = can::encode_pose(p, l);
+    ASSERT_EQ(fs.count, 1);
+    EXPECT_TRUE(fs.frames[0].fd);
+    EXPECT_TRUE(fs.frames[0].brs);
+    EXPECT_EQ(fs.frames[0].len, 48);
+    EXPECT_EQ(fs.frames[0].id, l.base_id + can::kFdPoseOffset);
+    const auto d = feed_all(dec, fs);
+    ASSERT_TRUE(d.has_value());
+    EXPECT_TRUE(d->fd);
+    expect_same(*d, p);
+  }
+}
+
+TEST(CanCodec, DocumentedBytesOfAFingerFrame) {
+  Pose p;
+  p.seq = 0x1A2;
+  p.angle_deg[3] = 90.0f;  // index mcp: 9000 = 0x2328
+  p.angle_deg[4] = -1.0f;  // index pip: -100 = 0xFF9C
+  p.angle_deg[5] = 35.0f;  // index dip: 3500 = 0x0DAC
+  const auto fs = can::encode_pose(p, can::Layout{});
+  const CanFrame& f = fs.frames[1];  // index
+  EXPECT_EQ(f.id, 0x302u);
+  const std::uint8_t want[8] = {0x28,
+                                0x23,
+                                0x9C,
+                                0xFF,
+                                0xAC,
+                                0x0D,
+                                static_cast<std::uint8_t>(curl_to_int(finger_curl(p, 1), 200)),
+                                0xA2};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(f.data[i], want[i]) << "byte " << i;
+}
+
+TEST(CanCodec, AMissingFingerFrameMakesThePoseIncomplete) {
+  can::Layout l;
+  can::Decoder dec(l);
+  auto fs = can::encode_pose(testing::make_pose(5), l);
+  for (int i = 0; i < fs.count; ++i) {
+    if (i == 2) continue;  // middle finger lost on the bus
+    EXPECT_FALSE(dec.feed(fs.frames[i]).has_value());
+  }
+  EXPECT_EQ(dec.stats().incomplete, 1u);
+  // The next whole pose decodes again.
+  EXPECT_TRUE(feed_all(dec, can::encode_pose(testing::make_pose(6), l)).has_value());
+}
+
+TEST(CanCodec, MalformedFramesAreSkippedAndCounted) {
+  can::Layout l;
+  can::Decoder dec(l);
+  CanFrame f;
+  f.id = 0x301;
+  f.len = 5;
+  std::string err;
+  EXPECT_FALSE(dec.feed(f, &err).has_value());
+  EXPECT_NE(err.find("expected 8"), std::string::npos) << err;
+  f.len = 8;
+  f.data[0] = 0xFF;
+  f.data[1] = 0x7F;  // 32767 centidegrees
+  EXPECT_FALSE(dec.feed(f, &err).has_value());
+  EXPECT_EQ(err.rfind("byte 0:", 0), 0u) << err;
+  CanFrame other;
+  other.id = 0x123;
+  dec.feed(other);
+  EXPECT_EQ(dec.stats().malformed, 2u);
+  EXPECT_EQ(dec.stats().foreign, 1u);
+}
+
+TEST(CanCodec, LayoutMustFitTheIdWidth) {
+  EXPECT_THROW(can::check_layout({0x7F8, false, false, false}), std::invalid_argument);
+  EXPECT_NO_THROW(can::check_layout({0x7F7, false, false, false}));
+  EXPECT_NO_THROW(can::check_layout({0x7F8, true, false, false}));
+}
+
+TEST(Candump, FormatsAndParsesClassicExtendedAndFd) {
+  CandumpRecord r;
+  r.t_us = 1436509052249713ull;
+  r.iface = "vcan0";
+  r.frame.id = 0x123;
+  r.frame.len = 4;
+  r.frame.data = {0x11, 0x22, 0x33, 0x44};
+  EXPECT_EQ(format_candump(r), "(1436509052.249713) vcan0 123#11223344");
+  r.frame.extended = true;
+  r.frame.id = 0x18FF0008;
+  EXPECT_EQ(format_candump(r), "(1436509052.249713) vcan0 18FF0008#11223344");
+  r.frame.fd = true;
+  r.frame.brs = true;
+  r.frame.len = 12;
+  EXPECT_EQ(format_candump(r), "(1436509052.249713) vcan0 18FF0008##1112233440000000000000000");
+  CandumpRecord back;
+  std::string err;
+  ASSERT_TRUE(parse_candump(format_candump(r), back, err)) << err;
+  EXPECT_EQ(back.t_us, r.t_us);
+  EXPECT_EQ(back.iface, "vcan0");
+  EXPECT_EQ(back.frame.id, r.frame.id);
+  EXPECT_TRUE(back.frame.extended && back.frame.fd && back.frame.brs);
+  EXPECT_EQ(back.frame.len, 12);
+  EXPECT_EQ(back.frame.data, r.frame.data);
+}
+
+TEST(Candump, BadLinesNameTheColumn) {
+  CandumpRecord r;
+  std::string err;
+  EXPECT_FALSE(parse_candump("1436509052.249713 vcan0 123#11", r, err));
+  EXPECT_EQ(err, "column 1: expected '(' starting the timestamp");
+  EXPECT_FALSE(parse_candump("(1436509052.2497) vcan0 123#11", r, err));
+  EXPECT_EQ(err.rfind("column 17:", 0), 0u) << err;
+  EXPECT_FALSE(parse_candump("(1436509052.249713) vcan0 1234#11", r, err));
+  EXPECT_EQ(err, "column 27: identifier must have 3 or 8 hex digits");
+  EXPECT_FALSE(parse_candump("(1436509052.249713) vcan0 123#1G", r, err));
+  EXPECT_EQ(err, "column 32: bad hex digit in the data");
+  EXPECT_FALSE(parse_candump("(1436509052.249713) vcan0 123#112233445566778899", r, err));
+  EXPECT_FALSE(parse_candump("(1436509052.249713) vcan0 123##0112233445566778899", r, err));
+  EXPECT_NE(err.find("not a valid CAN FD length"), std::string::npos) << err;
+  EXPECT_FALSE(parse_candump("(1436509052.249713) vcan0 123#R", r, err));
+}
+
+}  // namespace
+}  // namespace glovebridge::hal

@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Decodes the CAN sink's candump logs with the project's DBC through canmatrix
+(an independent decoder) and compares every signal with the poses that were sent.
+
+usage: can_dbc_check.py glovebridge.dbc DIR   (DIR from outputs_can_dbc_gen)
+
+The log lines are parsed here with a regular expression, not with the project's
+parser; the expected curls are computed from the table in docs/OPENGLOVES.md."""
+import json
+import logging
+import re
+import sys
+
+logging.disable(logging.WARNING)  # canmatrix warns about optional formats it lacks
+import canmatrix.formats  # noqa: E402
+
+FULL_CURL = [50, 60, 80] + [90, 100, 70] * 4
+FINGERS = [("Thumb", ["Cmc", "Mcp", "Ip"])] + [
+    (f, ["Mcp", "Pip", "Dip"]) for f in ("Index", "Middle", "Ring", "Little")]
+LINE = re.compile(r"^\((\d+)\.(\d{6})\) (\S+) ([0-9A-F]{3}|[0-9A-F]{8})#(#[0-9A-F])?([0-9A-F]*)$")
+
+
+def curl(angles, finger):
+    c = [min(max(angles[3 * finger + j] / FULL_CURL[3 * finger + j], 0.0), 1.0) for j in range(3)]
+    return sum(c) / 3
+
+
+def read_log(path):
+    frames = []
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            m = LINE.match(line.rstrip("\n"))
+            if not m:
+                sys.exit(f"{path}:{n}: not a candump log line: {line!r}")
+            frames.append((int(m.group(4), 16), m.group(5) is not None, bytes.fromhex(m.group(6))))
+    return frames
+
+
+def main():
+    db = canmatrix.formats.loadp_flat(sys.argv[1])
+    work = sys.argv[2]
+    poses = [json.loads(l) for l in open(f"{work}/poses.jsonl")]
+    failures = []
+
+    def check(what, got, want, tol):
+        if abs(got - want) > tol:
+            failures.append(f"{what}: decoded {got}, sent {want}")
+
+    # Classic: gather each pose's frames until its status frame (sent last).
+    pending, decoded = {}, []
+    for can_id, fd, data in read_log(f"{work}/classic.log"):
+        frame = db.frame_by_id(canmatrix.ArbitrationId(can_id))
+        if frame is None or fd:
+            sys.exit(f"classic log: frame 0x{can_id:X} not in the DBC")
+        if len(data) != frame.size:
+            sys.exit(f"classic log: 0x{can_id:X} has {len(data)} bytes, DBC says {frame.size}")
+        values = {k: float(v.raw_value * v.signal.factor + v.signal.offset)
+                  for k, v in frame.decode(data).items()}
+        pending.update(values)
+        if frame.name == "GB_Status":
+            decoded.append(pending)
+            pending = {}
+    if len(decoded) != len(poses):
+        sys.exit(f"classic: {len(decoded)} poses decoded, {len(poses)} sent")
+    for got, want in zip(decoded, poses):
+        tag = f"classic seq {want['seq']}"
+        check(f"{tag} Seq", got["Seq"], want["seq"] & 0xFFFF, 0)
+        check(f"{tag} Status", got["Status"], want["status"], 0)
+        check(f"{tag} MotionCount", got["MotionCount"], want["motion_count"], 0)
+        for k, (finger, joints) in enumerate(FINGERS):
+            for j, joint in enumerate(joints):
+                check(f"{tag} {finger}{joint}", got[finger + joint], want["angles"][3 * k + j], 0.0051)
+            check(f"{tag} {finger}Curl", got[finger + "Curl"], curl(want["angles"], k), 0.0026)
+            check(f"{tag} {finger}Seq8", got[finger + "Seq8"], want["seq"] & 0xFF, 0)
+        for m, r in enumerate(want["ratios"]):
+            check(f"{tag} Ratio{m}", got[f"Ratio{m}"], r, 0.0026)
+
+    fd_frames = read_log(f"{work}/fd.log")
+    if len(fd_frames) != len(poses):
+        sys.exit(f"fd: {len(fd_frames)} frames, {len(poses)} poses sent")
+    for (can_id, fd, data), want in zip(fd_frames, poses):
+        frame = db.frame_by_id(canmatrix.ArbitrationId(can_id))
+        if frame is None or not fd or not frame.is_fd or len(data) != frame.size:
+            sys.exit(f"fd log: 0x{can_id:X} does not match an FD frame of the DBC")
+        got = {k: float(v.raw_value * v.signal.factor + v.signal.offset)
+               for k, v in frame.decode(data).items()}
+        tag = f"fd seq {want['seq']}"
+        check(f"{tag} Seq", got["Seq"], want["seq"] & 0xFFFF, 0)
+        check(f"{tag} MotionCount", got["MotionCount"], want["motion_count"], 0)
+        for k, (finger, joints) in enumerate(FINGERS):
+            for j, joint in enumerate(joints):
+                check(f"{tag} {finger}{joint}", got[finger + joint], want["angles"][3 * k + j], 0.0051)
+            check(f"{tag} {finger}Curl", got[finger + "Curl"], curl(want["angles"], k), 0.0026)
+        for m, r in enumerate(want["ratios"]):
+            check(f"{tag} Ratio{m}", got[f"Ratio{m}"], r, 0.0026)
+
+    if failures:
+        print("\n".join(failures[:40]))
+        sys.exit(f"{len(failures)} signal mismatches")
+    print(f"ok: {len(poses)} classic and {len(poses)} FD poses decoded with the DBC match what was sent")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,192 @@
+// The OpenGloves alpha encoding, and the sink on real PTYs (both the one the
+// sink creates and one opened by path), including the "Z" info request.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/outputs/finger_curl.hpp"
+#include "glovebridge/hal/outputs/opengloves_sink.hpp"
+#include "glovebridge/hal/outputs/output_factory.hpp"
+#include "test_poses.hpp"
+
+namespace glovebridge::hal {
+namespace {
+
+TEST(OpenGlovesCodec, StraightAndFullyCurledHands) {
+  Pose open;
+  EXPECT_EQ(opengloves::encode_line(open, false), "A0B0C0D0E0\n");
+  Pose fist;
+  for (int j = 0; j < kJoints; ++j) fist.angle_deg[j] = kFullCurlDeg[j] + 10.0f;
+  EXPECT_EQ(opengloves::encode_line(fist, false), "A4095B4095C4095D4095E4095\n");
+  const std::string line = opengloves::encode_line(fist, true);
+  EXPECT_EQ(line.rfind("A4095(AAA)4095(AAB)4095(AAC)4095(AAD)4095B4095(BAA)4095", 0), 0u) << line;
+}
+
+TEST(OpenGlovesCodec, JointsFollowTheDocumentedBoneMapping) {
+  Pose p;
+  p.angle_deg[0] = 25.0f;   // thumb cmc: 25/50 = 0.5
+  p.angle_deg[1] = 15.0f;   // thumb mcp: 15/60 = 0.25
+  p.angle_deg[2] = 60.0f;   // thumb ip: 60/80 = 0.75
+  p.angle_deg[3] = 45.0f;   // index mcp: 45/90 = 0.5
+  p.angle_deg[4] = 100.0f;  // index pip: 1
+  p.angle_deg[5] = -5.0f;   // index dip: hyperextended -> 0
+  std::string err;
+  const auto kv = opengloves::parse_line(opengloves::encode_line(p, true), err);
+  ASSERT_TRUE(kv.has_value()) << err;
+  auto at = [&](const char* k) { return kv->at(k); };
+  EXPECT_EQ(at("(AAA)"), 2048);  // round(0.5 * 4095)
+  EXPECT_EQ(at("(AAB)"), 1024);
+  EXPECT_EQ(at("(AAC)"), 3071);
+  EXPECT_EQ(at("(AAD)"), 3071);  // tip follows ip
+  EXPECT_EQ(at("(BAA)"), 2048);  // metacarpal follows mcp
+  EXPECT_EQ(at("(BAB)"), 2048);
+  EXPECT_EQ(at("(BAC)"), 4095);
+  EXPECT_EQ(at("(BAD)"), 0);
+  EXPECT_EQ(at("A"), 2048);  // mean of 0.5, 0.25, 0.75
+  EXPECT_EQ(at("B"), 2048);  // mean of 0.5, 1, 0
+  EXPECT_EQ(kv->size(), 25u);
+}
+
+TEST(OpenGlovesCodec, InfoReplyAndParseErrors) {
+  EXPECT_EQ(opengloves::info_reply(opengloves::Hand::left), "(ZV)1(ZG)0(ZH)0\n");
+  EXPECT_EQ(opengloves::info_reply(opengloves::Hand::right, 7), "(ZV)7(ZG)0(ZH)1\n");
+  std::string err;
+  EXPECT_FALSE(opengloves::parse_line("A12(AB", err).has_value());
+  EXPECT_EQ(err, "column 4: unterminated or empty (KEY)");
+  EXPECT_FALSE(opengloves::parse_line("A12 B3", err).has_value());
+  EXPECT_EQ(err, "column 4: unexpected character ' '");
+}
+
+// Reads one line from `fd` (blocking up to 2 s in total).
+std::string read_line(int fd) {
+  std::string s;
+  char c;
+  for (int waited = 0; waited < 2000;) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 50) <= 0) {
+      waited += 50;
+      continue;
+    }
+    if (::read(fd, &c, 1) != 1) break;
+    s += c;
+    if (c == '\n') return s;
+  }
+  return s;
+}
+
+BoardEntry sink_line(const std::string& line) {
+  return parse_board("board t\nsource x\nsink " + line + "\n", "test.board").entries.back();
+}
+
+TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
+  const std::string link = ::testing::TempDir() + "/og-" + std::to_string(::getpid());
+  auto sink = make_output_sink(sink_line("opengloves pty=yes hand=left link=" + link));
+  ASSERT_NE(sink, nullptr);
+  const int fd = ::open(link.c_str(), O_RDWR | O_NOCTTY);
+  ASSERT_GE(fd, 0) << "cannot open the pty through " << link;
+  termios t{};
+  ASSERT_EQ(::tcgetattr(fd, &t), 0);
+  EXPECT_EQ(::cfgetospeed(&t), static_cast<speed_t>(B115200));
+  EXPECT_EQ(t.c_lflag & ICANON, 0u) << "the line must be raw";
+
+  for (std::uint32_t n = 0; n < 20; ++n) {
+    const Pose p = testing::make_pose(n);
+    sink->publish(p);
+    const std::string line = read_line(fd);
+    EXPECT_EQ(line, opengloves::encode_line(p, true));
+    std::string err;
+    const auto kv = opengloves::parse_line(line, err);
+    ASSERT_TRUE(kv.has_value()) << err;
+    for (int f = 0; f < kFingers; ++f) {
+      EXPECT_EQ(kv->at(std::string(1, static_cast<char>('A' + f))), curl_to_int(finger_curl(p, f)));
+    }
+  }
+  ASSERT_EQ(::write(fd, "Z\n", 2), 2);  // what the driver sends to ask for info
+  for (int i = 0; i < 100; ++i) {
+    sink->poll();
+    pollfd pf{fd, POLLIN, 0};
+    if (::poll(&pf, 1, 10) > 0) break;
+  }
+  EXPECT_EQ(read_line(fd), "(ZV)1(ZG)0(ZH)0\n");
+  ::close(fd);
+  sink.reset();
+  EXPECT_NE(::access(link.c_str(), F_OK), 0) << "the link should go with the sink";
+}
+
+TEST(OpenGlovesSink, SlowReaderNeverStallsNorTearsALine) {
+  int master = -1, slave = -1;
+  char name[128];
+  ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+  ManualClock clock;
+  OpenGlovesOptions o;
+  o.device = name;
+  OpenGlovesSink sink(o, clock);
+  const std::uint32_t total = 3000;  // ~400 KB: far more than the pty buffers
+  for (std::uint32_t n = 0; n < total; ++n) sink.publish(testing::make_pose(n));
+  EXPECT_GT(sink.stats().dropped, 0u) << "the pty never filled: the test proves nothing";
+  // Now read everything (the master side reads what the sink wrote to the slave).
+  std::string all;
+  char buf[4096];
+  for (int idle = 0; idle < 5;) {
+    sink.poll();
+    pollfd pf{master, POLLIN, 0};
+    if (::poll(&pf, 1, 20) <= 0) {
+      ++idle;
+      continue;
+    }
+    const ssize_t n = ::read(master, buf, sizeof buf);
+    if (n <= 0) break;
+    all.append(buf, static_cast<std::size_t>(n));
+  }
+  std::size_t lines = 0, start = 0, nl;
+  while ((nl = all.find('\n', start)) != std::string::npos) {
+    std::string err;
+    EXPECT_TRUE(opengloves::parse_line(all.substr(start, nl - start), err).has_value()) << err;
+    EXPECT_EQ(all[start], 'A') << "torn line at byte " << start;
+    start = nl + 1;
+    ++lines;
+  }
+  EXPECT_EQ(start, all.size()) << "a partial line was left";
+  EXPECT_EQ(lines, sink.stats().sent);
+  EXPECT_EQ(sink.stats().sent + sink.stats().dropped, total);
+  EXPECT_EQ(all.substr(all.rfind('\n', all.size() - 2) + 1),
+            opengloves::encode_line(testing::make_pose(total - 1), true))
+      << "the last line must be the newest pose";
+  ::close(master);
+  ::close(slave);
+}
+
+TEST(OutputFactory, UnknownTypesAndBadOptions) {
+  EXPECT_EQ(make_output_sink(sink_line("json")), nullptr);
+  auto msg = [](const std::string& line) {
+    try {
+      make_output_sink(sink_line(line));
+    } catch (const BoardError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(msg("opengloves pty=yes hand=middle"),
+            "test.board:3: sink opengloves: hand=middle is not left or right");
+  EXPECT_EQ(msg("opengloves"),
+            "test.board:3: sink opengloves: give exactly one of device= or pty=yes");
+  EXPECT_EQ(msg("hid-file path=/tmp/a socket=/tmp/b"),
+            "test.board:3: sink hid-file: give exactly one of path= or socket=");
+  EXPECT_EQ(
+      msg("can-log path=/tmp/x base=0x7FC"),
+      "test.board:3: sink can-log: CAN base id 0x7FC leaves no room for its 9 ids in 11 bits");
+  EXPECT_EQ(msg("can-log path=/tmp/x fd=maybe"),
+            "test.board:3: sink can-log: fd=maybe is not yes or no");
+  EXPECT_EQ(msg("can-log path=/tmp/x colour=red"),
+            "test.board:3: sink can-log: unknown option colour=");
+  EXPECT_EQ(msg("hid-gadget manage=yes configfs=/nonexistent")
+                .rfind("test.board:3: sink hid-gadget: usb gadget: cannot open configfs", 0),
+            0u);
+}
+
+}  // namespace
+}  // namespace glovebridge::hal

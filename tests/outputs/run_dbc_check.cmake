@@ -1,0 +1,10 @@
+# Runs the generator, then the canmatrix check, failing on either.
+file(MAKE_DIRECTORY ${WORK})
+execute_process(COMMAND ${GEN} ${WORK} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "outputs_can_dbc_gen failed: ${rc}")
+endif()
+execute_process(COMMAND /usr/bin/python3 ${CHECK} ${DBC} ${WORK} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "can_dbc_check.py failed: ${rc}")
+endif()
