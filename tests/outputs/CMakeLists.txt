@@ -6,7 +6,7 @@ add_executable(outputs_tests
   can_sink_test.cpp
   opengloves_test.cpp)
 target_link_libraries(outputs_tests PRIVATE glovebridge_hal_outputs GTest::gtest_main util)
-gtest_discover_tests(outputs_tests DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(outputs_tests TEST_PREFIX "outputs." DISCOVERY_TIMEOUT 30)
 
 # The DBC against the encoder, through an independent decoder (canmatrix).
 add_executable(outputs_can_dbc_gen can_dbc_gen.cpp)
@@ -25,3 +25,17 @@ if(LOG2ASC)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(outputs.candump_log2asc PROPERTIES DEPENDS outputs.can_dbc_canmatrix)
 endif()
+
+# The real glovectl hid/can subcommands, in a glovectl of their own, driven
+# end to end with glovebridge-emit by a POSIX shell script.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HIDAPI_HIDRAW REQUIRED IMPORTED_TARGET hidapi-hidraw)
+add_executable(glovectl_outputs glovectl_outputs_main.cpp
+  ${PROJECT_SOURCE_DIR}/host_tools/glovectl/cmd_hid.cpp
+  ${PROJECT_SOURCE_DIR}/host_tools/glovectl/cmd_can.cpp)
+target_link_libraries(glovectl_outputs PRIVATE glovebridge_hal_outputs CLI11::CLI11 PkgConfig::HIDAPI_HIDRAW)
+add_test(NAME outputs.cli_roundtrip
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_roundtrip.sh $<TARGET_FILE:glovebridge-emit>
+                 $<TARGET_FILE:glovectl_outputs> $<TARGET_FILE:glovebridge-gadget>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli)

@@ -1,5 +1,7 @@
 #include "glovebridge/hal/outputs/hid_report.hpp"
 
+#include <cstdio>
+
 #include "glovebridge/hal/outputs/finger_curl.hpp"
 #include "glovebridge/hal/outputs/wire_units.hpp"
 
@@ -79,6 +81,24 @@ constexpr std::uint8_t kDescriptor[] = {
 }  // namespace
 
 std::span<const std::uint8_t> report_descriptor() { return kDescriptor; }
+
+std::optional<std::string> compare_descriptor(std::span<const std::uint8_t> got) {
+  const auto want = report_descriptor();
+  const std::size_t n = got.size() < want.size() ? got.size() : want.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (got[i] != want[i]) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "byte %zu: device 0x%02X, expected 0x%02X", i, got[i],
+                    want[i]);
+      return std::string(buf);
+    }
+  }
+  if (got.size() != want.size()) {
+    return "length: device " + std::to_string(got.size()) + " bytes, expected " +
+           std::to_string(want.size());
+  }
+  return std::nullopt;
+}
 
 std::size_t report_size(std::uint8_t report_id) {
   switch (report_id) {

@@ -66,6 +66,11 @@ using Decoded = std::variant<DecodedPose, DecodedCurl, DecodeError>;
 // Decodes one input report (first byte = report id). Never throws.
 Decoded decode_report(std::span<const std::uint8_t> report);
 
+// Compares a descriptor read from a device with report_descriptor(). Returns
+// std::nullopt when equal, else where they first differ ("byte 12: device 0x26,
+// expected 0x16", or a length difference).
+std::optional<std::string> compare_descriptor(std::span<const std::uint8_t> got);
+
 // Length of the report with this id, or 0 for an unknown id (used to split a
 // byte stream of concatenated reports, as the file stand-in writes them).
 std::size_t report_size(std::uint8_t report_id);

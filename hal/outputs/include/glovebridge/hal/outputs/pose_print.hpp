@@ -1,0 +1,34 @@
+#pragma once
+// One decoded pose as a JSON line or a human-readable line, the same for
+// every decoder (`glovectl hid`, `glovectl can`), so scripts parse one shape:
+//   {"seq":12,"status":1,"motion_count":3,"angles":[...15],"ratios":[...],"curl":[...5]}
+// Angles in degrees (2 decimals), ratios and curls 0..1 (4 decimals).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "glovebridge/hal/outputs/can_codec.hpp"
+#include "glovebridge/hal/outputs/hid_report.hpp"
+
+namespace glovebridge::hal {
+
+struct PrintablePose {
+  std::uint32_t seq = 0;
+  std::uint8_t status = 0;
+  std::uint8_t motion_count = 0;
+  std::array<float, kJoints> angle_deg{};
+  std::array<float, kMaxMotionsOut> ratio{};
+  std::optional<std::array<float, kFingers>> curl;
+  std::string source;  // "hid" or "can" or "canfd"
+};
+
+PrintablePose printable(const hid::DecodedPose& p);
+PrintablePose printable(const can::DecodedPose& p);
+
+std::string to_json_line(const PrintablePose& p);
+std::string to_text_line(const PrintablePose& p);
+// "ok,calibrating" from the status bits (empty for 0).
+std::string status_names(std::uint8_t status);
+
+}  // namespace glovebridge::hal

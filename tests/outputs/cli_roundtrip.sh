@@ -1,0 +1,54 @@
+#!/bin/sh
+# End-to-end through the real programs: glovebridge-emit drives a sink's
+# simulator stand-in, glovectl decodes what came out, compare_jsonl.py checks it.
+# Runs under a plain POSIX/busybox shell; the same steps work on a real kernel
+# with the real sinks (see docs/HID.md and docs/CAN.md).
+# usage: cli_roundtrip.sh EMIT GLOVECTL GADGET_TOOL WORKDIR
+set -eu
+emit=$1 glovectl=$2 gadget=$3 work=$4
+here=$(cd "$(dirname "$0")" && pwd)
+py=/usr/bin/python3
+mkdir -p "$work"
+cd "$work"
+rm -f hid.bin can.log canfd.log sent-*.jsonl got-*.jsonl hid.sock
+
+echo "--- hid-file: emit -> file -> glovectl hid --file"
+"$emit" --sink "hid-file path=$work/hid.bin" --count 120 --rate 2000 --linger-ms 0 --json > sent-hid.jsonl
+"$glovectl" hid --file hid.bin --json > got-hid.jsonl
+$py "$here/compare_jsonl.py" sent-hid.jsonl got-hid.jsonl 0.00006 1.0
+
+echo "--- hid-file socket: emit -> unix datagram socket -> glovectl hid --socket"
+"$glovectl" hid --socket "$work/hid.sock" --json --count 50 --timeout-ms 3000 > got-sock.jsonl &
+reader=$!
+i=0
+while [ ! -S hid.sock ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
+"$emit" --sink "hid-file socket=$work/hid.sock" --count 50 --rate 200 --json > sent-sock.jsonl
+wait $reader
+$py "$here/compare_jsonl.py" sent-sock.jsonl got-sock.jsonl 0.00006 0.9
+
+echo "--- can-log: emit -> candump log -> glovectl can (stdin)"
+"$emit" --sink "can-log path=$work/can.log iface=vcan0" --count 100 --rate 2000 --linger-ms 0 --json > sent-can.jsonl
+"$glovectl" can --json < can.log > got-can.jsonl
+$py "$here/compare_jsonl.py" sent-can.jsonl got-can.jsonl 0.0026 1.0
+
+echo "--- can-log fd extended: emit -> candump log -> glovectl can --extended --base"
+"$emit" --sink "can-log path=$work/canfd.log fd=yes extended=yes base=0x18FF0000" --count 100 --rate 2000 --linger-ms 0 --json > sent-canfd.jsonl
+"$glovectl" can --json --extended --base 0x18FF0000 < canfd.log > got-canfd.jsonl
+$py "$here/compare_jsonl.py" sent-canfd.jsonl got-canfd.jsonl 0.0026 1.0
+
+echo "--- a bad log line is reported with its line and column, and skipped"
+{ head -n 3 can.log; echo "(1.5) vcan0 301#00"; tail -n +4 can.log; } | "$glovectl" can --json > got-bad.jsonl 2> bad.err
+grep -q "stdin:4: column 5: expected 6 digits of microseconds (skipped)" bad.err
+grep -q '"bad_lines":1' bad.err
+
+echo "--- report descriptor check: equal passes, one changed byte fails with exit 3"
+"$gadget" descriptor | $py -c "import sys; sys.stdout.buffer.write(bytes.fromhex(sys.stdin.read().strip()))" > desc.bin
+"$glovectl" hid --check-descriptor desc.bin
+$py -c "import sys; b=bytearray(open('desc.bin','rb').read()); b[20]^=1; open('desc-bad.bin','wb').write(b)"
+set +e
+"$glovectl" hid --check-descriptor desc-bad.bin 2> desc.err
+rc=$?
+set -e
+[ $rc -eq 3 ] || { echo "expected exit 3, got $rc"; exit 1; }
+grep -q "byte 20" desc.err
+echo "all cli round trips passed"
