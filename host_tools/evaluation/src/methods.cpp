@@ -1,0 +1,136 @@
+#include "glovebridge/evaluation/methods.hpp"
+
+#include <stdexcept>
+
+#include "glovebridge/core/estimator.hpp"
+#include "glovebridge/model/compile.hpp"
+#include "glovebridge/reference/reference_estimator.hpp"
+
+namespace glovebridge::evaluation {
+namespace {
+
+struct Named {
+  EvalMethod method;
+  const char* name;
+};
+constexpr Named kMethods[] = {
+    {EvalMethod::equal_split, "equal-split"}, {EvalMethod::baseline, "baseline"},
+    {EvalMethod::linear, "linear"},           {EvalMethod::paper, "paper"},
+    {EvalMethod::paper_points, "paper-points"}, {EvalMethod::default_model, "default"},
+};
+
+class CoreEstimator final : public FrameEstimator {
+ public:
+  explicit CoreEstimator(const core::Model& m) : model_(m), estimator_(model_) {}
+  void step(const sim::CountVector& counts, Prediction& out) override {
+    core::Output o;
+    estimator_.step(counts, o);
+    for (std::size_t j = 0; j < out.angle.size(); ++j) out.angle[j] = o.angle[j].raw / 65536.0;
+    out.motion_count = o.motion_count;
+    for (std::size_t p = 0; p < out.ratio.size(); ++p)
+      out.ratio[p] = p < o.ratio.size() ? o.ratio[p].raw / 65536.0 : 0.0;
+  }
+
+ private:
+  core::Model model_;  // owned here: the core keeps a pointer to it
+  core::Estimator estimator_;
+};
+
+class ReferenceEstimator final : public FrameEstimator {
+ public:
+  explicit ReferenceEstimator(model::ModelSpec spec) : spec_(std::move(spec)) {}
+  void step(const sim::CountVector& counts, Prediction& out) override {
+    const reference::Output o = reference::estimate(spec_, counts);
+    out.angle = o.angle_deg;
+    out.motion_count = o.motion_count;
+    for (std::size_t p = 0; p < out.ratio.size(); ++p)
+      out.ratio[p] = p < o.ratio.size() ? o.ratio[p] : 0.0;
+  }
+
+ private:
+  model::ModelSpec spec_;
+};
+
+class LinearEstimator final : public FrameEstimator {
+ public:
+  LinearEstimator(fitting::LinearMap map, const model::Calibration& cal) : map_(std::move(map)), cal_(cal) {}
+  void step(const sim::CountVector& counts, Prediction& out) override {
+    const reference::Sensors s = reference::normalise(cal_, counts);
+    out.angle = map_.apply(s);
+    out.motion_count = 0;
+  }
+
+ private:
+  fitting::LinearMap map_;
+  model::Calibration cal_;
+};
+
+}  // namespace
+
+std::optional<EvalMethod> parse_method(const std::string& name) {
+  for (const auto& m : kMethods)
+    if (name == m.name) return m.method;
+  return std::nullopt;
+}
+
+const char* method_name(EvalMethod method) {
+  for (const auto& m : kMethods)
+    if (m.method == method) return m.name;
+  return "?";
+}
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> out;
+  for (const auto& m : kMethods) out.emplace_back(m.name);
+  return out;
+}
+
+bool needs_model(EvalMethod m) { return m != EvalMethod::equal_split && m != EvalMethod::linear; }
+
+model::ModelSpec spec_for(EvalMethod m, const model::ModelSpec& fitted) {
+  model::ModelSpec spec = fitted;
+  switch (m) {
+    case EvalMethod::equal_split:
+      spec.method = model::Method::baseline;
+      spec.baseline.a.fill(0.5);
+      spec.baseline.b.fill(0.0);
+      spec.baseline.c.fill(2.0 / 3.0);
+      spec.baseline.d.fill(0.0);
+      break;
+    case EvalMethod::baseline:
+      spec.method = model::Method::baseline;
+      break;
+    case EvalMethod::paper:
+    case EvalMethod::paper_points:
+      spec.method = model::Method::mixed;
+      spec.distance = m == EvalMethod::paper ? model::MixDistance::polyline : model::MixDistance::points;
+      spec.clamp_cubics = false;
+      spec.dip = model::DipCoupling{};  // 2/3, 0
+      break;
+    case EvalMethod::linear:
+    case EvalMethod::default_model:
+      break;
+  }
+  return spec;
+}
+
+std::unique_ptr<FrameEstimator> make_core_estimator(const model::ModelSpec& spec) {
+  const model::CompileResult compiled = model::compile(spec);
+  if (!compiled.ok()) {
+    std::string msg = "model '" + spec.name + "' does not compile for the core:";
+    for (const auto& e : compiled.errors) msg += "\n  " + e;
+    throw std::invalid_argument(msg);
+  }
+  return std::make_unique<CoreEstimator>(compiled.model);
+}
+
+std::unique_ptr<FrameEstimator> make_reference_estimator(const model::ModelSpec& spec) {
+  return std::make_unique<ReferenceEstimator>(spec);
+}
+
+std::unique_ptr<FrameEstimator> make_linear_estimator(const fitting::LinearMap& map,
+                                                      const model::Calibration& cal) {
+  return std::make_unique<LinearEstimator>(map, cal);
+}
+
+}  // namespace glovebridge::evaluation

@@ -1,0 +1,10 @@
+# Fitting models from joint recordings (glovectl fit, calibrate): host code, Eigen.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(glovebridge_fitting STATIC
+  src/calibration.cpp
+  src/dataset.cpp
+  src/fit.cpp
+  src/least_squares.cpp
+  src/resample.cpp)
+target_include_directories(glovebridge_fitting PUBLIC include)
+target_link_libraries(glovebridge_fitting PUBLIC glovebridge_model glovebridge_recording Eigen3::Eigen)

@@ -1,0 +1,91 @@
+#include "glovebridge/fitting/dataset.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "glovebridge/sim/joint_csv.hpp"
+#include "glovebridge/sim/sensor_model.hpp"
+
+namespace glovebridge::fitting {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+// "S3_harness_tied.csv" -> "harness_tied": the object, when files are by object.
+std::string label_from_file(const std::string& path, const std::string& subject) {
+  std::string stem = std::filesystem::path(path).stem().string();
+  if (!subject.empty() && stem.rfind(subject + "_", 0) == 0) stem = stem.substr(subject.size() + 1);
+  return stem;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> parse_motion_map(const std::string& text) {
+  std::map<std::string, std::string> map;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = std::min(text.find(',', start), text.size());
+    const std::string entry = trim(text.substr(start, comma - start));
+    start = comma + 1;
+    if (entry.empty()) {
+      if (comma == text.size()) break;
+      throw std::invalid_argument("--motions: empty entry in '" + text + "'");
+    }
+    const auto eq = entry.find('=');
+    const std::string from = trim(entry.substr(0, eq));
+    const std::string to = eq == std::string::npos ? from : trim(entry.substr(eq + 1));
+    if (from.empty() || to.empty())
+      throw std::invalid_argument("--motions: '" + entry + "' needs the form label=motion");
+    if (!map.emplace(from, to).second)
+      throw std::invalid_argument("--motions: label '" + from + "' is mapped twice");
+  }
+  return map;
+}
+
+std::vector<TrialData> load_trials(const std::string& path, const LabelOptions& labels) {
+  std::vector<TrialData> out;
+  for (const sim::Recording& rec : sim::read_recordings(path)) {
+    for (const sim::Trial& trial : rec.trials) {
+      std::string label =
+          labels.source == LabelSource::file ? label_from_file(rec.path, rec.subject) : trial.motion;
+      if (!labels.map.empty()) {
+        const auto it = labels.map.find(label);
+        if (it == labels.map.end()) continue;  // not chosen
+        label = it->second;
+      }
+      TrialData d;
+      d.subject = rec.subject;
+      d.motion = label;
+      d.origin = rec.path + ":" + std::to_string(trial.first_line);
+      d.number = trial.number;
+      d.t = trial.t;
+      d.joints.assign(trial.joints.begin(), trial.joints.end());
+      out.push_back(std::move(d));
+    }
+  }
+  return out;
+}
+
+Sensors sensors_of(const Joints& joints) { return sim::sensors_from_joints(joints); }
+
+std::vector<std::string> subjects_of(const std::vector<TrialData>& trials) {
+  std::set<std::string> s;
+  for (const auto& t : trials) s.insert(t.subject);
+  return {s.begin(), s.end()};
+}
+
+std::vector<std::string> motions_of(const std::vector<TrialData>& trials) {
+  std::set<std::string> s;
+  for (const auto& t : trials)
+    if (!t.motion.empty()) s.insert(t.motion);
+  return {s.begin(), s.end()};
+}
+
+}  // namespace glovebridge::fitting

@@ -1,0 +1,119 @@
+// glovectl eval: joint-angle error in degrees of a method against recordings,
+// through the simulated 5-sensor glove and the fixed-point core (or the double
+// reference), optionally leave-one-subject-out.
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "fit_cli.hpp"
+#include "glovebridge/evaluation/evaluate.hpp"
+#include "glovebridge/evaluation/report.hpp"
+#include "glovebridge/model/model_file.hpp"
+
+namespace glovebridge::glovectl {
+namespace {
+
+struct EvalArgs {
+  FitCli fit;  // how each fold's model is fitted when cross-validating
+  std::string model;
+  std::string train;  // `linear` without cross-validation: the data its map is fitted on
+  std::string method = "default";
+  std::string cross_validate;
+  bool reference = false;
+  bool json = false;
+  evaluation::EvalOptions eval;
+};
+
+void run(const EvalArgs& a) {
+  const auto method = evaluation::parse_method(a.method);
+  if (!method) throw std::invalid_argument("unknown method '" + a.method + "'");
+  const auto trials = fitting::load_trials(a.fit.data, a.fit.labels());
+  if (trials.empty()) throw std::invalid_argument(a.fit.data + ": no trials (after --motions)");
+
+  evaluation::RunOptions run;
+  run.method = *method;
+  run.reference = a.reference;
+  run.fit = a.fit.fit_options();
+  run.eval = a.eval;
+  run.eval.rate_hz = a.fit.rate_hz;
+
+  nlohmann::json report;
+  if (!a.cross_validate.empty()) {
+    if (!a.model.empty()) run.fit.calibration = model::read_model_file(a.model).calibration;
+    report = evaluation::folds_json(evaluation::cross_validate_subjects(trials, run));
+    report["protocol"] = "leave-one-subject-out";
+  } else {
+    if (a.model.empty() && evaluation::needs_model(*method))
+      throw std::invalid_argument("--model is required (or use --cross-validate subject)");
+    model::ModelSpec spec;
+    if (!a.model.empty()) spec = model::read_model_file(a.model);
+    else spec.calibration = run.fit.calibration;
+    std::vector<fitting::TrialData> train;
+    if (*method == evaluation::EvalMethod::linear) {
+      if (a.train.empty()) {
+        train = trials;
+      } else {
+        train = fitting::load_trials(a.train, a.fit.labels());
+      }
+    }
+    report = evaluation::metrics_json(evaluation::run_method(train, trials, &spec, run));
+    report["protocol"] = "model";
+    if (*method == evaluation::EvalMethod::linear)
+      report["linear_in_sample"] = a.train.empty();
+  }
+  report["method"] = evaluation::method_name(*method);
+  report["engine"] = *method == evaluation::EvalMethod::linear ? "host-double"
+                     : a.reference                             ? "reference"
+                                                               : "core";
+  report["noise_deg"] = a.eval.noise_deg;
+  report["gain_error"] = a.eval.gain_error;
+  report["offset_error_deg"] = a.eval.offset_error_deg;
+  report["rate_hz"] = a.fit.rate_hz;
+  report["data"] = a.fit.data;
+  if (a.json) {
+    std::cout << report.dump() << "\n";
+  } else {
+    std::cout << "method " << report["method"].get<std::string>() << " ("
+              << report["engine"].get<std::string>() << "), "
+              << report["protocol"].get<std::string>() << ", noise " << a.eval.noise_deg << " deg\n"
+              << evaluation::metrics_text(report);
+  }
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand("eval", "joint-angle error in degrees against recordings");
+  args->fit.add_to(*cmd);
+  cmd->add_option("--model", args->model,
+                  "model file to evaluate (with --cross-validate: only its calibration is used)")
+      ->check(CLI::ExistingFile);
+  std::string methods;
+  for (const auto& m : evaluation::method_names()) methods += (methods.empty() ? "" : ", ") + m;
+  cmd->add_option("--method", args->method, "one of: " + methods)
+      ->check(CLI::IsMember(evaluation::method_names()))
+      ->capture_default_str();
+  cmd->add_option("--cross-validate", args->cross_validate,
+                  "subject: fit on all subjects but one, test on it, for every subject")
+      ->check(CLI::IsMember({"subject"}));
+  cmd->add_option("--train", args->train,
+                  "linear without --cross-validate: fit its map on this data (default: the test data, "
+                  "reported as in-sample)");
+  cmd->add_option("--noise", args->eval.noise_deg, "Gaussian sensor noise, degrees (SD)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--gain-error", args->eval.gain_error,
+                  "SD of a per-trial, per-finger relative gain error (0.05 = 5 %)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--offset-error", args->eval.offset_error_deg,
+                  "SD of a per-trial, per-finger offset error, degrees")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->eval.seed, "noise seed")->capture_default_str();
+  cmd->add_flag("--reference", args->reference, "run the double reference instead of the fixed-point core");
+  cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace glovebridge::glovectl

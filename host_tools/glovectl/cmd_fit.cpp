@@ -1,0 +1,75 @@
+// glovectl fit: a model file from joint recordings (METHOD.md 3.2-3.3, eqs. 1-3).
+#include <ctime>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "fit_cli.hpp"
+#include "glovebridge/fitting/fit.hpp"
+#include "glovebridge/model/model_file.hpp"
+
+namespace glovebridge::glovectl {
+namespace {
+
+struct FitArgs {
+  FitCli fit;
+  std::string out;
+  std::string name = "fitted";
+  bool json = false;
+};
+
+std::string utc_date() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
+}
+
+void run(const FitArgs& a) {
+  const std::vector<fitting::TrialData> trials = fitting::load_trials(a.fit.data, a.fit.labels());
+  fitting::FitOptions options = a.fit.fit_options();
+  options.name = a.name;
+  const auto subjects = fitting::subjects_of(trials);
+  options.provenance = "glovectl fit " + a.fit.arguments() + " --out " + a.out + " --name " + a.name +
+                       "; " + std::to_string(trials.size()) + " trials, " +
+                       std::to_string(subjects.size()) + " subjects; " + utc_date();
+  const model::ModelSpec spec = fitting::fit_model(trials, options);
+  model::write_model_file(a.out, spec);
+  if (a.json) {
+    nlohmann::json j;
+    j["out"] = a.out;
+    j["trials"] = trials.size();
+    j["subjects"] = subjects;
+    nlohmann::json motions = nlohmann::json::object();
+    for (const auto& name : fitting::motions_of(trials)) {
+      int n = 0;
+      for (const auto& t : trials) n += t.motion == name ? 1 : 0;
+      motions[name] = n;
+    }
+    j["motions"] = motions;
+    j["points"] = options.points;
+    j["provenance"] = spec.provenance;
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "wrote " << a.out << ": " << spec.motions.size() << " motions from " << trials.size()
+              << " trials\n";
+  }
+}
+
+}  // namespace
+
+void add_fit_command(CLI::App& app) {
+  auto args = std::make_shared<FitArgs>();
+  CLI::App* cmd = app.add_subcommand("fit", "fit a model file from joint recordings");
+  args->fit.add_to(*cmd);
+  cmd->add_option("--out", args->out, "model file to write (atomically)")->required();
+  cmd->add_option("--name", args->name, "the model's name")->capture_default_str();
+  cmd->add_flag("--json", args->json, "print a JSON summary");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace glovebridge::glovectl

@@ -1,0 +1,32 @@
+#pragma once
+// The options `fit` and `eval --cross-validate` share: which data, which
+// motions, and how a model is fitted from them.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "glovebridge/fitting/dataset.hpp"
+#include "glovebridge/fitting/fit.hpp"
+
+namespace glovebridge::glovectl {
+
+struct FitCli {
+  std::string data;
+  std::string motions;               // --motions map text
+  std::string label_source = "column";
+  int points = 32;
+  std::string pairing = "pooled";
+  std::string dip = "paper";
+  std::string distance = "polyline";
+  double rate_hz = 100.0;
+  bool clamp = false;
+  std::string calibration_from;  // a model file whose eq. 4 calibration is kept
+
+  void add_to(CLI::App& cmd);
+  fitting::LabelOptions labels() const;
+  fitting::FitOptions fit_options() const;
+  // The options as a command line, for a model's provenance.
+  std::string arguments() const;
+};
+
+}  // namespace glovebridge::glovectl
