@@ -45,8 +45,13 @@ double parse_number(std::string_view cell, const std::string& path, int line,
   double v = 0;
   auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (cell.empty()) fail(path, line, column, "empty cell");
-  if (ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v))
-    fail(path, line, column, "'" + std::string(cell) + "' is not a number");
+  if (ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v)) {
+    // Built by appending: GCC 12's -Wrestrict misfires on "'" + std::string at -O2.
+    std::string why(1, '\'');
+    why.append(cell);
+    why.append("' is not a number");
+    fail(path, line, column, why);
+  }
   return v;
 }
 
