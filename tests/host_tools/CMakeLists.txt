@@ -1,0 +1,12 @@
+add_executable(host_tools_tests
+  test_least_squares.cpp
+  test_resample.cpp
+  test_fit.cpp
+  test_evaluate.cpp
+  test_calibration.cpp
+  test_glovectl_cli.cpp)
+target_link_libraries(host_tools_tests PRIVATE glovebridge_fitting glovebridge_evaluation
+                      glovebridge_model GTest::gtest_main)
+target_compile_definitions(host_tools_tests PRIVATE GLOVECTL_PATH="$<TARGET_FILE:glovectl>")
+add_dependencies(host_tools_tests glovectl)
+gtest_discover_tests(host_tools_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,171 @@
+#include "glovebridge/evaluation/evaluate.hpp"
+
+#include <gtest/gtest.h>
+
+#include "glovebridge/evaluation/report.hpp"
+#include "glovebridge/fitting/dataset.hpp"
+#include "synthetic.hpp"
+
+namespace glovebridge::evaluation {
+namespace {
+
+using testing::SynthMotion;
+using testing::TempDir;
+
+// Equal split holds exactly on the fingers when MCP = PIP and DIP = 2/3 PIP.
+SynthMotion equal_split_motion() {
+  SynthMotion m{"even", {0, 0, 0, 0, 0}, {80, 160, 170, 150, 140}, {}, 2.0 / 3.0, 0.0, 1.0};
+  for (auto& c : m.cubic) c = {0, 0.5, 0, 0};
+  return m;
+}
+
+std::vector<fitting::TrialData> load(const TempDir& dir) { return fitting::load_trials(dir.str(), {}); }
+
+TEST(Evaluate, EqualSplitIsExactOnEvenFingers) {
+  TempDir dir("even");
+  testing::write_recording(dir.file("S1_even.csv"), {equal_split_motion()}, 2, 200, 1.0);
+  const auto trials = load(dir);
+  RunOptions o;
+  o.method = EvalMethod::equal_split;
+  const Metrics m = run_method({}, trials, nullptr, o);
+  EXPECT_GT(m.frames, 150);
+  // Only the 12-bit quantisation (0.1 degree per count) is left on the fingers.
+  for (int g : {0, 1, 2}) EXPECT_LT(m.group[g].rms(), 0.1) << kGroupNames[g];
+  // The thumb: slot-literal split (CMC = S/2, MCP = S/2, IP = S/3) against the
+  // synthetic thumb (CMC = 0.2 S + 5, MCP = IP = S/2): far from exact.
+  EXPECT_GT(m.group[3].rms(), 5.0);
+  EXPECT_FALSE(m.has_ratios);
+  EXPECT_TRUE(metrics_json(m)["dominant_motion_accuracy"].is_null());
+}
+
+TEST(Evaluate, MetricsAgreeWithADirectComputation) {
+  TempDir dir("direct");
+  testing::write_recording(dir.file("S1_two.csv"), testing::two_motions(), 1, 50, 0.5);
+  auto trials = load(dir);
+  RunOptions o;
+  o.method = EvalMethod::equal_split;
+  o.eval.rate_hz = 0;  // frames = rows, so the direct computation below sees the same frames
+  const Metrics m = run_method({}, trials, nullptr, o);
+  double sq = 0, ab = 0;
+  long long n = 0;
+  for (const auto& t : trials)
+    for (const auto& row : t.joints) {
+      const auto s = fitting::sensors_of(row);
+      for (int f = 0; f < model::kFingers; ++f) {
+        const double q = std::round((s[f] + 100) / 0.1) * 0.1 - 100;  // the 12-bit reading
+        const double est[3] = {q / 2, q / 2, q / 3};
+        for (int k = 0; k < 3; ++k) {
+          const double e = est[k] - row[f * 3 + k];
+          sq += e * e;
+          ab += std::abs(e);
+          ++n;
+        }
+      }
+    }
+  EXPECT_EQ(m.overall.n, n);
+  EXPECT_NEAR(m.overall.rms(), std::sqrt(sq / n), 2e-3);  // Q16.16 output rounding
+  EXPECT_NEAR(m.overall.mae(), ab / n, 2e-3);
+}
+
+TEST(Evaluate, PaperMethodNamesTheRightMotionAndMatchesTheReference) {
+  TempDir dir("paper");
+  const auto motions = testing::two_motions();
+  testing::write_recording(dir.file("S1_a.csv"), motions, 3, 300, 1.0, 1);
+  const auto trials = load(dir);
+  RunOptions o;
+  o.method = EvalMethod::paper;
+  const Metrics core = run_method(trials, trials, nullptr, o);
+  ASSERT_TRUE(core.has_ratios);
+  // The two trajectories are far apart late in the trial: every late frame is
+  // nearest its own motion.
+  EXPECT_GT(core.dominant.frames, 0);
+  EXPECT_DOUBLE_EQ(core.dominant.share(), 1.0);
+  EXPECT_EQ(core.dominant_by_motion.size(), 2u);
+  o.reference = true;
+  const Metrics ref = run_method(trials, trials, nullptr, o);
+  EXPECT_EQ(ref.frames, core.frames);
+  EXPECT_NEAR(ref.overall.rms(), core.overall.rms(), 0.05);
+  EXPECT_DOUBLE_EQ(ref.dominant.share(), 1.0);
+  // The finger MCPs follow the generating cubics; what is left is blending
+  // with the other motion where the trajectories are close (the open hand).
+  EXPECT_LT(core.group[0].rms(), 5.0);
+}
+
+TEST(Evaluate, LinearIsExactOnAffineDataAndNoiseCosts) {
+  TempDir dir("lin");
+  auto m1 = equal_split_motion();
+  auto m2 = m1;
+  m2.name = "other";
+  m2.span = {30, 100, 20, 160, 60};
+  testing::write_recording(dir.file("S1_l.csv"), {m1, m2}, 2, 200, 1.0);
+  const auto trials = load(dir);
+  RunOptions o;
+  o.method = EvalMethod::linear;
+  const Metrics clean = run_method(trials, trials, nullptr, o);
+  EXPECT_LT(clean.overall.rms(), 0.1);
+  o.eval.noise_deg = 2.0;
+  const Metrics noisy = run_method(trials, trials, nullptr, o);
+  const Metrics again = run_method(trials, trials, nullptr, o);
+  EXPECT_GT(noisy.overall.rms(), 0.5);
+  EXPECT_DOUBLE_EQ(noisy.overall.rms(), again.overall.rms());  // the seed fixes the noise
+  o.eval.seed = 2;
+  EXPECT_NE(run_method(trials, trials, nullptr, o).overall.rms(), noisy.overall.rms());
+}
+
+TEST(CrossValidate, OneFoldPerSubjectAndEveryFrameOnce) {
+  TempDir dir("cv");
+  for (int s = 1; s <= 3; ++s)
+    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(), 2,
+                             60, 1.0, static_cast<unsigned>(s));
+  const auto trials = load(dir);
+  RunOptions o;
+  o.method = EvalMethod::paper;
+  const auto folds = cross_validate_subjects(trials, o);
+  ASSERT_EQ(folds.size(), 3u);
+  EXPECT_EQ(folds[0].name, "S1");
+  EXPECT_EQ(folds[2].name, "S3");
+  long long frames = 0;
+  for (const auto& f : folds) frames += f.metrics.frames;
+  o.eval = {};
+  EXPECT_EQ(frames, run_method(trials, trials, nullptr, o).frames);
+
+  const auto j = folds_json(folds);
+  ASSERT_EQ(j["folds"].size(), 3u);
+  double mean = 0;
+  for (const auto& f : j["folds"]) mean += f["overall_rms_deg"].get<double>() / 3;
+  EXPECT_NEAR(j["overall_rms_deg"].get<double>(), mean, 1e-12);
+  for (const char* key : {"overall_rms_deg", "joint_rms_deg", "group_rms_deg", "motion_rms_deg",
+                          "dominant_motion_accuracy", "frames", "folds", "pooled"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["joint_rms_deg"].size(), 15u);
+  EXPECT_TRUE(j["joint_rms_deg"].contains("little_dip"));
+
+  auto one = trials;
+  for (auto& t : one) t.subject = "S1";
+  EXPECT_THROW(cross_validate_subjects(one, o), std::invalid_argument);
+  one[0].subject.clear();
+  EXPECT_THROW(cross_validate_subjects(one, o), std::invalid_argument);
+}
+
+TEST(Methods, NamesRoundTripAndSpecsFollowThePaper) {
+  for (const auto& name : method_names()) {
+    const auto m = parse_method(name);
+    ASSERT_TRUE(m.has_value()) << name;
+    EXPECT_EQ(method_name(*m), name);
+  }
+  EXPECT_FALSE(parse_method("cubic").has_value());
+  model::ModelSpec fitted;
+  fitted.distance = model::MixDistance::points;
+  fitted.clamp_cubics = true;
+  fitted.dip.ratio.fill(0.3);
+  const auto paper = spec_for(EvalMethod::paper, fitted);
+  EXPECT_EQ(paper.distance, model::MixDistance::polyline);
+  EXPECT_FALSE(paper.clamp_cubics);
+  EXPECT_DOUBLE_EQ(paper.dip.ratio[1], 2.0 / 3.0);
+  EXPECT_EQ(spec_for(EvalMethod::paper_points, fitted).distance, model::MixDistance::points);
+  EXPECT_EQ(spec_for(EvalMethod::baseline, fitted).method, model::Method::baseline);
+  EXPECT_TRUE(spec_for(EvalMethod::default_model, fitted).clamp_cubics);  // kept as fitted
+}
+
+}  // namespace
+}  // namespace glovebridge::evaluation

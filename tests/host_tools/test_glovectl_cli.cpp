@@ -1,0 +1,134 @@
+// glovectl as a script drives it: exit codes, JSON on stdout, errors naming
+// the place, and model files written whole.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "glovebridge/model/model_file.hpp"
+#include "run_command.hpp"
+#include "synthetic.hpp"
+
+namespace glovebridge {
+namespace {
+
+using testing::run_command;
+using testing::TempDir;
+
+const std::string kGlovectl = GLOVECTL_PATH;
+
+TEST(GlovectlCli, FitThenEvalEveryMethod) {
+  TempDir dir("cli");
+  for (int s = 1; s <= 2; ++s)
+    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(), 2,
+                             80, 1.0, static_cast<unsigned>(s));
+  const std::string model = dir.file("m.gbm");
+  auto fit = run_command(kGlovectl + " fit --data " + dir.str() + " --out " + model +
+                         " --points 12 --pairing time --json");
+  ASSERT_EQ(fit.exit_code, 0) << fit.output;
+  const auto summary = nlohmann::json::parse(fit.output);
+  EXPECT_EQ(summary["trials"], 8);
+  const model::ModelSpec spec = model::read_model_file(model);
+  ASSERT_EQ(spec.motions.size(), 2u);
+  EXPECT_EQ(spec.motions[0].trajectory.size(), 12u);
+  EXPECT_NE(spec.provenance.find("--pairing time"), std::string::npos) << spec.provenance;
+
+  for (const char* method : {"equal-split", "baseline", "linear", "paper", "paper-points", "default"}) {
+    auto r = run_command(kGlovectl + " eval --model " + model + " --data " + dir.str() +
+                         " --method " + method + " --json");
+    ASSERT_EQ(r.exit_code, 0) << method << ": " << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["method"], method);
+    EXPECT_TRUE(j["overall_rms_deg"].is_number()) << method;
+    EXPECT_EQ(j["joint_rms_deg"].size(), 15u);
+    EXPECT_EQ(j["group_rms_deg"].size(), 4u);
+    EXPECT_TRUE(j["motion_rms_deg"].contains("grip"));
+    const bool mixes = std::string(method).rfind("paper", 0) == 0 || std::string(method) == "default";
+    EXPECT_EQ(j["dominant_motion_accuracy"].is_number(), mixes) << method;
+  }
+  auto cv = run_command(kGlovectl + " eval --data " + dir.str() +
+                        " --method paper --cross-validate subject --noise 2 --reference --json");
+  ASSERT_EQ(cv.exit_code, 0) << cv.output;
+  const auto j = nlohmann::json::parse(cv.output);
+  EXPECT_EQ(j["folds"].size(), 2u);
+  EXPECT_EQ(j["engine"], "reference");
+  EXPECT_EQ(j["noise_deg"], 2.0);
+
+  auto text = run_command(kGlovectl + " eval --model " + model + " --data " + dir.str());
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("overall        RMS"), std::string::npos) << text.output;
+}
+
+TEST(GlovectlCli, BadDataIsRefusedWithItsPlace) {
+  TempDir dir("clibad");
+  testing::write_recording(dir.file("S1_a.csv"), testing::two_motions(), 1, 10, 1.0);
+  // Spoil the index PIP of the third data row (line 4).
+  std::ifstream in(dir.file("S1_a.csv"));
+  std::string text, line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n == 4) {
+      std::size_t pos = 0;
+      for (int c = 0; c < 5; ++c) pos = line.find(',', pos) + 1;  // column 6 = index_pip
+      line = line.substr(0, pos) + "x1" + line.substr(line.find(',', pos));
+    }
+    text += line + "\n";
+  }
+  std::ofstream(dir.file("S1_a.csv")) << text;
+  auto r = run_command(kGlovectl + " fit --data " + dir.str() + " --out " + dir.file("m.gbm"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("S1_a.csv:4: column index_pip"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("m.gbm")));
+
+  std::ofstream(dir.file("S1_a.csv")) << "t,thumb_cmc\n0,1\n";
+  r = run_command(kGlovectl + " eval --data " + dir.str() + " --method linear --json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("S1_a.csv:1: column thumb_mcp: missing column"), std::string::npos) << r.output;
+
+  std::ofstream(dir.file("S1_a.csv")) << testing::header() << "\n";
+  r = run_command(kGlovectl + " eval --data " + dir.str() + " --method linear");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no data rows"), std::string::npos) << r.output;
+
+  r = run_command(kGlovectl + " eval --data " + dir.str() + " --method nonsense");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.exit_code, 1);  // a usage error, not a data error
+}
+
+TEST(GlovectlCli, CalibrateReplacesOnlyTheCalibration) {
+  TempDir dir("clical");
+  testing::write_recording(dir.file("S1_a.csv"), testing::two_motions(), 2, 60, 1.0);
+  const std::string model = dir.file("m.gbm");
+  ASSERT_EQ(run_command(kGlovectl + " fit --data " + dir.str() + " --out " + model).exit_code, 0);
+  const model::ModelSpec before = model::read_model_file(model);
+  std::ofstream(dir.file("r.csv")) << "mcp_deg,thumb,index,middle,ring,little\n"
+                                      "0,200,300,250,400,100\n30,500,700,550,800,400\n"
+                                      "60,800,1100,850,1200,700\n90,1100,1500,1150,1600,1000\n";
+  auto r = run_command(kGlovectl + " calibrate --readings " + dir.file("r.csv") + " --model " + model +
+                       " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(j["fingers"]["index"]["gain_deg_per_count"].get<double>(), 30.0 / 400, 1e-9);
+  const model::ModelSpec after = model::read_model_file(model);
+  EXPECT_NEAR(after.calibration.gain[0], 0.1, 1e-12);
+  EXPECT_NEAR(after.calibration.offset[0], -20, 1e-9);
+  EXPECT_NEAR(after.calibration.offset[1], -22.5, 1e-9);
+  EXPECT_EQ(model::format_model([&] {
+              auto s = after;
+              s.calibration = before.calibration;
+              return s;
+            }()),
+            model::format_model(before));
+  // No temporary left beside the model.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.str())) files += e.is_regular_file();
+  EXPECT_EQ(files, 3);
+
+  std::ofstream(dir.file("bad.csv")) << "mcp_deg,thumb,index,middle,ring,little\n0,1,2,3,4\n";
+  r = run_command(kGlovectl + " calibrate --readings " + dir.file("bad.csv") + " --model " + model);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("bad.csv:2:"), std::string::npos) << r.output;
+  EXPECT_EQ(model::format_model(model::read_model_file(model)), model::format_model(after));
+}
+
+}  // namespace
+}  // namespace glovebridge
