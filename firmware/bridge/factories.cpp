@@ -12,7 +12,7 @@
 #include "glovebridge/hal/inputs/source_factory.hpp"
 #endif
 #ifdef GLOVEBRIDGE_HAVE_OUTPUTS
-#include "glovebridge/hal/outputs/sink_factory.hpp"
+#include "glovebridge/hal/outputs/output_factory.hpp"
 #endif
 
 namespace glovebridge::bridge {
@@ -21,16 +21,19 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
                                               const model::ModelSpec& model,
                                               const hal::Clock& clock, const SourceOptions& opt) {
   hal::BoardEntry entry = board.source();
-  if (opt.fast) entry.options["realtime"] = "0";
-  if (opt.noise_deg >= 0) entry.options["noise_deg"] = std::to_string(opt.noise_deg);
   if (!opt.play_file.empty()) {
     // --play replaces whatever the board reads with a recording.
     entry.type = "sim-play";
-    entry.options.erase("period_s");
+    entry.options.clear();
+  }
+  // --fast and --noise concern the simulated glove only; a real glove keeps its options.
+  if (entry.type.rfind("sim-", 0) == 0) {
+    if (opt.fast) entry.options["realtime"] = "0";
+    if (opt.noise_deg >= 0) entry.options["noise_deg"] = std::to_string(opt.noise_deg);
   }
   if (auto s = sim::make_sim_source(entry, model.calibration, clock, opt.play_file)) return s;
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
-  if (auto s = hal::make_input_source(entry)) return s;
+  if (auto s = hal::make_input_source(board, entry)) return s;
 #endif
   throw hal::BoardError(entry.where() + ": source type '" + entry.type +
                         "' is not known to this build");
