@@ -14,7 +14,7 @@ import sys
 logging.disable(logging.WARNING)  # canmatrix warns about optional formats it lacks
 import canmatrix.formats  # noqa: E402
 
-FULL_CURL = [50, 60, 80] + [90, 100, 70] * 4
+FULL_CURL = [120, 50, 70] + [90, 100, 70] * 4
 FINGERS = [("Thumb", ["Cmc", "Mcp", "Ip"])] + [
     (f, ["Mcp", "Pip", "Dip"]) for f in ("Index", "Middle", "Ring", "Little")]
 LINE = re.compile(r"^\((\d+)\.(\d{6})\) (\S+) ([0-9A-F]{3}|[0-9A-F]{8})#(#[0-9A-F])?([0-9A-F]*)$")

@@ -28,9 +28,9 @@ TEST(OpenGlovesCodec, StraightAndFullyCurledHands) {
 
 TEST(OpenGlovesCodec, JointsFollowTheDocumentedBoneMapping) {
   Pose p;
-  p.angle_deg[0] = 25.0f;   // thumb cmc: 25/50 = 0.5
-  p.angle_deg[1] = 15.0f;   // thumb mcp: 15/60 = 0.25
-  p.angle_deg[2] = 60.0f;   // thumb ip: 60/80 = 0.75
+  p.angle_deg[0] = 60.0f;   // thumb cmc: 60/120 = 0.5
+  p.angle_deg[1] = 12.5f;   // thumb mcp: 12.5/50 = 0.25
+  p.angle_deg[2] = 52.5f;   // thumb ip: 52.5/70 = 0.75
   p.angle_deg[3] = 45.0f;   // index mcp: 45/90 = 0.5
   p.angle_deg[4] = 100.0f;  // index pip: 1
   p.angle_deg[5] = -5.0f;   // index dip: hyperextended -> 0
