@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "glovebridge/hal/board.hpp"
@@ -72,6 +73,35 @@ TEST(CanSink, FullQueueKeepsTheRestOfThePoseThenTheNewest) {
     const Pose p = testing::make_pose(d.seq);
     for (int j = 0; j < kJoints; ++j) EXPECT_NEAR(d.angle_deg[j], p.angle_deg[j], 0.0051f);
   }
+}
+
+TEST(CanSink, FdPosesCrossTheSocketAsCanfdFrames) {
+  Bus bus;
+  ManualClock clock;
+  can::Layout layout{0x100, false, true, true};
+  CanSink sink(make_fd_can_port(bus.writer, "socketpair"), layout, clock);
+  for (std::uint32_t n = 0; n < 5; ++n) sink.publish(testing::make_pose(n, 7));
+  std::uint8_t buf[CANFD_MTU + 8];
+  can::Decoder dec(layout);
+  int frames = 0;
+  for (;;) {
+    const ssize_t n = ::read(bus.reader, buf, sizeof buf);
+    if (n <= 0) break;
+    ASSERT_EQ(n, static_cast<ssize_t>(CANFD_MTU)) << "not a struct canfd_frame";
+    canfd_frame k;
+    std::memcpy(&k, buf, sizeof k);
+    EXPECT_EQ(k.can_id, 0x108u);
+    EXPECT_EQ(k.len, 48);
+    EXPECT_EQ(k.flags & CANFD_BRS, CANFD_BRS);
+    CanFrame f;
+    ASSERT_TRUE(from_kernel_frame(buf, static_cast<std::size_t>(n), f));
+    const auto p = dec.feed(f);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_EQ(p->seq, static_cast<std::uint16_t>(frames));
+    EXPECT_EQ(p->motion_count, 7);
+    ++frames;
+  }
+  EXPECT_EQ(frames, 5);
 }
 
 TEST(CanSink, LinkDownIsWaitedOutAndStreamingResumes) {

@@ -41,6 +41,27 @@ echo "--- a bad log line is reported with its line and column, and skipped"
 grep -q "stdin:4: column 5: expected 6 digits of microseconds (skipped)" bad.err
 grep -q '"bad_lines":1' bad.err
 
+echo "--- opengloves pty: emit -> its own pty (through a link) -> a reader"
+rm -f og.link og.txt
+"$emit" --sink "opengloves pty=yes link=$work/og.link" --count 200 --rate 100 > /dev/null &
+emitter=$!
+i=0
+while [ ! -e og.link ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
+$py -c "
+import os, sys
+fd = os.open('og.link', os.O_RDONLY | os.O_NOCTTY)
+data = b''
+while data.count(b'\\n') < 20:
+    chunk = os.read(fd, 4096)
+    if not chunk: break
+    data += chunk
+lines = data.split(b'\\n')[:20]
+for l in lines:
+    assert l[:1] == b'A' and b'(EAD)' in l, l
+print('ok: 20 whole OpenGloves lines read from the pty')
+"
+wait $emitter
+
 echo "--- report descriptor check: equal passes, one changed byte fails with exit 3"
 "$gadget" descriptor | $py -c "import sys; sys.stdout.buffer.write(bytes.fromhex(sys.stdin.read().strip()))" > desc.bin
 "$glovectl" hid --check-descriptor desc.bin
