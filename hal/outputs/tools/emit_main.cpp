@@ -43,12 +43,12 @@ void print_json(const Pose& p) {
   std::printf("{\"seq\":%u,\"t_us\":%llu,\"status\":%u,\"angles\":[", p.seq,
               static_cast<unsigned long long>(p.t_us), p.status);
   for (int j = 0; j < glovebridge::hal::kJoints; ++j) {
-    std::printf("%s%.2f", j ? "," : "",
+    std::printf("%s%.4f", j ? "," : "",
                 static_cast<double>(p.angle_deg[static_cast<std::size_t>(j)]));
   }
   std::printf("],\"ratios\":[");
   for (int m = 0; m < p.motion_count; ++m) {
-    std::printf("%s%.4f", m ? "," : "", static_cast<double>(p.ratio[static_cast<std::size_t>(m)]));
+    std::printf("%s%.6f", m ? "," : "", static_cast<double>(p.ratio[static_cast<std::size_t>(m)]));
   }
   std::printf("]}\n");
   std::fflush(stdout);
