@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "glovebridge/hal/board.hpp"
-#include "glovebridge/hal/outputs/output_factory.hpp"
+#include "glovebridge/hal/outputs/sink_factory.hpp"
 
 namespace {
 
