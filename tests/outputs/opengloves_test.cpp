@@ -117,6 +117,25 @@ TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
   EXPECT_NE(::access(link.c_str(), F_OK), 0) << "the link should go with the sink";
 }
 
+TEST(OpenGlovesSink, AReaderThatComesLateStartsWithTheNewestPose) {
+  ManualClock clock;
+  OpenGlovesOptions o;
+  o.create_pty = true;
+  OpenGlovesSink sink(o, clock);
+  for (std::uint32_t n = 0; n < 500; ++n) sink.publish(testing::make_pose(n));  // nobody reads
+  EXPECT_GT(sink.counters().unread_discarded, 0u);
+  const int fd = ::open(sink.reader_path().c_str(), O_RDWR | O_NOCTTY);
+  ASSERT_GE(fd, 0);
+  // What a reader finds on opening: at most the newest line, whole.
+  pollfd pf{fd, POLLIN, 0};
+  if (::poll(&pf, 1, 100) > 0) {
+    EXPECT_EQ(read_line(fd), opengloves::encode_line(testing::make_pose(499), true));
+  }
+  sink.publish(testing::make_pose(500));
+  EXPECT_EQ(read_line(fd), opengloves::encode_line(testing::make_pose(500), true));
+  ::close(fd);
+}
+
 TEST(OpenGlovesSink, SlowReaderNeverStallsNorTearsALine) {
   int master = -1, slave = -1;
   char name[128];

@@ -105,13 +105,19 @@ void OpenGlovesSink::read_requests() {
   char buf[256];
   for (;;) {
     const ssize_t n = ::read(fd_, buf, sizeof buf);
-    if (n <= 0) {
-      // EAGAIN: nothing to read. EIO on a PTY master: no reader has the slave
-      // open right now, which is normal between SteamVR sessions.
-      if (n < 0 && errno != EAGAIN && errno != EIO && !opt_.create_pty) {
-        ++stats_.errors;
-        close_fd();
+    if (n == 0) return;
+    if (n < 0) {
+      const int err = errno;
+      if (err == EAGAIN) return;
+      if (opt_.create_pty) {
+        // EIO on a PTY master: nobody has the slave open (normal between SteamVR
+        // sessions). Whatever waits in the PTY is stale: drop it, so the next
+        // reader starts with the newest pose and a whole line.
+        if (err == EIO) discard_unread();
+        return;
       }
+      ++stats_.errors;  // a tty that fails (adapter unplugged): reopen later
+      close_fd();
       return;
     }
     in_.append(buf, static_cast<std::size_t>(n));
@@ -131,6 +137,20 @@ void OpenGlovesSink::read_requests() {
   }
 }
 
+void OpenGlovesSink::discard_unread() {
+  if (lines_since_discard_ == 0 && in_progress_.empty()) return;
+  // What the master wrote sits in the slave's input queue, and only a flush on
+  // the slave side empties it (tcflush on the master does not).
+  const int slave = ::open(reader_path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (slave < 0) return;
+  ::tcflush(slave, TCIFLUSH);
+  ::close(slave);
+  counters_.unread_discarded += lines_since_discard_;
+  lines_since_discard_ = 0;
+  in_progress_.clear();  // its start was in what was just discarded
+  in_.clear();
+}
+
 void OpenGlovesSink::flush() {
   while (fd_ >= 0) {
     if (in_progress_.empty()) {
@@ -141,6 +161,7 @@ void OpenGlovesSink::flush() {
         in_progress_.swap(next_line_);
         have_next_ = false;
         ++stats_.sent;  // counted when started: the remainder always follows
+        ++lines_since_discard_;
       } else {
         return;
       }

@@ -35,6 +35,7 @@ struct OpenGlovesCounters {
   std::uint64_t info_requests = 0;  // "Z" lines answered
   std::uint64_t ignored_lines = 0;  // other lines from the driver (force feedback, haptics)
   std::uint64_t partial_writes = 0;
+  std::uint64_t unread_discarded = 0;  // pty: lines no reader took, dropped when none was there
 };
 
 class OpenGlovesSink final : public PoseSink {
@@ -56,6 +57,7 @@ class OpenGlovesSink final : public PoseSink {
   void read_requests();
   void flush();
   void close_fd();
+  void discard_unread();
 
   OpenGlovesOptions opt_;
   const Clock& clock_;
@@ -65,6 +67,7 @@ class OpenGlovesSink final : public PoseSink {
   std::string in_progress_;  // unsent tail of a line already started
   std::string next_line_;    // the newest pose's line, not started
   bool have_next_ = false;
+  std::uint64_t lines_since_discard_ = 0;
   std::string reply_;  // an info reply waiting to go (sent between lines)
   std::uint64_t last_open_try_us_ = 0;
   SinkStats stats_;
