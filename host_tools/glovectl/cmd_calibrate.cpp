@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -28,7 +27,8 @@ void run(const CalibrateArgs& a) {
     throw std::invalid_argument("give --model (updated in place) or --out");
   const auto readings = fitting::read_calibration_readings(a.readings);
   const fitting::CalibrationFit fit = fitting::fit_calibration(readings);
-  model::ModelSpec spec = a.model.empty() ? model::default_model() : model::read_model_file(a.model);
+  model::ModelSpec spec =
+      a.model.empty() ? model::default_model() : model::read_model_file(a.model);
   spec.calibration = fit.calibration;
   if (const std::string problem = model::validate(spec); !problem.empty())
     throw std::invalid_argument("calibrated model is not valid: " + problem);
@@ -54,7 +54,8 @@ void run(const CalibrateArgs& a) {
       std::printf("%-8s %12.6f %10.3f %10.3f\n", model::kFingerNames[fi], fit.calibration.gain[fi],
                   fit.calibration.offset[fi], fit.residual_rms_deg[fi]);
     }
-    std::printf("wrote %s (%zu readings at %zu angles)\n", out.c_str(), readings.size(), fit.angles.size());
+    std::printf("wrote %s (%zu readings at %zu angles)\n", out.c_str(), readings.size(),
+                fit.angles.size());
   }
   for (int f = 0; f < model::kFingers; ++f)
     if (fit.residual_rms_deg[static_cast<std::size_t>(f)] > a.warn_residual_deg)

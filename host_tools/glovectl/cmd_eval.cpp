@@ -3,7 +3,6 @@
 // reference), optionally leave-one-subject-out.
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -48,8 +47,10 @@ void run(const EvalArgs& a) {
     if (a.model.empty() && evaluation::needs_model(*method))
       throw std::invalid_argument("--model is required (or use --cross-validate subject)");
     model::ModelSpec spec;
-    if (!a.model.empty()) spec = model::read_model_file(a.model);
-    else spec.calibration = run.fit.calibration;
+    if (!a.model.empty())
+      spec = model::read_model_file(a.model);
+    else
+      spec.calibration = run.fit.calibration;
     std::vector<fitting::TrialData> train;
     if (*method == evaluation::EvalMethod::linear) {
       if (a.train.empty()) {
@@ -60,8 +61,7 @@ void run(const EvalArgs& a) {
     }
     report = evaluation::metrics_json(evaluation::run_method(train, trials, &spec, run));
     report["protocol"] = "model";
-    if (*method == evaluation::EvalMethod::linear)
-      report["linear_in_sample"] = a.train.empty();
+    if (*method == evaluation::EvalMethod::linear) report["linear_in_sample"] = a.train.empty();
   }
   report["method"] = evaluation::method_name(*method);
   report["engine"] = *method == evaluation::EvalMethod::linear ? "host-double"
@@ -99,9 +99,10 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--cross-validate", args->cross_validate,
                   "subject: fit on all subjects but one, test on it, for every subject")
       ->check(CLI::IsMember({"subject"}));
-  cmd->add_option("--train", args->train,
-                  "linear without --cross-validate: fit its map on this data (default: the test data, "
-                  "reported as in-sample)");
+  cmd->add_option(
+      "--train", args->train,
+      "linear without --cross-validate: fit its map on this data (default: the test data, "
+      "reported as in-sample)");
   cmd->add_option("--noise", args->eval.noise_deg, "Gaussian sensor noise, degrees (SD)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--gain-error", args->eval.gain_error,
@@ -111,7 +112,8 @@ void add_eval_command(CLI::App& app) {
                   "SD of a per-trial, per-finger offset error, degrees")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->eval.seed, "noise seed")->capture_default_str();
-  cmd->add_flag("--reference", args->reference, "run the double reference instead of the fixed-point core");
+  cmd->add_flag("--reference", args->reference,
+                "run the double reference instead of the fixed-point core");
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args] { run(*args); });
 }

@@ -2,7 +2,6 @@
 #include <ctime>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -34,8 +33,8 @@ void run(const FitArgs& a) {
   fitting::FitOptions options = a.fit.fit_options();
   options.name = a.name;
   const auto subjects = fitting::subjects_of(trials);
-  options.provenance = "glovectl fit " + a.fit.arguments() + " --out " + a.out + " --name " + a.name +
-                       "; " + std::to_string(trials.size()) + " trials, " +
+  options.provenance = "glovectl fit " + a.fit.arguments() + " --out " + a.out + " --name " +
+                       a.name + "; " + std::to_string(trials.size()) + " trials, " +
                        std::to_string(subjects.size()) + " subjects; " + utc_date();
   const model::ModelSpec spec = fitting::fit_model(trials, options);
   model::write_model_file(a.out, spec);
@@ -55,8 +54,8 @@ void run(const FitArgs& a) {
     j["provenance"] = spec.provenance;
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << "wrote " << a.out << ": " << spec.motions.size() << " motions from " << trials.size()
-              << " trials\n";
+    std::cout << "wrote " << a.out << ": " << spec.motions.size() << " motions from "
+              << trials.size() << " trials\n";
   }
 }
 

@@ -53,7 +53,8 @@ fitting::FitOptions FitCli::fit_options() const {
   o.distance = distance == "points" ? model::MixDistance::points : model::MixDistance::polyline;
   o.rate_hz = rate_hz;
   o.clamp_cubics = clamp;
-  if (!calibration_from.empty()) o.calibration = model::read_model_file(calibration_from).calibration;
+  if (!calibration_from.empty())
+    o.calibration = model::read_model_file(calibration_from).calibration;
   return o;
 }
 

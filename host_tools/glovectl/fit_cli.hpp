@@ -1,9 +1,8 @@
 #pragma once
 // The options `fit` and `eval --cross-validate` share: which data, which
 // motions, and how a model is fitted from them.
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
@@ -12,7 +11,7 @@ namespace glovebridge::glovectl {
 
 struct FitCli {
   std::string data;
-  std::string motions;               // --motions map text
+  std::string motions;  // --motions map text
   std::string label_source = "column";
   int points = 32;
   std::string pairing = "pooled";

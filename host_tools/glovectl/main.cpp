@@ -1,8 +1,7 @@
 // glovectl: the glovebridge host tool. One CLI11 program; each subcommand
 // lives in its own cmd_<name>.cpp.
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "commands.hpp"
 

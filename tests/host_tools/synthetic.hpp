@@ -2,6 +2,8 @@
 // Synthetic joint recordings written by the tests themselves: motions whose
 // joints are known functions of the simulated sensor S, so a fit has an exact
 // answer to recover. Nothing here comes from the real recordings.
+#include <unistd.h>
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -10,8 +12,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "glovebridge/model/model_spec.hpp"
 

@@ -1,9 +1,8 @@
-#include "glovebridge/fitting/calibration.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 
+#include "glovebridge/fitting/calibration.hpp"
 #include "synthetic.hpp"
 
 namespace glovebridge::fitting {
@@ -69,7 +68,8 @@ TEST(Calibration, BadInputNamesFileLineAndColumn) {
             std::string::npos);
   EXPECT_NE(error_of(write(dir, "norows.csv", hdr)).find("norows.csv:2:1: no readings"),
             std::string::npos);
-  EXPECT_NE(error_of(write(dir, "blank.csv", "")).find("blank.csv:1:1: empty file"), std::string::npos);
+  EXPECT_NE(error_of(write(dir, "blank.csv", "")).find("blank.csv:1:1: empty file"),
+            std::string::npos);
   EXPECT_NE(error_of(dir.file("missing.csv")).find("cannot open"), std::string::npos);
 }
 

@@ -1,7 +1,6 @@
-#include "glovebridge/evaluation/evaluate.hpp"
-
 #include <gtest/gtest.h>
 
+#include "glovebridge/evaluation/evaluate.hpp"
 #include "glovebridge/evaluation/report.hpp"
 #include "glovebridge/fitting/dataset.hpp"
 #include "synthetic.hpp"
@@ -19,7 +18,9 @@ SynthMotion equal_split_motion() {
   return m;
 }
 
-std::vector<fitting::TrialData> load(const TempDir& dir) { return fitting::load_trials(dir.str(), {}); }
+std::vector<fitting::TrialData> load(const TempDir& dir) {
+  return fitting::load_trials(dir.str(), {});
+}
 
 TEST(Evaluate, EqualSplitIsExactOnEvenFingers) {
   TempDir dir("even");
@@ -115,8 +116,8 @@ TEST(Evaluate, LinearIsExactOnAffineDataAndNoiseCosts) {
 TEST(CrossValidate, OneFoldPerSubjectAndEveryFrameOnce) {
   TempDir dir("cv");
   for (int s = 1; s <= 3; ++s)
-    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(), 2,
-                             60, 1.0, static_cast<unsigned>(s));
+    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(),
+                             2, 60, 1.0, static_cast<unsigned>(s));
   const auto trials = load(dir);
   RunOptions o;
   o.method = EvalMethod::paper;

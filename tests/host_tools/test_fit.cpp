@@ -1,8 +1,7 @@
-#include "glovebridge/fitting/fit.hpp"
-
 #include <gtest/gtest.h>
 
 #include "glovebridge/fitting/dataset.hpp"
+#include "glovebridge/fitting/fit.hpp"
 #include "glovebridge/model/model_file.hpp"
 #include "synthetic.hpp"
 

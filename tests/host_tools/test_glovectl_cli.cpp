@@ -20,8 +20,8 @@ const std::string kGlovectl = GLOVECTL_PATH;
 TEST(GlovectlCli, FitThenEvalEveryMethod) {
   TempDir dir("cli");
   for (int s = 1; s <= 2; ++s)
-    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(), 2,
-                             80, 1.0, static_cast<unsigned>(s));
+    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(),
+                             2, 80, 1.0, static_cast<unsigned>(s));
   const std::string model = dir.file("m.gbm");
   auto fit = run_command(kGlovectl + " fit --data " + dir.str() + " --out " + model +
                          " --points 12 --pairing time --json");
@@ -33,7 +33,8 @@ TEST(GlovectlCli, FitThenEvalEveryMethod) {
   EXPECT_EQ(spec.motions[0].trajectory.size(), 12u);
   EXPECT_NE(spec.provenance.find("--pairing time"), std::string::npos) << spec.provenance;
 
-  for (const char* method : {"equal-split", "baseline", "linear", "paper", "paper-points", "default"}) {
+  for (const char* method :
+       {"equal-split", "baseline", "linear", "paper", "paper-points", "default"}) {
     auto r = run_command(kGlovectl + " eval --model " + model + " --data " + dir.str() +
                          " --method " + method + " --json");
     ASSERT_EQ(r.exit_code, 0) << method << ": " << r.output;
@@ -43,7 +44,8 @@ TEST(GlovectlCli, FitThenEvalEveryMethod) {
     EXPECT_EQ(j["joint_rms_deg"].size(), 15u);
     EXPECT_EQ(j["group_rms_deg"].size(), 4u);
     EXPECT_TRUE(j["motion_rms_deg"].contains("grip"));
-    const bool mixes = std::string(method).rfind("paper", 0) == 0 || std::string(method) == "default";
+    const bool mixes =
+        std::string(method).rfind("paper", 0) == 0 || std::string(method) == "default";
     EXPECT_EQ(j["dominant_motion_accuracy"].is_number(), mixes) << method;
   }
   auto cv = run_command(kGlovectl + " eval --data " + dir.str() +
@@ -82,7 +84,8 @@ TEST(GlovectlCli, BadDataIsRefusedWithItsPlace) {
   std::ofstream(dir.file("S1_a.csv")) << "t,thumb_cmc\n0,1\n";
   r = run_command(kGlovectl + " eval --data " + dir.str() + " --method linear --json");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("S1_a.csv:1: column thumb_mcp: missing column"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("S1_a.csv:1: column thumb_mcp: missing column"), std::string::npos)
+      << r.output;
 
   std::ofstream(dir.file("S1_a.csv")) << testing::header() << "\n";
   r = run_command(kGlovectl + " eval --data " + dir.str() + " --method linear");
@@ -103,8 +106,8 @@ TEST(GlovectlCli, CalibrateReplacesOnlyTheCalibration) {
   std::ofstream(dir.file("r.csv")) << "mcp_deg,thumb,index,middle,ring,little\n"
                                       "0,200,300,250,400,100\n30,500,700,550,800,400\n"
                                       "60,800,1100,850,1200,700\n90,1100,1500,1150,1600,1000\n";
-  auto r = run_command(kGlovectl + " calibrate --readings " + dir.file("r.csv") + " --model " + model +
-                       " --json");
+  auto r = run_command(kGlovectl + " calibrate --readings " + dir.file("r.csv") + " --model " +
+                       model + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_NEAR(j["fingers"]["index"]["gain_deg_per_count"].get<double>(), 30.0 / 400, 1e-9);

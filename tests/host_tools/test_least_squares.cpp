@@ -1,8 +1,8 @@
-#include "glovebridge/fitting/least_squares.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
+
+#include "glovebridge/fitting/least_squares.hpp"
 
 namespace glovebridge::fitting {
 namespace {

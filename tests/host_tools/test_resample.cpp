@@ -1,6 +1,6 @@
-#include "glovebridge/fitting/resample.hpp"
-
 #include <gtest/gtest.h>
+
+#include "glovebridge/fitting/resample.hpp"
 
 namespace glovebridge::fitting {
 namespace {

@@ -54,7 +54,8 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
       if (p.motion_count > 0) m.has_ratios = true;
       // Second half by normalised time (by row when the trial has no duration).
       const double u = duration > 0 ? (trial.t[k] - t0) / duration
-                                    : static_cast<double>(k) / static_cast<double>(std::max<std::size_t>(n - 1, 1));
+                                    : static_cast<double>(k) /
+                                          static_cast<double>(std::max<std::size_t>(n - 1, 1));
       if (p.motion_count > 0 && !trial.motion.empty() && u >= 0.5) {
         const int best = argmax(p);
         const bool hit = static_cast<std::size_t>(best) < motion_names.size() &&
@@ -83,7 +84,8 @@ Metrics run_method(const std::vector<fitting::TrialData>& train,
   }
   std::unique_ptr<FrameEstimator> est;
   if (options.method == EvalMethod::linear) {
-    est = make_linear_estimator(fitting::fit_linear(train, options.fit.rate_hz), fitted.calibration);
+    est =
+        make_linear_estimator(fitting::fit_linear(train, options.fit.rate_hz), fitted.calibration);
   } else {
     const model::ModelSpec spec = spec_for(options.method, fitted);
     est = options.reference ? make_reference_estimator(spec) : make_core_estimator(spec);

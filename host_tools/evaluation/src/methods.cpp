@@ -14,9 +14,12 @@ struct Named {
   const char* name;
 };
 constexpr Named kMethods[] = {
-    {EvalMethod::equal_split, "equal-split"}, {EvalMethod::baseline, "baseline"},
-    {EvalMethod::linear, "linear"},           {EvalMethod::paper, "paper"},
-    {EvalMethod::paper_points, "paper-points"}, {EvalMethod::default_model, "default"},
+    {EvalMethod::equal_split, "equal-split"},
+    {EvalMethod::baseline, "baseline"},
+    {EvalMethod::linear, "linear"},
+    {EvalMethod::paper, "paper"},
+    {EvalMethod::paper_points, "paper-points"},
+    {EvalMethod::default_model, "default"},
 };
 
 class CoreEstimator final : public FrameEstimator {
@@ -53,7 +56,8 @@ class ReferenceEstimator final : public FrameEstimator {
 
 class LinearEstimator final : public FrameEstimator {
  public:
-  LinearEstimator(fitting::LinearMap map, const model::Calibration& cal) : map_(std::move(map)), cal_(cal) {}
+  LinearEstimator(fitting::LinearMap map, const model::Calibration& cal)
+      : map_(std::move(map)), cal_(cal) {}
   void step(const sim::CountVector& counts, Prediction& out) override {
     const reference::Sensors s = reference::normalise(cal_, counts);
     out.angle = map_.apply(s);
@@ -103,7 +107,8 @@ model::ModelSpec spec_for(EvalMethod m, const model::ModelSpec& fitted) {
     case EvalMethod::paper:
     case EvalMethod::paper_points:
       spec.method = model::Method::mixed;
-      spec.distance = m == EvalMethod::paper ? model::MixDistance::polyline : model::MixDistance::points;
+      spec.distance =
+          m == EvalMethod::paper ? model::MixDistance::polyline : model::MixDistance::points;
       spec.clamp_cubics = false;
       spec.dip = model::DipCoupling{};  // 2/3, 0
       break;

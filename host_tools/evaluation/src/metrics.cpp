@@ -19,9 +19,12 @@ double HitCount::share() const {
 Group group_of(int joint) {
   if (joint < model::kSlots) return Group::thumb;
   switch (joint % model::kSlots) {
-    case 0: return Group::mcp;
-    case 1: return Group::pip;
-    default: return Group::dip;
+    case 0:
+      return Group::mcp;
+    case 1:
+      return Group::pip;
+    default:
+      return Group::dip;
   }
 }
 

@@ -53,15 +53,19 @@ json metrics_json(const Metrics& m) {
   j["overall_mae_deg"] = number_or_null(m.overall.mae());
   json jr = json::object(), ja = json::object();
   for (int i = 0; i < model::kJoints; ++i) {
-    jr[model::kJointNames[static_cast<std::size_t>(i)]] = number_or_null(m.joint[static_cast<std::size_t>(i)].rms());
-    ja[model::kJointNames[static_cast<std::size_t>(i)]] = number_or_null(m.joint[static_cast<std::size_t>(i)].mae());
+    jr[model::kJointNames[static_cast<std::size_t>(i)]] =
+        number_or_null(m.joint[static_cast<std::size_t>(i)].rms());
+    ja[model::kJointNames[static_cast<std::size_t>(i)]] =
+        number_or_null(m.joint[static_cast<std::size_t>(i)].mae());
   }
   j["joint_rms_deg"] = jr;
   j["joint_mae_deg"] = ja;
   json gr = json::object(), ga = json::object();
   for (int g = 0; g < kGroups; ++g) {
-    gr[kGroupNames[static_cast<std::size_t>(g)]] = number_or_null(m.group[static_cast<std::size_t>(g)].rms());
-    ga[kGroupNames[static_cast<std::size_t>(g)]] = number_or_null(m.group[static_cast<std::size_t>(g)].mae());
+    gr[kGroupNames[static_cast<std::size_t>(g)]] =
+        number_or_null(m.group[static_cast<std::size_t>(g)].rms());
+    ga[kGroupNames[static_cast<std::size_t>(g)]] =
+        number_or_null(m.group[static_cast<std::size_t>(g)].mae());
   }
   j["group_rms_deg"] = gr;
   j["group_mae_deg"] = ga;
@@ -124,7 +128,8 @@ std::string metrics_text(const json& r) {
     line("motion " + k + std::string(k.size() < 8 ? 8 - k.size() : 1, ' ') + "RMS " + fmt(v) +
          "  MAE " + fmt(r["motion_mae_deg"][k]) +
          (r["dominant_motion_by_motion"].contains(k)
-              ? "  dominant " + fmt(json(100 * r["dominant_motion_by_motion"][k].get<double>()), "%5.1f") + " %"
+              ? "  dominant " +
+                    fmt(json(100 * r["dominant_motion_by_motion"][k].get<double>()), "%5.1f") + " %"
               : ""));
   for (const auto& [k, v] : r["joint_rms_deg"].items())
     line("joint " + k + std::string(k.size() < 12 ? 12 - k.size() : 1, ' ') + "RMS " + fmt(v) +
@@ -135,7 +140,8 @@ std::string metrics_text(const json& r) {
   if (r.contains("folds"))
     for (const json& f : r["folds"])
       line("fold " + f.value("name", std::string("?")) + "  RMS " + fmt(f["overall_rms_deg"]) +
-           "  MAE " + fmt(f["overall_mae_deg"]) + "  frames " + std::to_string(f.value("frames", 0LL)));
+           "  MAE " + fmt(f["overall_mae_deg"]) + "  frames " +
+           std::to_string(f.value("frames", 0LL)));
   return out;
 }
 

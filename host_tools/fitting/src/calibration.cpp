@@ -63,7 +63,8 @@ std::vector<CalibrationReading> read_calibration_readings(const std::string& pat
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
+    if (line.find_first_not_of(" \t") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
       continue;
     const std::vector<Field> fields = split(line);
     if (angle_col < 0) {  // the header
@@ -71,7 +72,8 @@ std::vector<CalibrationReading> read_calibration_readings(const std::string& pat
       for (std::size_t i = 0; i < fields.size(); ++i) {
         if (fields[i].text == "mcp_deg") angle_col = static_cast<int>(i);
         for (int f = 0; f < model::kFingers; ++f)
-          if (fields[i].text == kNames[f]) finger_col[static_cast<std::size_t>(f)] = static_cast<int>(i);
+          if (fields[i].text == kNames[f])
+            finger_col[static_cast<std::size_t>(f)] = static_cast<int>(i);
       }
       if (angle_col < 0) fail(path, number, 1, "header has no `mcp_deg` column");
       for (int f = 0; f < model::kFingers; ++f)
@@ -81,21 +83,24 @@ std::vector<CalibrationReading> read_calibration_readings(const std::string& pat
     }
     if (fields.size() != header_fields)
       fail(path, number, fields.back().column,
-           std::to_string(fields.size()) + " fields, the header has " + std::to_string(header_fields));
+           std::to_string(fields.size()) + " fields, the header has " +
+               std::to_string(header_fields));
     auto number_at = [&](int col, const char* name) {
       const Field& fd = fields[static_cast<std::size_t>(col)];
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(fd.text.c_str(), &end);
       if (fd.text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v))
-        fail(path, number, fd.column, "column `" + std::string(name) + "`: '" + fd.text + "' is not a number");
+        fail(path, number, fd.column,
+             "column `" + std::string(name) + "`: '" + fd.text + "' is not a number");
       return v;
     };
     CalibrationReading r;
     r.line = number;
     r.mcp_deg = number_at(angle_col, "mcp_deg");
     for (int f = 0; f < model::kFingers; ++f)
-      r.counts[static_cast<std::size_t>(f)] = number_at(finger_col[static_cast<std::size_t>(f)], kNames[f]);
+      r.counts[static_cast<std::size_t>(f)] =
+          number_at(finger_col[static_cast<std::size_t>(f)], kNames[f]);
     out.push_back(r);
   }
   if (angle_col < 0) throw std::runtime_error(path + ":1:1: empty file, expected a header row");
@@ -107,7 +112,8 @@ CalibrationFit fit_calibration(const std::vector<CalibrationReading>& readings) 
   std::set<double> angles;
   for (const auto& r : readings) angles.insert(r.mcp_deg);
   if (angles.size() < 2)
-    throw std::invalid_argument("calibration needs readings at two or more MCP angles (0, 30, 60, 90)");
+    throw std::invalid_argument(
+        "calibration needs readings at two or more MCP angles (0, 30, 60, 90)");
   static const char* const kNames[model::kFingers] = {"thumb", "index", "middle", "ring", "little"};
   CalibrationFit fit;
   fit.angles.assign(angles.begin(), angles.end());
@@ -120,8 +126,9 @@ CalibrationFit fit_calibration(const std::vector<CalibrationReading>& readings) 
     }
     const std::set<double> distinct(x.begin(), x.end());
     if (distinct.size() < 2)
-      throw std::invalid_argument(std::string("finger ") + kNames[f] +
-                                  ": the reading does not change with the angle (sensor unplugged?)");
+      throw std::invalid_argument(
+          std::string("finger ") + kNames[f] +
+          ": the reading does not change with the angle (sensor unplugged?)");
     const auto line = fit_line(x, y);  // eq. 4: S = N1 s + N2
     fit.calibration.gain[fi] = line[1];
     fit.calibration.offset[fi] = line[0];

@@ -53,8 +53,9 @@ std::vector<TrialData> load_trials(const std::string& path, const LabelOptions& 
   std::vector<TrialData> out;
   for (const sim::Recording& rec : sim::read_recordings(path)) {
     for (const sim::Trial& trial : rec.trials) {
-      std::string label =
-          labels.source == LabelSource::file ? label_from_file(rec.path, rec.subject) : trial.motion;
+      std::string label = labels.source == LabelSource::file
+                              ? label_from_file(rec.path, rec.subject)
+                              : trial.motion;
       if (!labels.map.empty()) {
         const auto it = labels.map.find(label);
         if (it == labels.map.end()) continue;  // not chosen

@@ -80,8 +80,9 @@ model::ModelSpec fit_model(const std::vector<TrialData>& trials, const FitOption
     throw std::invalid_argument(
         "no motion labels: the data needs a `motion` column (or use --label-source file)");
   if (by_motion.size() > static_cast<std::size_t>(kMaxMotions))
-    throw std::invalid_argument(std::to_string(by_motion.size()) + " motions, the core holds at most " +
-                                std::to_string(kMaxMotions) + ": choose or merge them with --motions");
+    throw std::invalid_argument(std::to_string(by_motion.size()) +
+                                " motions, the core holds at most " + std::to_string(kMaxMotions) +
+                                ": choose or merge them with --motions");
 
   model::ModelSpec spec;
   spec.name = options.name;
@@ -97,9 +98,9 @@ model::ModelSpec fit_model(const std::vector<TrialData>& trials, const FitOption
     m.name = name;
     const std::vector<Joints> mean = average_trajectory(motion_trials, options.points);
     for (const Joints& row : mean) m.trajectory.push_back(sensors_of(row));
-    const std::vector<TrialData> samples =
-        options.pairing == Pairing::pooled ? uniform(motion_trials, options.rate_hz)
-                                           : std::vector<TrialData>{};
+    const std::vector<TrialData> samples = options.pairing == Pairing::pooled
+                                               ? uniform(motion_trials, options.rate_hz)
+                                               : std::vector<TrialData>{};
     for (int f = 0; f < model::kFingers; ++f)
       for (int slot = 0; slot < model::kCubicSlots; ++slot) {
         if (options.pairing == Pairing::pooled) {

@@ -17,8 +17,8 @@ void check_time(const TrialData& trial) {
     throw std::runtime_error(trial.origin + ": trial has no rows");
   for (std::size_t i = 1; i < trial.t.size(); ++i)
     if (trial.t[i] < trial.t[i - 1])
-      throw std::runtime_error(trial.origin + ": time goes backwards at row " + std::to_string(i + 1) +
-                               " of the trial");
+      throw std::runtime_error(trial.origin + ": time goes backwards at row " +
+                               std::to_string(i + 1) + " of the trial");
 }
 
 // Joints at time x; `cursor` walks forward so a sweep over increasing x is linear.
@@ -67,8 +67,9 @@ std::vector<Joints> resample_normalised(const TrialData& trial, int points) {
     } else {
       const double pos = u * static_cast<double>(n - 1);
       const auto i = static_cast<std::size_t>(std::floor(pos));
-      out.push_back(i + 1 < n ? lerp(trial.joints[i], trial.joints[i + 1], pos - static_cast<double>(i))
-                              : trial.joints[n - 1]);
+      out.push_back(i + 1 < n
+                        ? lerp(trial.joints[i], trial.joints[i + 1], pos - static_cast<double>(i))
+                        : trial.joints[n - 1]);
     }
   }
   return out;

@@ -16,12 +16,12 @@
 namespace glovebridge::evaluation {
 
 enum class EvalMethod {
-  equal_split,   // mcp = pip = S/2, dip = 2/3 pip: no fitting at all
-  baseline,      // eqs. 1-3
-  linear,        // least squares, 5 readings + bias -> 15 joints
-  paper,         // eqs. 4-8 and eq. 3 as written, polyline distances
-  paper_points,  // the same, distance to the nearest trajectory point
-  default_model, // what glovebridge ships: the model as fitted (at first `paper`)
+  equal_split,    // mcp = pip = S/2, dip = 2/3 pip: no fitting at all
+  baseline,       // eqs. 1-3
+  linear,         // least squares, 5 readings + bias -> 15 joints
+  paper,          // eqs. 4-8 and eq. 3 as written, polyline distances
+  paper_points,   // the same, distance to the nearest trajectory point
+  default_model,  // what glovebridge ships: the model as fitted (at first `paper`)
 };
 
 std::optional<EvalMethod> parse_method(const std::string& name);

@@ -1,9 +1,8 @@
 #pragma once
 // `glovectl eval` output: one JSON object (--json) or a readable table.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "glovebridge/evaluation/evaluate.hpp"
 

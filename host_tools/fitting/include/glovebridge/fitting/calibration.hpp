@@ -24,7 +24,7 @@ std::vector<CalibrationReading> read_calibration_readings(const std::string& pat
 struct CalibrationFit {
   model::Calibration calibration;
   std::array<double, model::kFingers> residual_rms_deg{};  // of the straight line
-  std::vector<double> angles;                               // distinct angles seen
+  std::vector<double> angles;                              // distinct angles seen
 };
 
 // Least-squares straight line S = gain * counts + offset per finger. Throws

@@ -1,10 +1,9 @@
 #pragma once
 // `glovectl fit`: a model::ModelSpec from joint recordings (METHOD.md 3.2, 3.3
 // and the baseline's eqs. 1-3), plus the `linear` comparison method.
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/model/model_spec.hpp"
@@ -25,10 +24,10 @@ enum class DipFit {
 };
 
 struct FitOptions {
-  int points = 32;          // K, trajectory points per motion (core: at most 64)
+  int points = 32;  // K, trajectory points per motion (core: at most 64)
   Pairing pairing = Pairing::pooled;
   DipFit dip = DipFit::paper;
-  double rate_hz = 100.0;   // resampling of the samples behind pooled fits; 0 = raw rows
+  double rate_hz = 100.0;  // resampling of the samples behind pooled fits; 0 = raw rows
   bool clamp_cubics = false;
   model::MixDistance distance = model::MixDistance::polyline;
   model::Calibration calibration = default_calibration();

@@ -1,9 +1,8 @@
 #pragma once
 // Least-squares fits, all solved by Eigen (column-pivoting Householder QR).
+#include <Eigen/Dense>
 #include <array>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace glovebridge::fitting {
 
