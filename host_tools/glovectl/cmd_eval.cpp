@@ -38,7 +38,7 @@ void run(const EvalArgs& a) {
   run.eval = a.eval;
   run.eval.rate_hz = a.fit.rate_hz;
 
-  nlohmann::json report;
+  evaluation::Json report;
   if (!a.cross_validate.empty()) {
     if (!a.model.empty()) run.fit.calibration = model::read_model_file(a.model).calibration;
     report = evaluation::folds_json(evaluation::cross_validate_subjects(trials, run));

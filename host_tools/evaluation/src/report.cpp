@@ -1,14 +1,14 @@
 #include "glovebridge/evaluation/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <set>
 
 namespace glovebridge::evaluation {
 namespace {
 
-using nlohmann::json;
+using json = Json;
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -46,7 +46,7 @@ std::string fmt(const json& v, const char* pattern = "%6.2f") {
 
 }  // namespace
 
-json metrics_json(const Metrics& m) {
+Json metrics_json(const Metrics& m) {
   json j;
   j["frames"] = m.frames;
   j["overall_rms_deg"] = number_or_null(m.overall.rms());
@@ -86,7 +86,7 @@ json metrics_json(const Metrics& m) {
   return j;
 }
 
-json folds_json(const std::vector<Fold>& folds) {
+Json folds_json(const std::vector<Fold>& folds) {
   std::vector<json> fj;
   Metrics pooled;
   long long frames = 0;
@@ -103,9 +103,10 @@ json folds_json(const std::vector<Fold>& folds) {
     j[key] = mean_of(fj, {key});
   for (const char* table : {"joint_rms_deg", "joint_mae_deg", "group_rms_deg", "group_mae_deg",
                             "motion_rms_deg", "motion_mae_deg", "dominant_motion_by_motion"}) {
-    std::set<std::string> keys;
+    std::vector<std::string> keys;  // first-seen order: CSV order for joints
     for (const json& f : fj)
-      for (const auto& [k, v] : f[table].items()) keys.insert(k);
+      for (const auto& [k, v] : f[table].items())
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     json t = json::object();
     for (const auto& k : keys) t[k] = mean_of(fj, {table, k});
     j[table] = t;
@@ -115,7 +116,7 @@ json folds_json(const std::vector<Fold>& folds) {
   return j;
 }
 
-std::string metrics_text(const json& r) {
+std::string metrics_text(const Json& r) {
   std::string out;
   auto line = [&](const std::string& s) { out += s + "\n"; };
   line("frames " + std::to_string(r.value("frames", 0LL)) +
