@@ -2,7 +2,7 @@
 # Reproduces every figure of docs/ACCURACY.md: leave-one-subject-out on the
 # West/Hogan recordings, every method, sensor noise 0 and 2 degrees, then the
 # pairing and labelling comparisons. Writes one JSON file per run into OUT and
-# prints the Markdown tables. Takes about 15 minutes on one core (release build).
+# prints the Markdown tables. Takes about 6 minutes on this 2-core machine (release build).
 #
 #   host_tools/evaluation/scripts/accuracy_table.sh [GLOVECTL] [DATA] [OUT]
 set -euo pipefail
@@ -72,7 +72,9 @@ for noise in (0, 2):
         row.append(num(r["dominant_motion_accuracy"], pct=True))
         print("| " + " | ".join(row) + " |")
 print("\n#### Per joint, RMS, no noise\n")
-names = list(load("linear-noise0")["joint_rms_deg"])
+names = ["thumb_cmc", "thumb_mcp", "thumb_ip", "index_mcp", "index_pip", "index_dip", "middle_mcp",
+         "middle_pip", "middle_dip", "ring_mcp", "ring_pip", "ring_dip", "little_mcp", "little_pip",
+         "little_dip"]  # the joint CSV order
 print("| joint | " + " | ".join(methods) + " |")
 print("|" + "---|" * (len(methods) + 1))
 for j in names:
