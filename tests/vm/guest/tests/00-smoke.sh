@@ -1,0 +1,2 @@
+. /vmtests/lib.sh
+check "smoke: /dev/console exists" test -c /dev/console
