@@ -41,6 +41,23 @@ wait_for() {
   return 1
 }
 
+# wait_gone SECONDS CMD...: polls until CMD fails (the thing went away).
+wait_gone() {
+  local n=$(($1 * 10))
+  shift
+  while [ $n -gt 0 ]; do
+    "$@" || return 0
+    sleep 0.1
+    n=$((n - 1))
+  done
+  return 1
+}
+
+# pid_alive PID: true while PID runs (a zombie, exited but not yet reaped, is not).
+pid_alive() {
+  [ -e "/proc/$1/stat" ] && ! grep -q '^[0-9]* ([^)]*) Z' "/proc/$1/stat" 2>/dev/null
+}
+
 # Background processes a test started; killed on exit so none outlives its test.
 VMT_PIDS=""
 bg_track() { VMT_PIDS="$VMT_PIDS $1"; }

@@ -10,9 +10,11 @@
 # come along through modprobe --show-depends on the unpacked kernel tree.
 VM_MODULES="configfs can can-raw can-dev vcan usb-common usbcore udc-core libcomposite
 usb_f_hid dummy_hcd hid usbhid hid-generic"
+# Module parameters: two UDCs, one for the bridge's gadget, one for the fake glove.
+VM_MODULE_ARGS_dummy_hcd="num=2"
 
 VM_HOST_TOOLS="/usr/bin/cansend /usr/bin/candump /usr/bin/cangen
-/usr/bin/gpiodetect /usr/bin/gpioinfo /usr/bin/gpioget /usr/bin/gpioset /usr/bin/gpiomon"
+/usr/bin/gpiodetect /usr/bin/gpiofind /usr/bin/gpioinfo /usr/bin/gpioget /usr/bin/gpioset /usr/bin/gpiomon"
 
 # Copies host file $2 (and, for ELF files, every library ldd lists) into root $1.
 vm_copy_with_libs() {
@@ -88,9 +90,13 @@ vm_build_initramfs() {
   cp "$VM_HERE/guest/init" "$root/init"
   chmod 755 "$root/init"
   mkdir -p "$root/vmtests"
-  cp "$VM_HERE"/guest/lib.sh "$root/vmtests/"
+  cp "$VM_HERE"/guest/*.sh "$root/vmtests/"
   cp -r "$VM_HERE"/guest/tests "$root/vmtests/"
-  printf '%s\n' $VM_MODULES gpio-sim >"$root/vmtests/modules"
+  local m args
+  for m in $VM_MODULES gpio-sim; do
+    args=VM_MODULE_ARGS_${m//-/_}
+    echo "$m ${!args:-}"
+  done >"$root/vmtests/modules"
 
   (cd "$root" && find . -print0 | LC_ALL=C sort -z | cpio --null -o -H newc --quiet) >"$out.tmp"
   mv "$out.tmp" "$out"

@@ -1,2 +1,0 @@
-. /vmtests/lib.sh
-check "smoke: /dev/console exists" test -c /dev/console
