@@ -58,6 +58,13 @@ pid_alive() {
   [ -e "/proc/$1/stat" ] && ! grep -q '^[0-9]* ([^)]*) Z' "/proc/$1/stat" 2>/dev/null
 }
 
+# can_listening IFACE: true once a CAN_RAW socket has a filter on IFACE. The receive
+# lists name every interface ("(vcan0: no entry)" when empty); a real entry is a
+# table row starting with the interface name.
+can_listening() {
+  grep -q "^ *$1  *[0-9A-Fa-f]" /proc/net/can/rcvlist_all /proc/net/can/rcvlist_fil 2>/dev/null
+}
+
 # Background processes a test started; killed on exit so none outlives its test.
 VMT_PIDS=""
 bg_track() { VMT_PIDS="$VMT_PIDS $1"; }

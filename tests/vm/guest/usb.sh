@@ -47,7 +47,7 @@ hidraw_for() {
   local d
   for d in /sys/class/hidraw/hidraw*; do
     [ -e "$d/device/uevent" ] || continue
-    if grep -q "^HID_ID=0003:0000$1:0000$2\$" "$d/device/uevent"; then
+    if grep -q "^HID_ID=0003:0000$1:0000$2\$" "$d/device/uevent" 2>/dev/null; then
       echo "/dev/$(basename "$d")"
       return 0
     fi

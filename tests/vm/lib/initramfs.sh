@@ -91,7 +91,7 @@ vm_build_initramfs() {
   chmod 755 "$root/init"
   mkdir -p "$root/vmtests"
   cp "$VM_HERE"/guest/*.sh "$root/vmtests/"
-  cp -r "$VM_HERE"/guest/tests "$root/vmtests/"
+  cp -r "$VM_HERE"/guest/tests "$VM_HERE"/guest/fixtures "$VM_HERE"/guest/*.awk "$root/vmtests/"
   local m args
   for m in $VM_MODULES gpio-sim; do
     args=VM_MODULE_ARGS_${m//-/_}
