@@ -1,8 +1,10 @@
 # Independent DBC decoder for candump -L logs, so the guest can check that the DBC
 # file describes the frames on the bus without using the project's own decoder.
 #   awk -f dbc-decode.awk FILE.dbc candump.log
-# prints one line per frame of a message the DBC knows:
-#   MESSAGE_NAME SIGNAL=value SIGNAL=value ...
+# prints one line per frame of a message the DBC knows, signals in start-bit order:
+#   ID MESSAGE_NAME SIGNAL=value SIGNAL=value ...
+# (ID in hex as on the bus, e.g. 301 or 1123ABCD), so a caller can rely on the
+# layout rather than on signal names.
 # Supports what a plain DBC uses: BO_ / SG_ lines, Intel (@1) and Motorola (@0)
 # byte order, signed (-) and unsigned (+) raw values, factor and offset, 11- and
 # 29-bit ids (bit 31 of the BO_ id set means extended). Multiplexed signals are
@@ -81,6 +83,19 @@ file_no == 1 && $1 == "SG_" {
   next
 }
 
+# Signals of each message sorted by start bit (insertion sort; a handful each).
+file_no == 2 && !sorted {
+  for (key in nsig) {
+    for (n = 1; n <= nsig[key]; n++) order_of[key, n] = n
+    for (n = 2; n <= nsig[key]; n++) {
+      for (m = n; m > 1 && sig_start[key, order_of[key, m]] < sig_start[key, order_of[key, m - 1]]; m--) {
+        t = order_of[key, m]; order_of[key, m] = order_of[key, m - 1]; order_of[key, m - 1] = t
+      }
+    }
+  }
+  sorted = 1
+}
+
 file_no == 2 {
   # "(1436509052.249713) vcan0 123#11223344"
   split($3, p, "#")
@@ -93,8 +108,9 @@ file_no == 2 {
   if (!(key in msg_name)) next
   delete bytes
   for (i = 0; i < length(p[2]) / 2; i++) bytes[i] = hexval(substr(p[2], 2 * i + 1, 2))
-  line = msg_name[key]
-  for (k = 1; k <= nsig[key]; k++) {
+  line = toupper(p[1]) " " msg_name[key]
+  for (n = 1; n <= nsig[key]; n++) {
+    k = order_of[key, n]
     v = raw_value(bytes, sig_start[key, k], sig_len[key, k], sig_order[key, k])
     if (sig_signed[key, k] && v >= pow2[sig_len[key, k] - 1]) v -= pow2[sig_len[key, k]]
     v = v * sig_factor[key, k] + sig_offset[key, k]

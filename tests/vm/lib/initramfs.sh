@@ -76,7 +76,7 @@ vm_build_initramfs() {
     ln -sf "$(vm_merged_path "$f")" "$root/opt/glovebridge/bin/$(basename "$f")"
   done
   # Board files and model data the binaries read, at their repository paths.
-  for d in boards models firmware/model/data; do
+  for d in boards models firmware/model/default hal/outputs/can; do
     [ -d "$repo/$d" ] && mkdir -p "$root/opt/glovebridge/src/$(dirname "$d")" &&
       cp -r "$repo/$d" "$root/opt/glovebridge/src/$d"
   done

@@ -38,5 +38,5 @@ cansend vcan0 1123ABCD#BEEFFFF0
 cansend vcan0 456#00
 wait_gone 10 pid_alive $dump
 got=$(awk -f /vmtests/dbc-decode.awk /vmtests/fixtures/test.dbc /tmp/can-dbc.log | tr '\n' ';')
-want="VMT_Intel U16=4660 S16=-0.1 U8=20 Nib=5;VMT_Motorola_Ext BE16=48879 BE12=-1;"
+want="123 VMT_Intel U16=4660 S16=-0.1 U8=20 Nib=5;1123ABCD VMT_Motorola_Ext BE16=48879 BE12=-1;"
 if [ "$got" = "$want" ]; then pass "can: DBC decoder reads known frames right"; else fail "can: DBC decoder gave '$got', want '$want'"; fi

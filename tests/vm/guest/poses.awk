@@ -1,0 +1,85 @@
+# Turns pose records of three kinds into one comparable form, one pose a line:
+#   SEQ16 A0 ... A14        (angles in integer centidegrees, joint CSV order)
+#   awk -v from=json -f poses.awk bridge.jsonl     the bridge's `sink json` lines
+#   awk -v from=dbc -v base=300 -f poses.awk dec   dbc-decode.awk output of the
+#                                                  glovebridge frames (docs/CAN.md)
+# For dbc the pose is assembled as a receiver would: finger frames base+1..base+5
+# (3 angles, curl, seq8) then the status frame base+0 (seq16, ...) closes the pose;
+# a status frame whose finger frames do not all carry its seq8 is counted as torn
+# and not printed. Signals are taken by position (dbc-decode.awk prints them in
+# start-bit order), so the DBC's bit positions and scales are what is checked.
+#   awk -f poses.awk -v from=compare SENT RECEIVED  prints "matched N mismatched M
+#   unknown U torn T" (unknown: received seq not among those sent); angles may
+#   differ by 1 centidegree (float printed with %.2f vs rounded to an integer).
+
+function cdeg(v) { return v < 0 ? int(v * 100 - 0.5) : int(v * 100 + 0.5) }
+
+function hexval(s,    i, v) {
+  v = 0
+  s = toupper(s)
+  for (i = 1; i <= length(s); i++) v = v * 16 + index("0123456789ABCDEF", substr(s, i, 1)) - 1
+  return v
+}
+
+function val(field) { sub(/^[^=]*=/, "", field); return field + 0 }
+
+from == "json" {
+  line = $0
+  seq = line
+  sub(/^.*"seq":/, "", seq)
+  sub(/,.*/, "", seq)
+  a = line
+  sub(/^.*"angles":\{/, "", a)
+  sub(/\}.*/, "", a)
+  n = split(a, kv, ",")
+  out = (seq % 65536)
+  for (i = 1; i <= n; i++) {
+    v = kv[i]
+    sub(/^.*:/, "", v)
+    out = out " " cdeg(v + 0)
+  }
+  print out
+  next
+}
+
+from == "dbc" {
+  off = hexval($1) - hexval(base)
+  if (off >= 1 && off <= 5) {
+    f = off - 1
+    for (j = 0; j < 3; j++) ang[f * 3 + j] = cdeg(val($(3 + j)))
+    fseq[f] = val($7)
+    have[f] = 1
+  } else if (off == 0) {
+    seq = val($3)
+    ok = 1
+    for (f = 0; f < 5; f++) if (!have[f] || fseq[f] != seq % 256) ok = 0
+    if (!ok) { torn++; next }
+    out = seq
+    for (j = 0; j < 15; j++) out = out " " ang[j]
+    print out
+    delete have
+  }
+  next
+}
+
+from == "compare" && FNR == 1 { file_no++ }
+from == "compare" && file_no == 1 { sent[$1] = $0; next }
+from == "compare" && file_no == 2 {
+  if (!($1 in sent)) { unknown++; next }
+  split(sent[$1], s)
+  bad = 0
+  for (i = 2; i <= 16; i++) {
+    d = $i - s[i]
+    if (d > 1 || d < -1) bad = 1
+  }
+  if (bad) {
+    mismatched++
+    if (mismatched <= 3) print "mismatch: sent " sent[$1] " got " $0 > "/dev/stderr"
+  } else matched++
+  next
+}
+
+END {
+  if (from == "compare") printf "matched %d mismatched %d unknown %d\n", matched, mismatched, unknown
+  if (from == "dbc" && torn) printf "torn %d\n", torn > "/dev/stderr"
+}
