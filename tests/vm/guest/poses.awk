@@ -8,6 +8,12 @@
 # a status frame whose finger frames do not all carry its seq8 is counted as torn
 # and not printed. Signals are taken by position (dbc-decode.awk prints them in
 # start-bit order), so the DBC's bit positions and scales are what is checked.
+#   od -An -v -tu1 reports.bin | awk -v from=hid -f poses.awk
+#                                                  hidraw reads of the glovebridge
+#                                                  HID interface (docs/HID.md):
+#                                                  report 1 = 51 bytes, id, 15 x
+#                                                  int16 LE centidegrees, ..., seq
+#                                                  u16 LE at 49; report 2 = 11 bytes
 #   awk -f poses.awk -v from=compare SENT RECEIVED  prints "matched N mismatched M
 #   unknown U torn T" (unknown: received seq not among those sent); angles may
 #   differ by 1 centidegree (float printed with %.2f vs rounded to an integer).
@@ -62,6 +68,11 @@ from == "dbc" {
   next
 }
 
+from == "hid" {
+  for (i = 1; i <= NF; i++) byte[nbytes++] = $i + 0
+  next
+}
+
 from == "compare" && FNR == 1 { file_no++ }
 from == "compare" && file_no == 1 { sent[$1] = $0; next }
 from == "compare" && file_no == 2 {
@@ -79,7 +90,30 @@ from == "compare" && file_no == 2 {
   next
 }
 
+function le16s(at,    v) {
+  v = byte[at] + 256 * byte[at + 1]
+  return v >= 32768 ? v - 65536 : v
+}
+
 END {
+  if (from == "hid") {
+    at = 0
+    while (at < nbytes) {
+      if (byte[at] == 1 && at + 51 <= nbytes) {
+        out = byte[at + 49] + 256 * byte[at + 50]
+        for (j = 0; j < 15; j++) out = out " " le16s(at + 1 + 2 * j)
+        print out
+        at += 51
+      } else if (byte[at] == 2 && at + 11 <= nbytes) {
+        curls++
+        at += 11
+      } else {
+        printf "hid: byte %d: report id %d unknown or report cut short\n", at, byte[at] > "/dev/stderr"
+        exit 1
+      }
+    }
+    printf "curl reports %d\n", curls > "/dev/stderr"
+  }
   if (from == "compare") printf "matched %d mismatched %d unknown %d\n", matched, mismatched, unknown
   if (from == "dbc" && torn) printf "torn %d\n", torn > "/dev/stderr"
 }
