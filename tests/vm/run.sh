@@ -42,16 +42,15 @@ abi=$(vm_kernel_abi)
 vm_fetch_kernel "$cache" "$abi"
 vm_build_gpio_sim "$cache" "$abi"
 
-# The project's binaries; a missing one is staged as absent and its tests skip.
-bins=(
-  "$build/firmware/bridge/glovebridge"
-  "$build/host_tools/glovectl/glovectl"
-)
-for b in "${bins[@]}"; do
-  [ -x "$b" ] || vm_log "not built: $b (its guest tests will be skipped)"
+# The project's binaries, found by name in the build tree (each part's CMake
+# decides where it lands); a missing one is left out and its guest tests skip.
+bins=()
+for name in glovebridge glovectl glovebridge-emit glovebridge-gadget glovebridge-probe; do
+  b=$(find "$build" -name "$name" -type f -perm -u+x -not -path '*/CMakeFiles/*' 2>/dev/null | head -n1)
+  if [ -n "$b" ]; then bins+=("$b"); else vm_log "not built: $name (its guest tests will be skipped)"; fi
 done
 vm_build_initramfs "$cache/initramfs.cpio" "$cache/root" "$abi" "$VM_MODDIR" \
-  "$VM_GPIO_SIM_KO" "$repo" "${bins[@]}"
+  "$VM_GPIO_SIM_KO" "$repo" ${bins[@]+"${bins[@]}"}
 t1=$(date +%s)
 vm_log "kernel $abi, initramfs $(($(stat -c %s "$cache/initramfs.cpio") / 1048576)) MiB, prepared in $((t1 - t0)) s"
 

@@ -1,6 +1,7 @@
 # Turns pose records of three kinds into one comparable form, one pose a line:
 #   SEQ16 A0 ... A14        (angles in integer centidegrees, joint CSV order)
 #   awk -v from=json -f poses.awk bridge.jsonl     the bridge's `sink json` lines
+#                                                  (or glovebridge-emit --json)
 #   awk -v from=dbc -v base=300 -f poses.awk dec   dbc-decode.awk output of the
 #                                                  glovebridge frames (docs/CAN.md)
 # For dbc the pose is assembled as a receiver would: finger frames base+1..base+5
@@ -8,6 +9,11 @@
 # a status frame whose finger frames do not all carry its seq8 is counted as torn
 # and not printed. Signals are taken by position (dbc-decode.awk prints them in
 # start-bit order), so the DBC's bit positions and scales are what is checked.
+#   awk -v from=candump -v base=300 -f poses.awk candump.log
+#                                                  the same frames decoded straight
+#                                                  from the layout in docs/CAN.md
+#                                                  (int16 LE centidegrees at bytes
+#                                                  0-5, seq8 at 7; status: seq16 LE)
 #   od -An -v -tu1 reports.bin | awk -v from=hid -f poses.awk
 #                                                  hidraw reads of the glovebridge
 #                                                  HID interface (docs/HID.md):
@@ -34,9 +40,10 @@ from == "json" {
   seq = line
   sub(/^.*"seq":/, "", seq)
   sub(/,.*/, "", seq)
+  # "angles":{"thumb_cmc":1.23,...} (glovebridge) or "angles":[1.23,...] (glovebridge-emit)
   a = line
-  sub(/^.*"angles":\{/, "", a)
-  sub(/\}.*/, "", a)
+  sub(/^.*"angles":[[{]/, "", a)
+  sub(/[]}].*/, "", a)
   n = split(a, kv, ",")
   out = (seq % 65536)
   for (i = 1; i <= n; i++) {
@@ -48,7 +55,26 @@ from == "json" {
   next
 }
 
-from == "dbc" {
+# candump -L: "(t) vcan0 301#AABBCCDDEEFF0011" -> the same fields dbc-decode.awk
+# would print, so both paths share the assembly below.
+from == "candump" {
+  split($3, p, "#")
+  d = p[2]
+  if (hexval(p[1]) == hexval(base)) {
+    $0 = p[1] " status seq=" (hexval(substr(d, 1, 2)) + 256 * hexval(substr(d, 3, 2)))
+  } else {
+    out = p[1] " finger"
+    for (j = 0; j < 3; j++) {
+      v = hexval(substr(d, 4 * j + 1, 2)) + 256 * hexval(substr(d, 4 * j + 3, 2))
+      if (v >= 32768) v -= 65536
+      out = out " a=" v / 100
+    }
+    $0 = out " curl=" hexval(substr(d, 13, 2)) " seq8=" hexval(substr(d, 15, 2))
+  }
+  from_now = "dbc"
+}
+
+from == "dbc" || from_now == "dbc" {
   off = hexval($1) - hexval(base)
   if (off >= 1 && off <= 5) {
     f = off - 1

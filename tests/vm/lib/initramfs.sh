@@ -72,8 +72,9 @@ vm_build_initramfs() {
   mkdir -p "$root/opt/glovebridge/bin"
   for f in "$@"; do
     [ -x "$f" ] || continue
+    # The binary itself under /opt/glovebridge/bin, its libraries at their paths.
     vm_copy_with_libs "$root" "$f"
-    ln -sf "$(vm_merged_path "$f")" "$root/opt/glovebridge/bin/$(basename "$f")"
+    mv "$root$(vm_merged_path "$f")" "$root/opt/glovebridge/bin/$(basename "$f")"
   done
   # Board files and model data the binaries read, at their repository paths.
   for d in boards models firmware/model/default hal/outputs/can; do

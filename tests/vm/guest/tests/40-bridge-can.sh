@@ -44,6 +44,10 @@ sleep 1
 if pid_alive $BRIDGE_PID; then pass "can-bridge: bridge survives vcan0 down"; else fail "can-bridge: bridge died with vcan0 down: $(bridge_err bcan)"; fi
 before=$(status_frames)
 ip link set vcan0 up
+# candump exits when its interface goes down; listen again.
+candump -L vcan0 >>/tmp/bcan.log 2>&1 &
+bg_track $!
+wait_for 10 can_listening vcan0
 if wait_for 10 more_status $((before + 30)); then
   pass "can-bridge: streaming resumes after vcan0 up"
 else
