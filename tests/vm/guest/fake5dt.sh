@@ -35,16 +35,31 @@ fake5dt_plug() {
 fake5dt_unplug() { gadget_unbind $FAKE5DT; }
 
 # fake5dt_stream FILE...: sends the reports in turn, about 60 per second, forever
-# (run it in the background). A write blocks while the host is not polling (no
-# reader has the hidraw node open), like a real device whose reports nobody fetches;
-# while unplugged the node refuses writes and the loop waits.
+# (run it in the background). Under TCG a fork+exec costs tens of milliseconds, so
+# the loop uses shell builtins only: printf writes each report with one write()
+# to a descriptor kept open, and `read -t` on a FIFO nobody writes is the sleep.
+# A write blocks while the host does not poll (no reader has the hidraw node
+# open), as with a real device whose reports nobody fetches. The node is checked
+# to be a character device first: writing to a missing /dev/hidgN would create a
+# regular file that then shadows the real node for good.
 fake5dt_stream() {
-  local dev f
+  local dev f reports="" r
+  dev=$(hidg_for $FAKE5DT) || return 1
+  for f in "$@"; do
+    reports="$reports $(od -An -v -tx1 "$f" | tr -d ' \n' | sed 's/\(..\)/\\x\1/g')"
+  done
+  [ -p /tmp/fake5dt.tick ] || mkfifo /tmp/fake5dt.tick
   while :; do
-    for f in "$@"; do
-      dev=$(hidg_for $FAKE5DT 2>/dev/null) || { sleep 0.1; continue; }
-      dd if="$f" of="$dev" bs=64 count=1 2>/dev/null || sleep 0.1
-      usleep 16000
-    done
+    if [ -c "$dev" ]; then
+      {
+        while :; do
+          for r in $reports; do
+            printf "$r" >&3 || break 2
+            read -t 0.013 _ <>/tmp/fake5dt.tick
+          done
+        done
+      } 3>>"$dev" 2>/dev/null
+    fi
+    read -t 0.1 _ <>/tmp/fake5dt.tick
   done
 }
