@@ -36,4 +36,9 @@ sim_chip_remove() {
 # sim_pull OFFSET pull-up|pull-down / sim_value OFFSET: drive an input / read a line.
 sim_pull() { echo "$2" >"$SIM_SYSFS/sim_gpio$1/pull"; }
 sim_value() { cat "$SIM_SYSFS/sim_gpio$1/value"; }
-sim_is() { [ "$(sim_value "$1")" = "$2" ]; }
+# sim_is OFFSET VALUE: builtins only (no fork), so it can be polled quickly.
+sim_is() {
+  local v
+  read -r v <"$SIM_SYSFS/sim_gpio$1/value"
+  [ "$v" = "$2" ]
+}
