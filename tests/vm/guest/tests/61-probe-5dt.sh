@@ -13,9 +13,13 @@ checks_for() {
   echo "5dt-source[$1]: replug resumes the stream"
 }
 if b=$(missing_bin glovebridge-probe); then
-  IFS='
+  for l in $LINKS; do
+    checks=$(checks_for $l)
+    IFS='
 '
-  for l in $LINKS; do skip_all "binary $b missing" $(checks_for $l); done
+    skip_all "binary $b missing" $checks
+    unset IFS
+  done
   exit 0
 fi
 
