@@ -10,7 +10,7 @@
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/outputs/finger_curl.hpp"
 #include "glovebridge/hal/outputs/opengloves_sink.hpp"
-#include "glovebridge/hal/outputs/output_factory.hpp"
+#include "glovebridge/hal/outputs/sink_factory.hpp"
 #include "test_poses.hpp"
 
 namespace glovebridge::hal {
@@ -28,9 +28,9 @@ TEST(OpenGlovesCodec, StraightAndFullyCurledHands) {
 
 TEST(OpenGlovesCodec, JointsFollowTheDocumentedBoneMapping) {
   Pose p;
-  p.angle_deg[0] = 25.0f;   // thumb cmc: 25/50 = 0.5
-  p.angle_deg[1] = 15.0f;   // thumb mcp: 15/60 = 0.25
-  p.angle_deg[2] = 60.0f;   // thumb ip: 60/80 = 0.75
+  p.angle_deg[0] = 60.0f;   // thumb cmc: 60/120 = 0.5
+  p.angle_deg[1] = 12.5f;   // thumb mcp: 12.5/50 = 0.25
+  p.angle_deg[2] = 52.5f;   // thumb ip: 52.5/70 = 0.75
   p.angle_deg[3] = 45.0f;   // index mcp: 45/90 = 0.5
   p.angle_deg[4] = 100.0f;  // index pip: 1
   p.angle_deg[5] = -5.0f;   // index dip: hyperextended -> 0
@@ -115,6 +115,25 @@ TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
   ::close(fd);
   sink.reset();
   EXPECT_NE(::access(link.c_str(), F_OK), 0) << "the link should go with the sink";
+}
+
+TEST(OpenGlovesSink, AReaderThatComesLateStartsWithTheNewestPose) {
+  ManualClock clock;
+  OpenGlovesOptions o;
+  o.create_pty = true;
+  OpenGlovesSink sink(o, clock);
+  for (std::uint32_t n = 0; n < 500; ++n) sink.publish(testing::make_pose(n));  // nobody reads
+  EXPECT_GT(sink.counters().unread_discarded, 0u);
+  const int fd = ::open(sink.reader_path().c_str(), O_RDWR | O_NOCTTY);
+  ASSERT_GE(fd, 0);
+  // What a reader finds on opening: at most the newest line, whole.
+  pollfd pf{fd, POLLIN, 0};
+  if (::poll(&pf, 1, 100) > 0) {
+    EXPECT_EQ(read_line(fd), opengloves::encode_line(testing::make_pose(499), true));
+  }
+  sink.publish(testing::make_pose(500));
+  EXPECT_EQ(read_line(fd), opengloves::encode_line(testing::make_pose(500), true));
+  ::close(fd);
 }
 
 TEST(OpenGlovesSink, SlowReaderNeverStallsNorTearsALine) {
