@@ -1,6 +1,7 @@
 # The bridge program: board file -> source -> estimator -> sinks.
 find_package(CLI11 REQUIRED)
 add_library(glovebridge_bridge STATIC
+  board_io.cpp
   factories.cpp
   json_sink.cpp
   live_view.cpp

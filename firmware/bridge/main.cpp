@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "board_io.hpp"
 #include "factories.hpp"
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/clock.hpp"
@@ -68,8 +69,10 @@ int main(int argc, char** argv) {
     const hal::Board board = hal::load_board(board_path);
     if (model_path.empty()) model_path = board.setting("model").value_or("");
     const bool use_default = model_path.empty();
-    model::ModelSpec spec =
+    // `stored` is the model as its file has it; `spec` is what runs (--method applied).
+    model::ModelSpec stored =
         use_default ? model::default_model() : model::read_model_file(model_path);
+    model::ModelSpec spec = stored;
     bridge::apply_method(method, spec);
 
     hal::MonotonicClock clock;
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
                               : view_name == "none" ? bridge::View::none
                                                     : bridge::View::automatic;
     for (auto& s : bridge::make_sinks(board, spec, view)) pipe.add_sink(std::move(s));
+    bridge::BoardIo io(board);
     std::cerr << "glovebridge: board " << board.name << ", source: " << pipe.source().describe()
               << ", model: " << (use_default ? "compiled-in " + spec.name : model_path)
               << ", method: " << method << "\n";
@@ -94,8 +98,10 @@ int main(int argc, char** argv) {
         try {
           model::ModelSpec fresh =
               use_default ? model::default_model() : model::read_model_file(model_path);
-          bridge::apply_method(method, fresh);
-          const std::string why = pipe.replace_model(fresh, use_default);
+          model::ModelSpec running = fresh;
+          bridge::apply_method(method, running);
+          const std::string why = pipe.replace_model(running, use_default);
+          if (why.empty()) stored = fresh;
           std::cerr << "glovebridge: "
                     << (why.empty() ? "model reloaded"
                                     : "new model refused, keeping the old: " + why)
@@ -104,7 +110,33 @@ int main(int argc, char** argv) {
           std::cerr << "glovebridge: new model refused, keeping the old: " << e.what() << "\n";
         }
       }
-      if (!pipe.turn(100)) break;
+      pipe.set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
+      if (!pipe.turn(io.has_button() || io.has_led() ? 20 : 100)) break;
+      if (auto cal = io.turn(pipe.turn_frame(), pipe.source_ok(), clock.now_us())) {
+        // A finished calibration replaces eq. 4's line; a model that does not
+        // compile with it is refused, and the file is written only after that.
+        model::ModelSpec fresh = stored;
+        fresh.calibration = *cal;
+        model::ModelSpec running = fresh;
+        bridge::apply_method(method, running);
+        const std::string why = pipe.replace_model(running, false);
+        if (!why.empty()) {
+          std::cerr << "glovebridge: calibration refused, keeping the old one: " << why << "\n";
+        } else {
+          stored = fresh;
+          if (model_path.empty()) {
+            std::cerr << "glovebridge: calibration applied (no model file to store it in: use "
+                         "--model or 'set model=')\n";
+          } else {
+            try {
+              model::write_model_file(model_path, stored);
+              std::cerr << "glovebridge: calibration applied and stored in " << model_path << "\n";
+            } catch (const model::ModelFileError& e) {
+              std::cerr << "glovebridge: calibration applied but not stored: " << e.what() << "\n";
+            }
+          }
+        }
+      }
     }
     if (stats) {
       const auto s = pipe.source().stats();

@@ -21,6 +21,7 @@ Pipeline::Pipeline(std::unique_ptr<hal::GloveSource> source, const model::ModelS
     : source_(std::move(source)),
       model_(compile_or_throw(spec)),
       estimator_(*model_),
+      spec_(spec),
       default_model_(default_model) {}
 
 std::string Pipeline::replace_model(const model::ModelSpec& spec, bool default_model) {
@@ -32,20 +33,21 @@ std::string Pipeline::replace_model(const model::ModelSpec& spec, bool default_m
   auto fresh = std::make_unique<core::Model>(res.model);
   estimator_.set_model(*fresh);
   model_ = std::move(fresh);
+  spec_ = spec;
   default_model_ = default_model;
   ++stats_.model_reloads;
   return "";
 }
 
 bool Pipeline::turn(int timeout_ms) {
-  hal::RawFrame frame;
-  const hal::ReadResult r = source_->read(frame, timeout_ms);
+  const hal::ReadResult r = source_->read(frame_, timeout_ms);
+  turn_had_frame_ = r == hal::ReadResult::frame;
   switch (r) {
     case hal::ReadResult::frame: {
-      estimator_.step(frame.counts, out_);
-      std::uint8_t status = hal::kStatusSourceOk;
+      estimator_.step(frame_.counts, out_);
+      std::uint8_t status = hal::kStatusSourceOk | extra_status_;
       if (default_model_) status |= hal::kStatusDefaultModel;
-      last_pose_ = to_pose(out_, seq_++, frame.t_us, status);
+      last_pose_ = to_pose(out_, seq_++, frame_.t_us, status);
       lost_ = false;
       ++stats_.poses;
       for (auto& s : sinks_) s->publish(last_pose_);

@@ -42,6 +42,12 @@ class Pipeline {
   const hal::GloveSource& source() const { return *source_; }
   const std::vector<std::unique_ptr<hal::PoseSink>>& sinks() const { return sinks_; }
   const core::Output& last_output() const { return out_; }
+  // The frame of the last turn, or nullptr when that turn had none.
+  const hal::RawFrame* turn_frame() const { return turn_had_frame_ ? &frame_ : nullptr; }
+  bool source_ok() const { return !lost_; }
+  // Extra status bits for the poses to come (e.g. kStatusCalibrating).
+  void set_extra_status(std::uint8_t bits) { extra_status_ = bits; }
+  const model::ModelSpec& spec() const { return spec_; }
 
  private:
   std::unique_ptr<hal::GloveSource> source_;
@@ -50,7 +56,11 @@ class Pipeline {
   // capacity) and the estimator only keeps a reference to it.
   std::unique_ptr<core::Model> model_;
   core::Estimator estimator_;
+  model::ModelSpec spec_;  // what model_ was compiled from
   core::Output out_{};
+  hal::RawFrame frame_{};
+  bool turn_had_frame_ = false;
+  std::uint8_t extra_status_ = 0;
   hal::Pose last_pose_{};
   std::uint32_t seq_ = 0;
   bool default_model_ = false;

@@ -5,9 +5,13 @@
 
 #include "commands.hpp"
 
-// ---- Subcommands of other parts (capture, hid, can, ...): declare here. ----
-// namespace glovebridge::glovectl { void add_capture_command(CLI::App& app); }
-// ---- end of declarations ----
+#include "inputs_commands.hpp"  // capture, calibrate-live (hal/inputs)
+
+// Subcommands of the outputs (hal/outputs): hid, can.
+namespace glovebridge::glovectl {
+void add_hid_command(CLI::App& app);
+void add_can_command(CLI::App& app);
+}  // namespace glovebridge::glovectl
 
 int main(int argc, char** argv) {
   namespace g = glovebridge::glovectl;
@@ -16,8 +20,10 @@ int main(int argc, char** argv) {
   g::add_fit_command(app);
   g::add_eval_command(app);
   g::add_calibrate_command(app);
-  // ---- Subcommands of other parts: add their add_<name>_command(app) calls here. ----
-  // ---- end of other parts ----
+  g::add_capture_command(app);
+  g::add_calibrate_live_command(app);
+  g::add_hid_command(app);
+  g::add_can_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -94,8 +94,9 @@ TEST(HidrawSource, ShortAndLongReportsAreDroppedAndCounted) {
   rig.tree.plug("hidraw0", 0x5D70, 0x0010);
   RawFrame f;
   auto good = make_usb_report({1, 2, 3, 4, 5});
-  auto shorter = good;
-  shorter.pop_back();
+  // Built from a range rather than copy + pop_back: GCC 12 at -O3 reports a
+  // false -Warray-bounds on the pop_back.
+  const std::vector<std::uint8_t> shorter(good.begin(), good.end() - 1);
   auto longer = good;
   longer.push_back(0);
   rig.tree.send("hidraw0", shorter);
