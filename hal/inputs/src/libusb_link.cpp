@@ -97,6 +97,13 @@ bool LibusbLink::open(std::string& why) {
     open_product_ = d.idProduct;
   }
   libusb_free_device_list(list, 1);
+  if (!handle_) {
+    // Debian's libusb keeps its device list from libudev and refreshes it only on
+    // udevd's hotplug events; a board image without udevd would never see the
+    // glove come back. A fresh context rescans, so the next try can find it.
+    libusb_exit(ctx_);
+    ctx_ = nullptr;
+  }
   return handle_ != nullptr;
 }
 
