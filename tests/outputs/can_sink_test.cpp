@@ -15,7 +15,7 @@
 
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/outputs/candump.hpp"
-#include "glovebridge/hal/outputs/sink_factory.hpp"
+#include "glovebridge/hal/outputs/output_factory.hpp"
 #include "port_faults.hpp"
 #include "test_poses.hpp"
 

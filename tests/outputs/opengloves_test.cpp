@@ -10,7 +10,7 @@
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/outputs/finger_curl.hpp"
 #include "glovebridge/hal/outputs/opengloves_sink.hpp"
-#include "glovebridge/hal/outputs/sink_factory.hpp"
+#include "glovebridge/hal/outputs/output_factory.hpp"
 #include "test_poses.hpp"
 
 namespace glovebridge::hal {

@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "glovebridge/hal/board.hpp"
-#include "glovebridge/hal/outputs/sink_factory.hpp"
+#include "glovebridge/hal/outputs/output_factory.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "glovebridge/hal/outputs/sink_factory.hpp"
+#include "glovebridge/hal/outputs/output_factory.hpp"
 
 #include <cerrno>
 #include <cstring>
