@@ -1,14 +1,14 @@
 #include "glovebridge/evaluation/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <set>
 
 namespace glovebridge::evaluation {
 namespace {
 
-using nlohmann::json;
+using json = Json;
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -46,22 +46,26 @@ std::string fmt(const json& v, const char* pattern = "%6.2f") {
 
 }  // namespace
 
-json metrics_json(const Metrics& m) {
+Json metrics_json(const Metrics& m) {
   json j;
   j["frames"] = m.frames;
   j["overall_rms_deg"] = number_or_null(m.overall.rms());
   j["overall_mae_deg"] = number_or_null(m.overall.mae());
   json jr = json::object(), ja = json::object();
   for (int i = 0; i < model::kJoints; ++i) {
-    jr[model::kJointNames[static_cast<std::size_t>(i)]] = number_or_null(m.joint[static_cast<std::size_t>(i)].rms());
-    ja[model::kJointNames[static_cast<std::size_t>(i)]] = number_or_null(m.joint[static_cast<std::size_t>(i)].mae());
+    jr[model::kJointNames[static_cast<std::size_t>(i)]] =
+        number_or_null(m.joint[static_cast<std::size_t>(i)].rms());
+    ja[model::kJointNames[static_cast<std::size_t>(i)]] =
+        number_or_null(m.joint[static_cast<std::size_t>(i)].mae());
   }
   j["joint_rms_deg"] = jr;
   j["joint_mae_deg"] = ja;
   json gr = json::object(), ga = json::object();
   for (int g = 0; g < kGroups; ++g) {
-    gr[kGroupNames[static_cast<std::size_t>(g)]] = number_or_null(m.group[static_cast<std::size_t>(g)].rms());
-    ga[kGroupNames[static_cast<std::size_t>(g)]] = number_or_null(m.group[static_cast<std::size_t>(g)].mae());
+    gr[kGroupNames[static_cast<std::size_t>(g)]] =
+        number_or_null(m.group[static_cast<std::size_t>(g)].rms());
+    ga[kGroupNames[static_cast<std::size_t>(g)]] =
+        number_or_null(m.group[static_cast<std::size_t>(g)].mae());
   }
   j["group_rms_deg"] = gr;
   j["group_mae_deg"] = ga;
@@ -82,7 +86,7 @@ json metrics_json(const Metrics& m) {
   return j;
 }
 
-json folds_json(const std::vector<Fold>& folds) {
+Json folds_json(const std::vector<Fold>& folds) {
   std::vector<json> fj;
   Metrics pooled;
   long long frames = 0;
@@ -99,9 +103,10 @@ json folds_json(const std::vector<Fold>& folds) {
     j[key] = mean_of(fj, {key});
   for (const char* table : {"joint_rms_deg", "joint_mae_deg", "group_rms_deg", "group_mae_deg",
                             "motion_rms_deg", "motion_mae_deg", "dominant_motion_by_motion"}) {
-    std::set<std::string> keys;
+    std::vector<std::string> keys;  // first-seen order: CSV order for joints
     for (const json& f : fj)
-      for (const auto& [k, v] : f[table].items()) keys.insert(k);
+      for (const auto& [k, v] : f[table].items())
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     json t = json::object();
     for (const auto& k : keys) t[k] = mean_of(fj, {table, k});
     j[table] = t;
@@ -111,7 +116,7 @@ json folds_json(const std::vector<Fold>& folds) {
   return j;
 }
 
-std::string metrics_text(const json& r) {
+std::string metrics_text(const Json& r) {
   std::string out;
   auto line = [&](const std::string& s) { out += s + "\n"; };
   line("frames " + std::to_string(r.value("frames", 0LL)) +
@@ -124,7 +129,8 @@ std::string metrics_text(const json& r) {
     line("motion " + k + std::string(k.size() < 8 ? 8 - k.size() : 1, ' ') + "RMS " + fmt(v) +
          "  MAE " + fmt(r["motion_mae_deg"][k]) +
          (r["dominant_motion_by_motion"].contains(k)
-              ? "  dominant " + fmt(json(100 * r["dominant_motion_by_motion"][k].get<double>()), "%5.1f") + " %"
+              ? "  dominant " +
+                    fmt(json(100 * r["dominant_motion_by_motion"][k].get<double>()), "%5.1f") + " %"
               : ""));
   for (const auto& [k, v] : r["joint_rms_deg"].items())
     line("joint " + k + std::string(k.size() < 12 ? 12 - k.size() : 1, ' ') + "RMS " + fmt(v) +
@@ -135,7 +141,8 @@ std::string metrics_text(const json& r) {
   if (r.contains("folds"))
     for (const json& f : r["folds"])
       line("fold " + f.value("name", std::string("?")) + "  RMS " + fmt(f["overall_rms_deg"]) +
-           "  MAE " + fmt(f["overall_mae_deg"]) + "  frames " + std::to_string(f.value("frames", 0LL)));
+           "  MAE " + fmt(f["overall_mae_deg"]) + "  frames " +
+           std::to_string(f.value("frames", 0LL)));
   return out;
 }
 
