@@ -12,7 +12,7 @@
 #include "glovebridge/hal/inputs/source_factory.hpp"
 #endif
 #ifdef GLOVEBRIDGE_HAVE_OUTPUTS
-#include "glovebridge/hal/outputs/sink_factory.hpp"
+#include "glovebridge/hal/outputs/output_factory.hpp"
 #endif
 
 namespace glovebridge::bridge {
