@@ -1,0 +1,39 @@
+# The estimator core alone with microcontroller capacities (3 motions x 32
+# points) and a model in flash. A project of its own, so that it configures with
+# a bare-metal toolchain where nothing else of the tree could:
+#   cmake -S firmware/mcu -B build/mcu-cortex-m4 \
+#         --toolchain cmake/toolchains/arm-none-eabi-cortex-m4f.cmake \
+#         -DCMAKE_BUILD_TYPE=MinSizeRel -DGLOVEBRIDGE_MCU_MODEL=<generated.cpp>
+# With a hosted toolchain it builds mcu_check, which runs the same cases.
+cmake_minimum_required(VERSION 3.25)
+project(glovebridge_mcu LANGUAGES CXX C)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+add_compile_options(-Wall -Wextra -Werror)
+
+set(GLOVEBRIDGE_MCU_MODEL "" CACHE FILEPATH "mcu_model_gen's output (the model as C++)")
+if(NOT EXISTS "${GLOVEBRIDGE_MCU_MODEL}")
+  message(FATAL_ERROR "GLOVEBRIDGE_MCU_MODEL must name mcu_model_gen's output (see model_gen/)")
+endif()
+
+# The capacities reach every translation unit: the core's and ours must agree.
+add_compile_definitions(GLOVEBRIDGE_MAX_MOTIONS=3 GLOVEBRIDGE_MAX_POINTS=32)
+# Per-function stack use (.su files beside the objects) for docs/PERFORMANCE.md.
+add_compile_options(-fstack-usage)
+set(top ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+add_subdirectory(${top}/firmware/core ${CMAKE_CURRENT_BINARY_DIR}/core)
+
+add_library(mcu_model STATIC ${GLOVEBRIDGE_MCU_MODEL})
+target_include_directories(mcu_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mcu_model PUBLIC glovebridge_core)
+target_compile_options(mcu_model PRIVATE -fno-exceptions -fno-rtti)
+
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_executable(core_link_test.elf main_baremetal.cpp)
+  target_link_libraries(core_link_test.elf PRIVATE mcu_model)
+  target_link_options(core_link_test.elf PRIVATE -Wl,-Map=core_link_test.map)
+else()
+  add_executable(mcu_check main_hosted.cpp)
+  target_link_libraries(mcu_check PRIVATE mcu_model)
+endif()

@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# CI stage: the ARM builds.
+# 1. arm64 and armhf with Debian's cross compilers and multiarch libraries; the
+#    core, simulator and bridge unit tests run under qemu user-mode emulation
+#    (CMAKE_CROSSCOMPILING_EMULATOR, set by cmake/toolchains/*), so a byte-order,
+#    alignment or char-signedness bug on ARM fails here.
+# 2. The core alone for a Cortex-M4F (firmware/mcu): the microcontroller
+#    capacities and the generated flash model must reproduce the host's outputs
+#    bit for bit, the bare-metal image must link, and its size is checked
+#    against the budget in docs/PERFORMANCE.md.
+# Environment: CROSS_ARCHES (default "aarch64 armhf"), CROSS_SUITES (default
+# "core sim bridge": the tests/<suite> folders built and run; the rest of the tree
+# is configured but not built, to keep the stage inside its time budget).
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$top"
+arches=${CROSS_ARCHES:-aarch64 armhf}
+suites=${CROSS_SUITES:-core sim bridge}
+jobs=$(nproc)
+stage_start=$(date +%s)
+
+declare -A deb_arch=([aarch64]=arm64 [armhf]=armhf)
+declare -A triplet=([aarch64]=aarch64-linux-gnu [armhf]=arm-linux-gnueabihf)
+declare -A qemu=([aarch64]=qemu-aarch64-static [armhf]=qemu-arm-static)
+declare -A toolchain=([aarch64]=aarch64-linux-gnu [armhf]=arm-linux-gnueabihf)
+
+# --- the target architectures' libraries (multiarch) -----------------------
+target_pkgs=(libusb-1.0-0-dev libgpiod-dev libusbgx-dev libconfig-dev libhidapi-dev zlib1g-dev
+  libgtest-dev)
+missing=()
+for a in $arches; do
+  d=${deb_arch[$a]}
+  dpkg --print-foreign-architectures | grep -qx "$d" || dpkg --add-architecture "$d"
+  for p in "${target_pkgs[@]}"; do
+    dpkg-query -W -f='${Status}' "$p:$d" 2>/dev/null | grep -q 'install ok installed' ||
+      missing+=("$p:$d")
+  done
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# Configure with the preset when CMakePresets.json includes cmake/presets/cross.json,
+# else with the same settings spelled out.
+configure() {
+  local a=$1 dir=build/cross-$1
+  if cmake --list-presets 2>/dev/null | grep -q "\"cross-$a\""; then
+    cmake --preset "cross-$a" >/dev/null
+  else
+    cmake -S . -B "$dir" -G "Unix Makefiles" \
+      --toolchain "$top/cmake/toolchains/${toolchain[$a]}.cmake" \
+      -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DGLOVEBRIDGE_BENCHMARKS=OFF >/dev/null
+  fi
+}
+
+# Tests that start the program through a shell script cannot use CMake's
+# emulator hook (it only prefixes target executables), and this container has no
+# binfmt_misc. They run here instead, with a wrapper that starts the target
+# binary under qemu.
+wrap() {
+  local a=$1 bin=$2 out=$3
+  printf '#!/bin/sh\nexec %s -L /usr/%s %s "$@"\n' "${qemu[$a]}" "${triplet[$a]}" "$bin" > "$out"
+  chmod +x "$out"
+}
+
+for a in $arches; do
+  t0=$(date +%s)
+  dir=build/cross-$a
+  echo "--- cross $a: configure"
+  configure "$a"
+  targets=()
+  for s in $suites; do
+    case $s in
+      core) targets+=(core_tests glovebridge_core) ;;
+      sim) targets+=(sim_tests) ;;
+      bridge) targets+=(bridge_tests glovebridge) ;;
+      *) echo "20-cross: unknown suite $s" >&2; exit 2 ;;
+    esac
+  done
+  echo "--- cross $a: build ${targets[*]}"
+  cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
+  # The binaries really are for the target (a host binary would pass too easily).
+  file -L "$dir/tests/core/core_tests" | tee /dev/stderr | grep -q "ARM" ||
+    { echo "20-cross: core_tests is not an ARM binary" >&2; exit 1; }
+  for s in $suites; do
+    echo "--- cross $a: ctest tests/$s under ${qemu[$a]}"
+    ctest --test-dir "$dir/tests/$s" -j "$jobs" --output-on-failure --timeout 300 -E '^bridge_main_job$'
+  done
+  if [[ " $suites " == *" bridge "* ]]; then
+    echo "--- cross $a: bridge main job (tests/bridge/run_main_job.sh) under ${qemu[$a]}"
+    wrap "$a" "$top/$dir/firmware/bridge/glovebridge" "$dir/glovebridge-qemu"
+    bash tests/bridge/run_main_job.sh "$dir/glovebridge-qemu" boards/sim.board \
+      "$top/../shared/data/west-hogan-r2g"
+  fi
+  echo "--- cross $a: $(($(date +%s) - t0)) s"
+done
+
+# --- the core on a Cortex-M4F ------------------------------------------------
+t0=$(date +%s)
+echo "--- mcu: generate the flash model from the default model"
+cmake -S firmware/mcu/model_gen -B build/mcu-model-gen -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build/mcu-model-gen -j "$jobs" --target mcu_model_gen
+build/mcu-model-gen/mcu_model_gen > build/mcu_model_data.cpp
+echo "--- mcu: the microcontroller capacities and the flash model on this host"
+cmake -S firmware/mcu -B build/mcu-host -DCMAKE_BUILD_TYPE=Release \
+  -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
+cmake --build build/mcu-host -j "$jobs"
+build/mcu-host/mcu_check
+echo "--- mcu: Cortex-M4F image"
+cmake -S firmware/mcu -B build/mcu-cortex-m4 -DCMAKE_BUILD_TYPE=MinSizeRel \
+  --toolchain "$top/cmake/toolchains/arm-none-eabi-cortex-m4f.cmake" \
+  -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
+cmake --build build/mcu-cortex-m4 -j "$jobs"
+bash firmware/mcu/size_report.sh build/mcu-cortex-m4
+echo "--- mcu: $(($(date +%s) - t0)) s"
+echo "--- 20-cross: $(($(date +%s) - stage_start)) s in all"
