@@ -17,7 +17,7 @@ struct Case {
   std::uint8_t flags;
 };
 
-inline constexpr int kCaseCount = 16;
+inline constexpr int kCaseCount = 40;
 
 extern const core::Model kModel;  // constant-initialised: flash, not RAM
 extern const std::array<Case, kCaseCount> kCases;

@@ -108,6 +108,14 @@ cmake -S firmware/mcu -B build/mcu-host -DCMAKE_BUILD_TYPE=Release \
   -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
 cmake --build build/mcu-host -j "$jobs"
 build/mcu-host/mcu_check
+if [[ " $arches " == *" armhf "* ]]; then
+  echo "--- mcu: the same check on 32-bit ARM (armhf under qemu-arm)"
+  cmake -S firmware/mcu -B build/mcu-armhf -DCMAKE_BUILD_TYPE=Release \
+    --toolchain "$top/cmake/toolchains/arm-linux-gnueabihf.cmake" \
+    -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
+  cmake --build build/mcu-armhf -j "$jobs"
+  qemu-arm-static -L /usr/arm-linux-gnueabihf build/mcu-armhf/mcu_check
+fi
 echo "--- mcu: Cortex-M4F image"
 cmake -S firmware/mcu -B build/mcu-cortex-m4 -DCMAKE_BUILD_TYPE=MinSizeRel \
   --toolchain "$top/cmake/toolchains/arm-none-eabi-cortex-m4f.cmake" \

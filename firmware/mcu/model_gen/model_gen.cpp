@@ -21,7 +21,7 @@ using namespace glovebridge;
 // The capacities the MCU build is compiled with (firmware/mcu/CMakeLists.txt).
 constexpr int kMcuMotions = 3;
 constexpr int kMcuPoints = 32;
-constexpr int kCaseCount = 16;  // must match mcu_model.hpp
+constexpr int kCaseCount = 40;  // must match mcu_model.hpp
 
 // Prints "  set(lhs, {r0, r1, ...});" for an array of Fixed or of raw integers.
 template <typename Array>
@@ -38,16 +38,38 @@ void print_set(const char* lhs, const Array& a) {
   std::printf("});\n");
 }
 
-// Inputs spread over the 12-bit range, with phases that differ per finger, plus
-// the two ends and one out-of-range count (which sets the clamp flag).
-core::Counts case_counts(int i) {
+// The check inputs. Cases 0..15 spread over the 12-bit range with phases that
+// differ per finger, plus the two ends and one out-of-range count (which sets
+// the clamp flag): mostly far from every trajectory. The rest lie on the
+// trajectories, between two points (eq. 4 inverted), where the mix ratios and
+// the distance search are most sensitive to the model's numbers.
+constexpr int kSweepCases = 16;
+
+core::Counts case_counts(int i, const core::Model& m) {
   core::Counts c{};
+  if (i < kSweepCases) {
+    for (int f = 0; f < core::kFingers; ++f) {
+      int v = (i * 263 * (f + 1) + 811 * f) % 4096;
+      if (i == 0) v = 0;
+      if (i == 1) v = 4095;
+      if (i == 2 && f == 2) v = 5000;
+      c[f] = static_cast<std::uint16_t>(v);
+    }
+    return c;
+  }
+  const int k = i - kSweepCases;
+  const int per_motion = (kCaseCount - kSweepCases) / m.motion_count;
+  const core::Motion& mo = m.motion[(k / per_motion) % m.motion_count];
+  const int n = mo.point_count;
+  const int a = (k % per_motion) * (n - 1) / per_motion;
+  const int b = a + 1 < n ? a + 1 : a;
   for (int f = 0; f < core::kFingers; ++f) {
-    int v = (i * 263 * (f + 1) + 811 * f) % 4096;
-    if (i == 0) v = 0;
-    if (i == 1) v = 4095;
-    if (i == 2 && f == 2) v = 5000;
-    c[f] = static_cast<std::uint16_t>(v);
+    const double s = (0.6 * mo.point[a][f].raw + 0.4 * mo.point[b][f].raw) / 65536.0;
+    const double gain = m.calibration.gain[f].raw / 16777216.0;
+    const double offset = m.calibration.offset[f].raw / 65536.0;
+    double v = gain != 0 ? (s - offset) / gain : 0;
+    v = v < 0 ? 0 : (v > 4095 ? 4095 : v);
+    c[f] = static_cast<std::uint16_t>(v + 0.5);
   }
   return c;
 }
@@ -136,9 +158,11 @@ int run(int argc, char** argv) {
 
   // The expected outputs, from this host's core on the same compiled model.
   const core::Estimator estimator(m);
+  std::printf("static_assert(kCaseCount == %d, \"mcu_model.hpp and mcu_model_gen disagree\");\n",
+              kCaseCount);
   std::printf("const std::array<Case, kCaseCount> kCases = {{\n");
   for (int i = 0; i < kCaseCount; ++i) {
-    const core::Counts counts = case_counts(i);
+    const core::Counts counts = case_counts(i, m);
     core::Output out{};
     estimator.step(counts, out);
     std::printf("    {{");
