@@ -9,3 +9,6 @@ set(GLOVEBRIDGE_TRIPLET arm-linux-gnueabihf)
 set(GLOVEBRIDGE_QEMU qemu-arm)
 set(GLOVEBRIDGE_DEB_ARCH armhf)
 include(${CMAKE_CURRENT_LIST_DIR}/debian-multiarch.cmake)
+# GCC notes on 32-bit ARM that the passing of some structures changed in GCC 7.1
+# (-Wpsabi). Everything here is built by one compiler, so it is noise.
+set(CMAKE_CXX_FLAGS_INIT "-Wno-psabi")

@@ -48,12 +48,25 @@ check "'$root/usr/bin/glovebridge' --board '$root/etc/glovebridge/boards/sim.boa
 check "'$root/usr/bin/glovectl' --help >/dev/null" "packaged glovectl runs"
 
 echo "--- systemd-analyze verify"
-# --root resolves ExecStart= and the environment file inside the scratch root.
-if systemd-analyze verify --root="$root" glovebridge.service glovebridge-gadget.service 2>&1 | tee "$scratch/verify.log"; then
-  check "! grep -v -e 'Cannot add dependency job' -e 'multi-user.target' '$scratch/verify.log' | grep -qi 'error\\|fail\\|unknown'" "systemd-analyze verify reports no problem in the units"
-else
-  echo "FAIL: systemd-analyze verify"; fail=1
-fi
+# --root resolves every path inside that root: ExecStart=, the environment file,
+# and also /bin/sh, /bin/kill and the units ordered against (sysinit.target...).
+# So the package's files go in a root of their own with those host files added;
+# the units are then checked exactly as shipped. A clean verify prints nothing:
+# any line (an unknown key, a bad value, a missing program) is a failure, since
+# systemd-analyze exits 0 for many of them.
+vroot=$scratch/verify
+cp -a "$root" "$vroot"
+mkdir -p "$vroot/bin" "$vroot/sbin"
+cp /bin/sh /bin/kill "$vroot/bin/"
+cp /sbin/modprobe "$vroot/sbin/"
+for u in /lib/systemd/system/*.target /lib/systemd/system/*.mount /lib/systemd/system/*.slice \
+  /lib/systemd/system/systemd-modules-load.service; do
+  [ -e "$vroot/lib/systemd/system/$(basename "$u")" ] || cp -P "$u" "$vroot/lib/systemd/system/"
+done
+vrc=0
+systemd-analyze verify --root="$vroot" glovebridge.service glovebridge-gadget.service > "$scratch/verify.log" 2>&1 || vrc=$?
+cat "$scratch/verify.log"
+check "[ $vrc -eq 0 ] && [ ! -s '$scratch/verify.log' ]" "systemd-analyze verify: both units clean (exit $vrc)"
 
 echo "--- dpkg --root install and purge"
 inst=$scratch/root
