@@ -3,6 +3,9 @@
 # (gadget setup as root, the bridge unprivileged) and udev rules. Tested by
 # scripts/ci.d/30-package.sh; installing on a board is in docs/BOARDS.md.
 set(pkg ${CMAKE_CURRENT_SOURCE_DIR})
+# cpack (and `make install`) must not build every target first: the package
+# needs only the programs below, which scripts/ci.d/30-package.sh builds.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON CACHE BOOL "install does not build all")
 
 # The shell-friendly tools the units and docs use, defined in hal/.
 foreach(tool glovebridge-gadget glovebridge-emit)

@@ -79,8 +79,8 @@ check "dpkg --root='$inst' -s glovebridge | grep -q 'Status: install ok installe
 dpkg --root="$inst" --force-script-chrootless --purge glovebridge
 (cd "$inst" && find . -path ./var/lib/dpkg -prune -o -print | sort) > "$scratch/after"
 # systemd-sysusers' own files (/etc/passwd, group, shadow) hold the system user,
-# which Debian leaves behind on purge by policy; nothing else may remain.
-left=$(comm -13 "$scratch/before" "$scratch/after" | grep -v -E '^\./etc(/(passwd|group|shadow|gshadow)-?)?$' || true)
+# and its lock file .pwd.lock: Debian leaves system users on purge; nothing else may remain.
+left=$(comm -13 "$scratch/before" "$scratch/after" | grep -v -E '^\./etc(/(passwd|group|shadow|gshadow|\.pwd\.lock)-?)?$' || true)
 check "[ -z \"$left\" ]" "purge leaves no file of the package (left: ${left:-none})"
 
 echo "--- 30-package: $(($(date +%s) - t0)) s"
