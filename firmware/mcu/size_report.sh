@@ -18,7 +18,9 @@ cases=$(sym_size _ZN11glovebridge3mcu6kCasesE)
 core_code=$(arm-none-eabi-nm -S -C --radix=d "$elf" | awk '$3 ~ /^[TtW]$/ && ($0 ~ /glovebridge::core::/ || $4 ~ /^__(aeabi_.*div|udivmoddi4)/) {s += $2} END {print s}')
 arm-none-eabi-objdump -d --no-show-raw-insn "$elf" > "$dir/core_link_test.dis"
 echo "deepest stack of Estimator::step:"
-stack=$(python3 "$here/stack_depth.py" "$dir/core_link_test.dis" "$step" | c++filt | tee /dev/stderr | tail -1)
+path=$(python3 "$here/stack_depth.py" "$dir/core_link_test.dis" "$step" | c++filt)
+echo "$path"
+stack=$(tail -1 <<<"$path")
 flash=$((text + data - cases))
 ram=$((data + bss + stack))
 cat <<REPORT

@@ -82,8 +82,9 @@ for a in $arches; do
   echo "--- cross $a: build ${targets[*]}"
   cmake --build "$dir" -j "$jobs" --target "${targets[@]}"
   # The binaries really are for the target (a host binary would pass too easily).
-  file -L "$dir/tests/core/core_tests" | tee /dev/stderr | grep -q "ARM" ||
-    { echo "20-cross: core_tests is not an ARM binary" >&2; exit 1; }
+  kind=$(file -L "$dir/tests/core/core_tests")
+  echo "$kind"
+  grep -q "ARM" <<<"$kind" || { echo "20-cross: core_tests is not an ARM binary" >&2; exit 1; }
   for s in $suites; do
     echo "--- cross $a: ctest tests/$s under ${qemu[$a]}"
     ctest --test-dir "$dir/tests/$s" -j "$jobs" --output-on-failure --timeout 300 -E '^bridge_main_job$'
