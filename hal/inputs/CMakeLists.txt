@@ -26,7 +26,9 @@ add_library(glovebridge_hal_inputs STATIC
   src/calibration_flow.cpp
   src/capture.cpp
   src/source_factory.cpp)
-target_include_directories(glovebridge_hal_inputs PUBLIC include)
+target_include_directories(glovebridge_hal_inputs PUBLIC include
+  # model_spec.hpp only (header structs), for calibration_model.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../../firmware/model/include)
 target_link_libraries(glovebridge_hal_inputs
   PUBLIC glovebridge_hal_common
   PRIVATE PkgConfig::LIBUSB PkgConfig::LIBGPIOD nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "glovebridge/hal/inputs/calibration_flow.hpp"
+#include "glovebridge/hal/inputs/calibration_model.hpp"
 #include "glovebridge/hal/inputs/serial_glove_source.hpp"
 #include "glovebridge/sim/serial_glove_pty.hpp"
 #include "temp_dir.hpp"
@@ -225,4 +226,13 @@ TEST(CalibrationFlow, EndToEndOnAPtyGloveWithAPipeButton) {
   ASSERT_FALSE(said.empty());
   EXPECT_NE(said.front().find("step 1/5"), std::string::npos);
   EXPECT_EQ(said.back(), "calibration done");
+}
+
+TEST(CalibrationModel, ResultBecomesTheModelsEq4Block) {
+  auto r = fit_calibration({at(0), at(30), at(60), at(90)});
+  const glovebridge::model::Calibration c = to_model_calibration(r);
+  for (std::size_t f = 0; f < 5; ++f) {
+    // S = gain * counts + offset gives back the held angle.
+    EXPECT_NEAR(c.gain[f] * at(60).counts[f] + c.offset[f], 60.0, 1e-9);
+  }
 }
