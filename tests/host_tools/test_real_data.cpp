@@ -10,6 +10,7 @@
 #include "glovebridge/evaluation/evaluate.hpp"
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
+#include "glovebridge/model/default_model.hpp"
 
 namespace glovebridge {
 namespace {
@@ -26,6 +27,58 @@ class RealData : public ::testing::Test {
   }
   static inline std::vector<fitting::TrialData> trials_;
 };
+
+void expect_close(double got, double want, const std::string& what) {
+  EXPECT_NEAR(got, want, 1e-9 * std::max(1.0, std::abs(want))) << what;
+}
+
+TEST_F(RealData, ShippedDefaultModelIsTheRefit) {
+  // The options of firmware/model/default/PROVENANCE.md's command: glovectl
+  // fit's defaults (K = 32, pooled pairing, eq. 3 as the paper, 100 Hz) and
+  // cubics held inside their fitted range (--clamp).
+  fitting::FitOptions o;
+  o.name = "west-hogan-default";
+  o.clamp_cubics = true;
+  const model::ModelSpec refit = fitting::fit_model(trials_, o);
+  const model::ModelSpec& shipped = model::default_model();
+  EXPECT_EQ(shipped.name, refit.name);
+  EXPECT_NE(shipped.provenance.find("glovectl fit --data ../shared/data/west-hogan-r2g"),
+            std::string::npos)
+      << shipped.provenance;
+  ASSERT_EQ(shipped.motions.size(), refit.motions.size());
+  EXPECT_EQ(shipped.method, refit.method);
+  EXPECT_EQ(shipped.distance, refit.distance);
+  EXPECT_EQ(shipped.clamp_cubics, refit.clamp_cubics);
+  for (int f = 0; f < model::kFingers; ++f) {
+    const std::string fn = model::kFingerNames[f];
+    expect_close(shipped.calibration.gain[f], refit.calibration.gain[f], "gain " + fn);
+    expect_close(shipped.calibration.offset[f], refit.calibration.offset[f], "offset " + fn);
+    expect_close(shipped.dip.ratio[f], refit.dip.ratio[f], "dip ratio " + fn);
+    expect_close(shipped.dip.offset[f], refit.dip.offset[f], "dip offset " + fn);
+    expect_close(shipped.baseline.a[f], refit.baseline.a[f], "baseline a " + fn);
+    expect_close(shipped.baseline.b[f], refit.baseline.b[f], "baseline b " + fn);
+    expect_close(shipped.baseline.c[f], refit.baseline.c[f], "baseline c " + fn);
+    expect_close(shipped.baseline.d[f], refit.baseline.d[f], "baseline d " + fn);
+  }
+  for (std::size_t p = 0; p < refit.motions.size(); ++p) {
+    const auto& a = shipped.motions[p];
+    const auto& b = refit.motions[p];
+    EXPECT_EQ(a.name, b.name);
+    ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+    for (std::size_t k = 0; k < a.trajectory.size(); ++k)
+      for (int f = 0; f < model::kFingers; ++f)
+        expect_close(a.trajectory[k][f], b.trajectory[k][f],
+                     b.name + " point " + std::to_string(k));
+    for (int f = 0; f < model::kFingers; ++f)
+      for (int s = 0; s < model::kCubicSlots; ++s) {
+        const std::string what =
+            b.name + " cubic " + model::kFingerNames[f] + " " + std::to_string(s);
+        for (int c = 0; c < 4; ++c) expect_close(a.cubic[f][s].c[c], b.cubic[f][s].c[c], what);
+        expect_close(a.cubic[f][s].s_min, b.cubic[f][s].s_min, what + " s_min");
+        expect_close(a.cubic[f][s].s_max, b.cubic[f][s].s_max, what + " s_max");
+      }
+  }
+}
 
 TEST_F(RealData, OneSubjectHeldOut) {
   // Fold S7 of leave-one-subject-out. The paper's method loses to the linear
