@@ -58,7 +58,7 @@ TEST(Pipeline, SimulatedGloveToSinks) {
   for (int i = 0; i < 75; ++i) ASSERT_TRUE(pipe.turn(0));
   ASSERT_EQ(got.size(), 75u);
   EXPECT_EQ(got.back().seq, 74u);
-  EXPECT_EQ(got.back().motion_count, 3);
+  EXPECT_EQ(got.back().motion_count, model::default_model().motions.size());
   EXPECT_TRUE(got.back().status & hal::kStatusDefaultModel);
   EXPECT_GT(got[60].angle_deg[4], 30.0f);  // index PIP bent as the grip closes
 }

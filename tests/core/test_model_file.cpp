@@ -44,9 +44,11 @@ TEST(ModelFile, RoundTripsExactly) {
   EXPECT_TRUE(back.clamp_cubics);
 }
 
-TEST(ModelFile, DefaultModelParsesAndHasThreeMotions) {
+TEST(ModelFile, DefaultModelParsesAndHasItsFourMotions) {
+  // Fitted from the West/Hogan recordings: one motion per label (PROVENANCE.md).
   const auto& spec = model::default_model();
-  EXPECT_EQ(spec.motions.size(), 3u);
+  ASSERT_EQ(spec.motions.size(), 4u);
+  EXPECT_EQ(spec.motions[0].name, "grip");
   EXPECT_FALSE(spec.provenance.empty());
 }
 
