@@ -93,6 +93,7 @@ GpioButton::GpioButton(const GpioLineConfig& c, const Clock* clock)
 std::optional<ButtonEvent> GpioButton::wait(int timeout_ms) {
   const std::uint64_t deadline =
       clock_->now_us() + static_cast<std::uint64_t>(std::max(timeout_ms, 0)) * 1000u;
+  bool polled = false;  // even wait(0) must look at the line's events once
   for (;;) {
     const std::uint64_t now = clock_->now_us();
     const auto at = debounce_.sample_at();
@@ -104,12 +105,13 @@ std::optional<ButtonEvent> GpioButton::wait(int timeout_ms) {
       continue;
     }
     // A settle that ends after the deadline stays pending for the next call.
-    if (now >= deadline) return std::nullopt;
+    if (now >= deadline && polled) return std::nullopt;
     const std::uint64_t until = at ? std::min(deadline, *at) : deadline;
-    const std::uint64_t wait_us = until - now;
+    const std::uint64_t wait_us = until > now ? until - now : 0;
     timespec ts{static_cast<time_t>(wait_us / 1000000u),
                 static_cast<long>((wait_us % 1000000u) * 1000u)};
     int r = gpiod_line_event_wait(line_.get(), &ts);
+    polled = true;
     if (r < 0) gpio_fail("wait on gpio " + line_.describe());
     if (r == 1) {
       gpiod_line_event ev{};
