@@ -5,10 +5,10 @@
 #include <random>
 #include <vector>
 
-#include "test_models.hpp"  // tests/core: the same model generator as the tests
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/model/compile.hpp"
 #include "glovebridge/reference/reference_estimator.hpp"
+#include "test_models.hpp"  // tests/core: the same model generator as the tests
 
 using namespace glovebridge;
 

@@ -5,9 +5,9 @@
 #include <random>
 #include <string>
 
-#include "test_models.hpp"  // tests/core: the same model generator as the tests
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/model/compile.hpp"
+#include "test_models.hpp"  // tests/core: the same model generator as the tests
 
 using namespace glovebridge;
 
@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
       const auto& m = spec.motions[static_cast<std::size_t>(c(rng)) % spec.motions.size()];
       const auto& p = m.trajectory[static_cast<std::size_t>(c(rng)) % m.trajectory.size()];
       for (int f = 0; f < 5; ++f) {
-        const double raw = (p[f] + scatter(rng) - spec.calibration.offset[f]) / spec.calibration.gain[f];
+        const double raw =
+            (p[f] + scatter(rng) - spec.calibration.offset[f]) / spec.calibration.gain[f];
         in[f] = static_cast<std::uint16_t>(raw < 0 ? 0 : (raw > 4095 ? 4095 : raw));
       }
     } else {

@@ -4,7 +4,6 @@
 #include <iostream>
 
 #include "commands.hpp"
-
 #include "inputs_commands.hpp"  // capture, calibrate-live (hal/inputs)
 
 // Subcommands of the outputs (hal/outputs): hid, can.

@@ -149,8 +149,7 @@ TEST(MotionMix, ChunkedSearchFindsTheTrueShortestDistance) {
       for (int f = 0; f < 5; ++f) back[f] = cs[f].raw / 65536.0;
       const auto want = reference::motion_distances(spec, back);
       for (int p = 0; p < 4; ++p)
-        ASSERT_NEAR(core::distance_to_motion(m.motion[p], cs, m.distance) / 65536.0, want[p],
-                    2e-4)
+        ASSERT_NEAR(core::distance_to_motion(m.motion[p], cs, m.distance) / 65536.0, want[p], 2e-4)
             << "motion " << p << " input " << i;
     }
   }

@@ -23,7 +23,8 @@ void prepare_segments(Motion& m) {
     const int first = c * kChunkPoints;
     if (first >= m.point_count) continue;
     // Points of the chunk plus the far end of its last segment.
-    const int last = first + kChunkPoints < m.point_count ? first + kChunkPoints : m.point_count - 1;
+    const int last =
+        first + kChunkPoints < m.point_count ? first + kChunkPoints : m.point_count - 1;
     // Centre: midpoint of the box around the points (a ball that holds every
     // point holds every segment between them, the segments being convex).
     for (int f = 0; f < kFingers; ++f) {

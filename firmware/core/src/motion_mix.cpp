@@ -36,7 +36,7 @@ std::int64_t d2_inside_segment(const Motion& m, int k, const Sensors& s) {
     w[f] = std::int64_t{s[f].raw} - m.point[k][f].raw;
     dot += w[f] * m.segment[k][f];
   }
-  if (dot <= 0) return INT64_MAX;  // projection before A_k
+  if (dot <= 0) return INT64_MAX;       // projection before A_k
   const std::int64_t proj = dot / len;  // projection length, Q16
   if (proj >= len) return INT64_MAX;    // beyond A_k+1
   // The foot A_k + t e with t = proj / |e| in Q24, and the distance to it

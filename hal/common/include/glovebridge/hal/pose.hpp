@@ -20,9 +20,9 @@ enum StatusBits : std::uint8_t {
 };
 
 struct Pose {
-  std::uint32_t seq = 0;                   // frame counter, wraps
-  std::uint64_t t_us = 0;                  // time of the raw frame this pose came from
-  std::array<float, kJoints> angle_deg{};  // flexion positive
+  std::uint32_t seq = 0;                      // frame counter, wraps
+  std::uint64_t t_us = 0;                     // time of the raw frame this pose came from
+  std::array<float, kJoints> angle_deg{};     // flexion positive
   std::array<float, kMaxMotionsOut> ratio{};  // mix ratios, sum to 1 over motion_count
   std::uint8_t motion_count = 0;
   std::uint8_t status = 0;

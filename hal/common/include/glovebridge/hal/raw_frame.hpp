@@ -12,7 +12,7 @@ inline constexpr int kFingers = 5;
 inline constexpr std::uint16_t kMaxCount = 4095;
 
 struct RawFrame {
-  std::uint64_t t_us = 0;                     // monotonic time of the reading
+  std::uint64_t t_us = 0;                        // monotonic time of the reading
   std::array<std::uint16_t, kFingers> counts{};  // thumb, index, middle, ring, little
 };
 
