@@ -10,6 +10,11 @@
 #include "glovebridge/model/compile.hpp"
 #include "test_models.hpp"
 
+// The replacement operator new below allocates with malloc, so free is the
+// matching release; GCC's -Wmismatched-new-delete (seen at -O2 with the
+// sanitizers) cannot see through the replacement and warns about the pairing.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long> g_allocations{0};
 }
