@@ -1,4 +1,4 @@
-# The estimator core alone with microcontroller capacities (3 motions x 32
+# The estimator core alone with microcontroller capacities (4 motions x 32
 # points) and a model in flash. A project of its own, so that it configures with
 # a bare-metal toolchain where nothing else of the tree could:
 #   cmake -S firmware/mcu -B build/mcu-cortex-m4 \
@@ -18,7 +18,7 @@ if(NOT EXISTS "${GLOVEBRIDGE_MCU_MODEL}")
 endif()
 
 # The capacities reach every translation unit: the core's and ours must agree.
-add_compile_definitions(GLOVEBRIDGE_MAX_MOTIONS=3 GLOVEBRIDGE_MAX_POINTS=32)
+add_compile_definitions(GLOVEBRIDGE_MAX_MOTIONS=4 GLOVEBRIDGE_MAX_POINTS=32)
 # Per-function stack use (.su files beside the objects) for docs/PERFORMANCE.md.
 add_compile_options(-fstack-usage)
 set(top ${CMAKE_CURRENT_SOURCE_DIR}/../..)

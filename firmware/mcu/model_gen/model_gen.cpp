@@ -19,7 +19,7 @@ namespace {
 using namespace glovebridge;
 
 // The capacities the MCU build is compiled with (firmware/mcu/CMakeLists.txt).
-constexpr int kMcuMotions = 3;
+constexpr int kMcuMotions = 4;  // the shipped default model has four (PROVENANCE.md)
 constexpr int kMcuPoints = 32;
 constexpr int kCaseCount = 40;  // must match mcu_model.hpp
 
