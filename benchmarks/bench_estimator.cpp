@@ -32,7 +32,7 @@ model::ModelSpec spec_for(int clamp) {
 void BM_FixedStep(benchmark::State& state) {
   const auto spec = spec_for(static_cast<int>(state.range(0)));
   const auto res = model::compile(spec);
-  const core::Estimator est(res.model);
+  core::Estimator est(res.model);
   const auto in = inputs();
   core::Output out;
   std::size_t i = 0;

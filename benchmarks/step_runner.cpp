@@ -20,14 +20,18 @@ int main(int argc, char** argv) {
   // trajectory: the search prunes least). "hand": poses near the motions'
   // trajectories, as a real hand mostly is, 3 degrees of scatter.
   const bool hand = argc > 5 && std::string(argv[5]) == "hand";
+  // "natural": the natural method (joint maps, motion filter, smoothing) on the
+  // same trajectories; anything else: the paper's method.
+  const bool natural = argc > 6 && std::string(argv[6]) == "natural";
   auto spec = test_models::curved_model(motions, points, 2);
   spec.clamp_cubics = clamp;
+  if (natural) spec = test_models::natural_variant(spec, 2);
   const auto res = model::compile(spec);
   if (!res.ok()) {
     std::fprintf(stderr, "%s\n", res.errors.front().c_str());
     return 1;
   }
-  const core::Estimator est(res.model);
+  core::Estimator est(res.model);
   std::mt19937 rng(1);
   std::uniform_int_distribution<int> c(0, 4095);
   std::normal_distribution<double> scatter(0.0, 3.0);

@@ -1,6 +1,6 @@
 #pragma once
 // --method for the bridge and tools: selects how the model's maths runs.
-//   default       the model as its file says
+//   default       the model as its file says (the shipped one: the natural method)
 //   paper         eqs. 4-8 as written: polyline distances, no range clamp
 //   paper-points  the same with the nearest sample point as the distance
 //   baseline      the single-motion method, eqs. 1-3

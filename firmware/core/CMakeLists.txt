@@ -3,6 +3,10 @@
 add_library(glovebridge_core STATIC
   src/baseline.cpp
   src/estimator.cpp
+  src/exp_fixed.cpp
+  src/joint_map.cpp
+  src/mix_filter.cpp
+  src/smoothing.cpp
   src/joint_curves.cpp
   src/model.cpp
   src/motion_mix.cpp

@@ -6,7 +6,7 @@
 
 namespace glovebridge::mcu {
 
-inline int count_mismatches(const core::Estimator& estimator) {
+inline int count_mismatches(core::Estimator& estimator) {
   int bad = 0;
   for (const Case& c : kCases) {
     core::Output out{};

@@ -11,7 +11,7 @@ volatile int g_mismatches = -1;
 }  // namespace
 
 int main() {
-  const glovebridge::core::Estimator estimator(glovebridge::mcu::kModel);
+  glovebridge::core::Estimator estimator(glovebridge::mcu::kModel);
   g_mismatches = glovebridge::mcu::count_mismatches(estimator);
   for (;;) {
   }

@@ -6,7 +6,7 @@
 #include "check_cases.hpp"
 
 int main() {
-  const glovebridge::core::Estimator estimator(glovebridge::mcu::kModel);
+  glovebridge::core::Estimator estimator(glovebridge::mcu::kModel);
   const int bad = glovebridge::mcu::count_mismatches(estimator);
   std::printf(
       "mcu model check: %d cases, %d mismatching values; sizeof(Model) = %zu, "

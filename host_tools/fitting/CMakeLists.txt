@@ -5,6 +5,7 @@ add_library(glovebridge_fitting STATIC
   src/dataset.cpp
   src/fit.cpp
   src/least_squares.cpp
+  src/natural_fit.cpp
   src/resample.cpp)
 target_include_directories(glovebridge_fitting PUBLIC include)
 target_link_libraries(glovebridge_fitting PUBLIC glovebridge_model glovebridge_recording Eigen3::Eigen)

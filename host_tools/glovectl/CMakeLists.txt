@@ -9,7 +9,8 @@ set(GLOVECTL_SOURCES
   fit_cli.cpp
   cmd_fit.cpp
   cmd_eval.cpp
-  cmd_calibrate.cpp)
+  cmd_calibrate.cpp
+  cmd_response.cpp)
 set(GLOVECTL_LIBRARIES glovebridge_fitting glovebridge_evaluation glovebridge_model CLI11::CLI11)
 
 # Other parts append their cmd_<name>.cpp to GLOVECTL_SOURCES (and libraries to

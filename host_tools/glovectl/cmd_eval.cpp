@@ -20,6 +20,8 @@ struct EvalArgs {
   std::string train;  // `linear` without cross-validation: the data its map is fitted on
   std::string method = "default";
   std::string cross_validate;
+  int calibration_trial = 0;
+  bool tune = false;
   bool reference = false;
   bool json = false;
   evaluation::EvalOptions eval;
@@ -37,12 +39,27 @@ void run(const EvalArgs& a) {
   run.fit = a.fit.fit_options();
   run.eval = a.eval;
   run.eval.rate_hz = a.fit.rate_hz;
+  run.natural = !a.fit.paper_model;
+  run.natural_options = a.fit.natural_options(a.fit.rate_hz);
+  run.calibration_trial = a.calibration_trial;
+  run.tune = a.tune;
+  if (a.tune && a.cross_validate.empty())
+    throw std::invalid_argument("--tune needs --cross-validate (it tunes inside each fold)");
+  if (a.calibration_trial > 0 && a.cross_validate != "subject")
+    throw std::invalid_argument("--calibration-trial needs --cross-validate subject");
 
   evaluation::Json report;
   if (!a.cross_validate.empty()) {
     if (!a.model.empty()) run.fit.calibration = model::read_model_file(a.model).calibration;
-    report = evaluation::folds_json(evaluation::cross_validate_subjects(trials, run));
-    report["protocol"] = "leave-one-subject-out";
+    if (a.cross_validate == "trial") {
+      report = evaluation::folds_json(evaluation::cross_validate_trials(trials, run));
+      report["protocol"] = "leave-one-trial-out within each subject";
+    } else {
+      report = evaluation::folds_json(evaluation::cross_validate_subjects(trials, run));
+      report["protocol"] = "leave-one-subject-out";
+    }
+    report["calibration_trial"] = a.calibration_trial;
+    report["tuned"] = a.tune;
   } else {
     if (a.model.empty() && evaluation::needs_model(*method))
       throw std::invalid_argument("--model is required (or use --cross-validate subject)");
@@ -97,8 +114,17 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::IsMember(evaluation::method_names()))
       ->capture_default_str();
   cmd->add_option("--cross-validate", args->cross_validate,
-                  "subject: fit on all subjects but one, test on it, for every subject")
-      ->check(CLI::IsMember({"subject"}));
+                  "subject: fit on all subjects but one, test on it, for every subject; trial: "
+                  "personal models, for each subject fit on its other trials, test on one")
+      ->check(CLI::IsMember({"subject", "trial"}));
+  cmd->add_option("--calibration-trial", args->calibration_trial,
+                  "with --cross-validate subject: the held-out subject's trials of this number "
+                  "are its user calibration (sensor readings only, for the natural method's "
+                  "trajectories); every method is scored on its other trials")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--tune", args->tune,
+                "nested cross-validation: choose the natural method's mix width, stay and "
+                "per-motion pull inside each fold, from its training data only");
   cmd->add_option(
       "--train", args->train,
       "linear without --cross-validate: fit its map on this data (default: the test data, "

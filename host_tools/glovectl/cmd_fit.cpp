@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "fit_cli.hpp"
 #include "glovebridge/fitting/fit.hpp"
+#include "glovebridge/fitting/natural_fit.hpp"
 #include "glovebridge/model/model_file.hpp"
 
 namespace glovebridge::glovectl {
@@ -15,6 +16,8 @@ namespace {
 struct FitArgs {
   FitCli fit;
   std::string out;
+  std::string personal;     // the user's own joint recordings: a personal model
+  std::string calibration;  // the user's own recordings, sensor readings only
   std::string name = "fitted";
   bool json = false;
 };
@@ -36,7 +39,17 @@ void run(const FitArgs& a) {
   options.provenance = "glovectl fit " + a.fit.arguments() + " --out " + a.out + " --name " +
                        a.name + "; " + std::to_string(trials.size()) + " trials, " +
                        std::to_string(subjects.size()) + " subjects; " + utc_date();
-  const model::ModelSpec spec = fitting::fit_model(trials, options);
+  if (!a.personal.empty()) options.provenance += "; personal: " + a.personal;
+  if (!a.calibration.empty()) options.provenance += "; user calibration: " + a.calibration;
+  std::vector<fitting::TrialData> personal, calibration;
+  if (!a.personal.empty()) personal = fitting::load_trials(a.personal, a.fit.labels());
+  if (!a.calibration.empty()) calibration = fitting::load_trials(a.calibration, a.fit.labels());
+  if (a.fit.paper_model && (!personal.empty() || !calibration.empty()))
+    throw std::invalid_argument("--personal and --calibration-data need the natural method");
+  const model::ModelSpec spec =
+      a.fit.paper_model
+          ? fitting::fit_model(trials, options)
+          : fitting::fit_natural(trials, personal, calibration, options, a.fit.natural_options(0));
   model::write_model_file(a.out, spec);
   if (a.json) {
     nlohmann::json j;
@@ -67,6 +80,14 @@ void add_fit_command(CLI::App& app) {
   args->fit.add_to(*cmd);
   cmd->add_option("--out", args->out, "model file to write (atomically)")->required();
   cmd->add_option("--name", args->name, "the model's name")->capture_default_str();
+  cmd->add_option("--personal", args->personal,
+                  "the user's own joint recordings (CSV or folder): a personal model, fitted on "
+                  "them with --data as its prior")
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--calibration-data", args->calibration,
+                  "the user's own recording of the key motions: only its sensor readings and "
+                  "labels are used, for the motion trajectories")
+      ->check(CLI::ExistingPath);
   cmd->add_flag("--json", args->json, "print a JSON summary");
   cmd->callback([args] { run(*args); });
 }

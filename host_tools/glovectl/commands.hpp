@@ -7,6 +7,7 @@ namespace glovebridge::glovectl {
 void add_fit_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_response_command(CLI::App& app);
 
 // Exit codes shared by the subcommands (CLI11's own codes mean a usage error).
 inline constexpr int kExitOk = 0;

@@ -6,6 +6,7 @@
 
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
+#include "glovebridge/fitting/natural_fit.hpp"
 
 namespace glovebridge::glovectl {
 
@@ -20,10 +21,18 @@ struct FitCli {
   double rate_hz = 100.0;
   bool clamp = false;
   std::string calibration_from;  // a model file whose eq. 4 calibration is kept
+  // The natural method (the default); --paper-model fits the paper's instead.
+  bool paper_model = false;
+  fitting::NaturalOptions natural;
+  bool no_smooth = false;
+  bool no_mix_filter = false;
+  bool no_range = false;
 
   void add_to(CLI::App& cmd);
   fitting::LabelOptions labels() const;
   fitting::FitOptions fit_options() const;
+  // frame_rate_hz: the rate the smoothing and the motion filter will see.
+  fitting::NaturalOptions natural_options(double frame_rate_hz) const;
   // The options as a command line, for a model's provenance.
   std::string arguments() const;
 };

@@ -26,7 +26,7 @@ printf 'glovebridge-model 1\nname x\nmethod sideways\n' > "$tmp/bad.gbm"
 if "$bin" --board "$board" --model "$tmp/bad.gbm" --frames 1 --fast 2> "$tmp/err"; then
   echo "a bad model was accepted"; exit 1
 fi
-grep -q "bad.gbm:3: method must be mixed or baseline" "$tmp/err" || { cat "$tmp/err"; exit 1; }
+grep -q "bad.gbm:3: method must be mixed, baseline or natural" "$tmp/err" || { cat "$tmp/err"; exit 1; }
 
 # --play a real recording when the shared data is there.
 if [ -f "$data/S1_screwdriver.csv" ]; then

@@ -83,11 +83,14 @@ TEST(Pipeline, GloveLossIsReportedOnceWithTheLastAngles) {
 TEST(Pipeline, ABadModelIsRefusedAndTheOldOneStays) {
   using R = hal::ReadResult;
   auto src = std::make_unique<ScriptedSource>(std::deque<R>{R::frame, R::frame});
-  bridge::Pipeline pipe(std::move(src), model::default_model(), true);
+  // The paper's method: no filter state, so the same input gives the same angles.
+  model::ModelSpec good = model::default_model();
+  good.method = model::Method::mixed;
+  bridge::Pipeline pipe(std::move(src), good, true);
   std::vector<hal::Pose> got;
   pipe.add_sink(std::make_unique<CaptureSink>(&got));
   pipe.turn(0);
-  model::ModelSpec bad = model::default_model();
+  model::ModelSpec bad = good;
   bad.calibration.gain[2] = 1e6;  // cannot be represented: compile refuses it
   EXPECT_FALSE(pipe.replace_model(bad, false).empty());
   pipe.turn(0);

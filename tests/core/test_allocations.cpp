@@ -46,7 +46,7 @@ TEST(Allocations, EstimatorStepAllocatesNothing) {
     spec.clamp_cubics = true;
     auto res = model::compile(spec);
     ASSERT_TRUE(res.ok());
-    const core::Estimator est(res.model);
+    core::Estimator est(res.model);
     core::Output out;
     core::Counts c{};
     const long before = g_allocations;

@@ -107,8 +107,8 @@ TEST_P(ModelFileBad, IsRefusedWithLineAndReason) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ModelFileBad,
-    ::testing::Values(BadCase{"glovebridge-model 1", "glovebridge-model 9", "not supported"},
-                      BadCase{"method mixed", "method magic", "mixed or baseline"},
+    ::testing::Values(BadCase{"glovebridge-model 2", "glovebridge-model 9", "not supported"},
+                      BadCase{"method mixed", "method magic", "mixed, baseline or natural"},
                       BadCase{"calibration index ", "calibration pinky ", "not a finger"},
                       BadCase{"dip ring ", "dip ring x", "not a number"},
                       BadCase{"clamp off", "clamp maybe", "on or off"},

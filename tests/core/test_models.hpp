@@ -62,4 +62,24 @@ inline model::ModelSpec curved_model(int motions, int points, unsigned seed) {
   return spec;
 }
 
+// The natural method over a curved model: random joint maps, ranges that
+// bite, the motion filter and the smoothing on (the shipped settings).
+inline model::ModelSpec natural_variant(model::ModelSpec spec, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> w(-1.5, 1.5), b(-30, 30);
+  spec.method = model::Method::natural;
+  for (auto& m : spec.motions)
+    for (int j = 0; j < model::kJoints; ++j) {
+      m.map.bias[j] = b(rng);
+      for (int f = 0; f < model::kFingers; ++f) m.map.w[j][f] = w(rng);
+    }
+  for (int j = 0; j < model::kJoints; ++j) {
+    spec.angle_min[j] = -20 - j;
+    spec.angle_max[j] = 90 + 2 * j;
+  }
+  spec.mix = {20.0, 0.95};
+  spec.smooth = {true, 75.0, 1.0, 0.2, 1.0};
+  return spec;
+}
+
 }  // namespace glovebridge::test_models

@@ -3,6 +3,7 @@
 // 12-bit range, and frames simulated from the real recordings when present).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -21,18 +22,23 @@ namespace {
 
 constexpr double kAngleTolDeg = 0.05;
 constexpr double kRatioTol = 0.002;
+// S after the natural method's 1-euro filter.
+constexpr double kSensorTolDeg = 0.01;
 
 struct Worst {
   double angle = 0, ratio = 0;
   long frames = 0;
 };
 
-void compare(const model::ModelSpec& spec, const core::Estimator& est, const core::Counts& c,
-             Worst& w) {
+// The core and the reference step in lockstep: the natural method's filters
+// carry state from frame to frame in both.
+void compare(core::Estimator& est, reference::Tracker& tracker, const core::Counts& c, Worst& w) {
   core::Output out;
   est.step(c, out);
-  const auto ref = reference::estimate(spec, c);
+  const auto ref = tracker.step(c);
   ASSERT_EQ(out.motion_count, ref.motion_count);
+  for (int f = 0; f < model::kFingers; ++f)
+    ASSERT_NEAR(out.s[f].raw / 65536.0, ref.s[f], kSensorTolDeg) << "S of finger " << f;
   for (int j = 0; j < model::kJoints; ++j) {
     const double e = std::fabs(out.angle[j].raw / 65536.0 - ref.angle_deg[j]);
     w.angle = std::max(w.angle, e);
@@ -51,22 +57,74 @@ void random_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w)
   const auto res = model::compile(spec);
   ASSERT_TRUE(res.ok()) << res.errors.front();
   core::Estimator est(res.model);
+  reference::Tracker tracker(spec);
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> c(0, 4095);
   for (int i = 0; i < n; ++i) {
     core::Counts counts{};
     for (auto& v : counts) v = static_cast<std::uint16_t>(c(rng));
-    compare(spec, est, counts, w);
+    compare(est, tracker, counts, w);
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
+// Random poses across the full range, reached at a hand's speed: each count
+// moves toward a random target by at most `step` counts a frame (150 counts is
+// about 11 degrees a frame, 800 degrees per second at 75 Hz). The 1-euro
+// filter's cut-off follows the speed, and on independent random frames (jumps
+// of 300 degrees every 13 ms, which no hand makes) a rounding difference of
+// 1e-5 degree is amplified several times a frame; on movements it decays.
+void random_walk_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w,
+                        int step = 150) {
+  const auto res = model::compile(spec);
+  ASSERT_TRUE(res.ok()) << res.errors.front();
+  core::Estimator est(res.model);
+  reference::Tracker tracker(spec);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> c(0, 4095);
+  std::array<int, model::kFingers> at{}, target{};
+  for (int f = 0; f < model::kFingers; ++f) at[f] = target[f] = c(rng);
+  for (int i = 0; i < n; ++i) {
+    core::Counts counts{};
+    for (int f = 0; f < model::kFingers; ++f) {
+      if (at[f] == target[f]) target[f] = c(rng);
+      at[f] += std::clamp(target[f] - at[f], -step, step);
+      counts[f] = static_cast<std::uint16_t>(at[f]);
+    }
+    compare(est, tracker, counts, w);
     if (::testing::Test::HasFatalFailure()) return;
   }
 }
 
 }  // namespace
 
+TEST(ReferenceMatch, NaturalMethodFrames) {
+  Worst w;
+  for (unsigned seed : {5u, 6u}) {
+    auto spec = test_models::natural_variant(test_models::curved_model(3, 32, seed), seed);
+    random_walk_frames(spec, 10000, seed, w);
+    spec.mix.sigma_deg = 0;  // inverse-distance ratios, no motion filter
+    random_walk_frames(spec, 5000, seed + 10, w);
+    spec.smooth.enabled = false;  // without smoothing, any frame may follow any other
+    random_frames(spec, 5000, seed + 20, w);
+    spec.mix.sigma_deg = 20;
+    random_frames(spec, 5000, seed + 30, w);
+  }
+  random_walk_frames(test_models::natural_variant(test_models::curved_model(8, 64, 7), 7), 5000, 7,
+                     w);
+  std::cout << "natural-method frames: " << w.frames << ", worst angle error " << w.angle
+            << " deg, worst ratio error " << w.ratio << "\n";
+  EXPECT_GE(w.frames, 30000);
+}
+
 TEST(ReferenceMatch, RandomFramesAcrossTheFullRange) {
   Worst w;
-  // The shipped model, and curved cubic models in every mode of the mix.
-  random_frames(model::default_model(), 30000, 1, w);
+  // The shipped (natural) model: at a hand's speed, and frame by frame at random
+  // without its smoothing; then curved cubic models in every mode of the mix.
+  random_walk_frames(model::default_model(), 20000, 1, w);
+  model::ModelSpec unsmoothed = model::default_model();
+  unsmoothed.smooth.enabled = false;
+  random_frames(unsmoothed, 10000, 11, w);
   for (unsigned seed : {2u, 3u}) {
     auto spec = test_models::curved_model(3, 32, seed);
     random_frames(spec, 15000, seed, w);
@@ -89,19 +147,25 @@ TEST(ReferenceMatch, FramesSimulatedFromRecordings) {
     GTEST_SKIP() << "no recordings at " << GLOVEBRIDGE_DATA_DIR;
   const auto recs = sim::read_recordings(GLOVEBRIDGE_DATA_DIR);
   Worst w;
-  for (int variant = 0; variant < 2; ++variant) {
+  for (int variant = 0; variant < 3; ++variant) {
+    // The shipped (natural) model, the same run as the paper's method, a curved one.
     model::ModelSpec spec =
-        variant == 0 ? model::default_model() : test_models::curved_model(3, 32, 4);
+        variant == 2 ? test_models::curved_model(3, 32, 4) : model::default_model();
+    if (variant == 1) spec.method = model::Method::mixed;
     const auto res = model::compile(spec);
     ASSERT_TRUE(res.ok());
     core::Estimator est(res.model);
+    reference::Tracker tracker(spec);
     for (const auto& rec : recs)
-      for (const auto& trial : rec.trials)
+      for (const auto& trial : rec.trials) {
+        est.reset();  // each trial starts from rest, as in glovectl eval
+        tracker.reset();
         for (std::size_t i = 0; i < trial.joints.size(); i += 3) {
           const auto s = sim::sensors_from_joints(trial.joints[i]);
-          compare(spec, est, sim::counts_from_sensors(spec.calibration, s), w);
+          compare(est, tracker, sim::counts_from_sensors(spec.calibration, s), w);
           if (HasFatalFailure()) return;
         }
+      }
   }
   std::cout << "recorded frames: " << w.frames << ", worst angle error " << w.angle
             << " deg, worst ratio error " << w.ratio << "\n";

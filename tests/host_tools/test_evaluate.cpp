@@ -28,7 +28,7 @@ TEST(Evaluate, EqualSplitIsExactOnEvenFingers) {
   const auto trials = load(dir);
   RunOptions o;
   o.method = EvalMethod::equal_split;
-  const Metrics m = run_method({}, trials, nullptr, o);
+  const Metrics m = run_method(Training{}, trials, nullptr, o);
   EXPECT_GT(m.frames, 150);
   // Only the 12-bit quantisation (0.1 degree per count) is left on the fingers.
   for (int g : {0, 1, 2}) EXPECT_LT(m.group[g].rms(), 0.1) << kGroupNames[g];
@@ -46,7 +46,7 @@ TEST(Evaluate, MetricsAgreeWithADirectComputation) {
   RunOptions o;
   o.method = EvalMethod::equal_split;
   o.eval.rate_hz = 0;  // frames = rows, so the direct computation below sees the same frames
-  const Metrics m = run_method({}, trials, nullptr, o);
+  const Metrics m = run_method(Training{}, trials, nullptr, o);
   double sq = 0, ab = 0;
   long long n = 0;
   for (const auto& t : trials)
@@ -166,6 +166,60 @@ TEST(Methods, NamesRoundTripAndSpecsFollowThePaper) {
   EXPECT_EQ(spec_for(EvalMethod::paper_points, fitted).distance, model::MixDistance::points);
   EXPECT_EQ(spec_for(EvalMethod::baseline, fitted).method, model::Method::baseline);
   EXPECT_TRUE(spec_for(EvalMethod::default_model, fitted).clamp_cubics);  // kept as fitted
+}
+
+TEST(CrossValidate, CalibrationTrialIsNeverScored) {
+  // Trials numbered 1..4 per subject (the synthetic files number repetitions
+  // through the file): with --calibration-trial 1, trial 1 is never scored,
+  // for every method alike.
+  TempDir dir("cal");
+  for (int s = 1; s <= 3; ++s)
+    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(),
+                             2, 60, 1.0, static_cast<unsigned>(s));
+  const auto trials = load(dir);
+  std::vector<fitting::TrialData> second;
+  for (const auto& t : trials)
+    if (t.number != 1) second.push_back(t);
+  ASSERT_FALSE(second.empty());
+  ASSERT_LT(second.size(), trials.size());
+  RunOptions o;
+  o.calibration_trial = 1;
+  for (EvalMethod m : {EvalMethod::linear, EvalMethod::default_model}) {
+    o.method = m;
+    long long frames = 0;
+    for (const auto& f : cross_validate_subjects(trials, o)) frames += f.metrics.frames;
+    RunOptions plain;
+    plain.method = EvalMethod::linear;
+    EXPECT_EQ(frames, run_method(trials, second, nullptr, plain).frames) << method_name(m);
+  }
+  o.calibration_trial = 7;  // no such trial: refused, not silently ignored
+  EXPECT_THROW(cross_validate_subjects(trials, o), std::invalid_argument);
+}
+
+TEST(CrossValidate, TrialFoldsHoldOutEachTrialNumberOfEachSubject) {
+  TempDir dir("trial");
+  for (int s = 1; s <= 2; ++s)
+    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(),
+                             3, 60, 1.0, static_cast<unsigned>(s));
+  const auto trials = load(dir);
+  RunOptions o;
+  o.method = EvalMethod::default_model;
+  const auto folds = cross_validate_trials(trials, o);
+  ASSERT_EQ(folds.size(), 12u);  // 2 subjects x 6 trial numbers (2 motions x 3)
+  EXPECT_EQ(folds[0].name, "S1/1");
+  EXPECT_EQ(folds[11].name, "S2/6");
+  long long frames = 0;
+  for (const auto& f : folds) frames += f.metrics.frames;
+  RunOptions plain;
+  plain.method = EvalMethod::linear;
+  EXPECT_EQ(frames, run_method(trials, trials, nullptr, plain).frames);
+  // Nested tuning runs inside each fold and says what it chose.
+  o.tune = true;
+  o.tune_grid = default_tune_grid(o.natural_options);
+  o.tune_grid.resize(2);
+  const auto tuned = cross_validate_trials(trials, o);
+  ASSERT_EQ(tuned.size(), 12u);
+  EXPECT_NE(tuned[0].metrics.tuned.find("mix-sigma"), std::string::npos);
 }
 
 }  // namespace

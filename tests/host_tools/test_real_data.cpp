@@ -10,6 +10,7 @@
 #include "glovebridge/evaluation/evaluate.hpp"
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
+#include "glovebridge/fitting/natural_fit.hpp"
 #include "glovebridge/model/default_model.hpp"
 
 namespace glovebridge {
@@ -34,12 +35,12 @@ void expect_close(double got, double want, const std::string& what) {
 
 TEST_F(RealData, ShippedDefaultModelIsTheRefit) {
   // The options of firmware/model/default/PROVENANCE.md's command: glovectl
-  // fit's defaults (K = 32, pooled pairing, eq. 3 as the paper, 100 Hz) and
-  // cubics held inside their fitted range (--clamp).
+  // fit's defaults (the natural method; K = 32, pooled pairing, eq. 3 as the
+  // paper, 100 Hz) and cubics held inside their fitted range (--clamp).
   fitting::FitOptions o;
   o.name = "west-hogan-default";
   o.clamp_cubics = true;
-  const model::ModelSpec refit = fitting::fit_model(trials_, o);
+  const model::ModelSpec refit = fitting::fit_natural(trials_, {}, {}, o, {});
   const model::ModelSpec& shipped = model::default_model();
   EXPECT_EQ(shipped.name, refit.name);
   EXPECT_NE(shipped.provenance.find("glovectl fit --data ../shared/data/west-hogan-r2g"),
@@ -60,10 +61,25 @@ TEST_F(RealData, ShippedDefaultModelIsTheRefit) {
     expect_close(shipped.baseline.c[f], refit.baseline.c[f], "baseline c " + fn);
     expect_close(shipped.baseline.d[f], refit.baseline.d[f], "baseline d " + fn);
   }
+  for (int j = 0; j < model::kJoints; ++j) {
+    expect_close(shipped.angle_min[j], refit.angle_min[j], "range min");
+    expect_close(shipped.angle_max[j], refit.angle_max[j], "range max");
+  }
+  expect_close(shipped.mix.sigma_deg, refit.mix.sigma_deg, "mix sigma");
+  expect_close(shipped.mix.stay, refit.mix.stay, "mix stay");
+  EXPECT_EQ(shipped.smooth.enabled, refit.smooth.enabled);
+  expect_close(shipped.smooth.beta, refit.smooth.beta, "smoothing beta");
+  expect_close(shipped.smooth.min_cutoff_hz, refit.smooth.min_cutoff_hz, "smoothing cut-off");
+  expect_close(shipped.smooth.rate_hz, refit.smooth.rate_hz, "smoothing rate");
   for (std::size_t p = 0; p < refit.motions.size(); ++p) {
     const auto& a = shipped.motions[p];
     const auto& b = refit.motions[p];
     EXPECT_EQ(a.name, b.name);
+    for (int j = 0; j < model::kJoints; ++j) {
+      expect_close(a.map.bias[j], b.map.bias[j], b.name + " map bias");
+      for (int f = 0; f < model::kFingers; ++f)
+        expect_close(a.map.w[j][f], b.map.w[j][f], b.name + " map w");
+    }
     ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
     for (std::size_t k = 0; k < a.trajectory.size(); ++k)
       for (int f = 0; f < model::kFingers; ++f)
@@ -101,6 +117,37 @@ TEST_F(RealData, OneSubjectHeldOut) {
   EXPECT_NEAR(reference.overall.rms(), paper.overall.rms(), 0.05);
   ASSERT_GT(paper.dominant.frames, 0);
   EXPECT_NEAR(reference.dominant.share(), paper.dominant.share(), 0.01);
+}
+
+TEST_F(RealData, NaturalMethodBeatsLinearForANewUserWithACalibration) {
+  // Fold S7 with the user calibration of issue 8: S7's trial 1 lends its
+  // sensor readings to the trajectories, trials 2-4 are scored for both.
+  evaluation::Training train;
+  std::vector<fitting::TrialData> test;
+  for (const auto& t : trials_) {
+    if (t.subject != "S7")
+      train.population.push_back(t);
+    else
+      (t.number == 1 ? train.calibration : test).push_back(t);
+  }
+  ASSERT_FALSE(test.empty());
+  evaluation::RunOptions o;
+  o.method = evaluation::EvalMethod::linear;
+  const auto linear = evaluation::run_method(train, test, nullptr, o);
+  o.method = evaluation::EvalMethod::default_model;
+  const auto natural = evaluation::run_method(train, test, nullptr, o);
+  o.reference = true;
+  const auto reference = evaluation::run_method(train, test, nullptr, o);
+  EXPECT_EQ(linear.frames, natural.frames);
+  EXPECT_LT(natural.overall.rms(), linear.overall.rms());
+  EXPECT_NEAR(reference.overall.rms(), natural.overall.rms(), 0.01);
+  // No joint leaves the anatomical limits.
+  model::ModelSpec spec =
+      fitting::fit_natural(train.population, {}, train.calibration, fitting::FitOptions{}, {});
+  for (int j = 0; j < model::kJoints; ++j) {
+    EXPECT_GE(spec.angle_min[j], fitting::kAnatomicalMin[j]);
+    EXPECT_LE(spec.angle_max[j], fitting::kAnatomicalMax[j]);
+  }
 }
 
 }  // namespace

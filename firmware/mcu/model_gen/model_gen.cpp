@@ -107,7 +107,9 @@ int run(int argc, char** argv) {
       "std::initializer_list<std::int32_t> v) {\n  std::size_t i = 0;\n"
       "  for (const std::int32_t r : v) a[i++] = r;\n}\n\n");
   std::printf("constexpr Model make_model() {\n  Model m{};\n");
-  std::printf("  m.method = Method::%s;\n", m.method == core::Method::mixed ? "mixed" : "baseline");
+  std::printf("  m.method = Method::%s;\n", m.method == core::Method::mixed     ? "mixed"
+                                            : m.method == core::Method::natural ? "natural"
+                                                                                : "baseline");
   std::printf("  m.distance = MixDistance::%s;\n",
               m.distance == core::MixDistance::polyline ? "polyline" : "points");
   std::printf("  m.clamp_cubics = %s;\n", m.clamp_cubics ? "true" : "false");
@@ -151,13 +153,32 @@ int run(int argc, char** argv) {
   print_set("m.base_b", m.base_b);
   print_set("m.base_c", m.base_c);
   print_set("m.base_d", m.base_d);
+  // The natural method's parts.
+  for (int p = 0; p < m.motion_count; ++p)
+    for (int j = 0; j < core::kJoints; ++j) {
+      std::snprintf(lhs, sizeof lhs, "m.map[%d].w[%d]", p, j);
+      print_set(lhs, m.map[p].w[j]);
+      std::printf("  m.map[%d].bias[%d] = Q16::from_raw(%ld);\n", p, j,
+                  static_cast<long>(m.map[p].bias[j].raw));
+    }
+  print_set("m.angle_min", m.angle_min);
+  print_set("m.angle_max", m.angle_max);
+  std::printf("  m.mix.sigma = Q16::from_raw(%ld);\n", static_cast<long>(m.mix.sigma.raw));
+  std::printf("  m.mix.stay = Fixed<30>::from_raw(%ld);\n", static_cast<long>(m.mix.stay.raw));
+  std::printf("  m.smooth.enabled = %s;\n", m.smooth.enabled ? "true" : "false");
+  std::printf("  m.smooth.rate_hz = %u;\n", static_cast<unsigned>(m.smooth.rate_hz));
+  std::printf("  m.smooth.min_cutoff_hz = Q16::from_raw(%ld);\n",
+              static_cast<long>(m.smooth.min_cutoff_hz.raw));
+  std::printf("  m.smooth.beta = Q24::from_raw(%ld);\n", static_cast<long>(m.smooth.beta.raw));
+  std::printf("  m.smooth.d_alpha = Fixed<30>::from_raw(%ld);\n",
+              static_cast<long>(m.smooth.d_alpha.raw));
   std::printf("  return m;\n}\n\n}  // namespace\n\n");
   // constinit: a model that could not be built at compile time is an error,
   // not a silent copy into RAM at start-up.
   std::printf("constinit const Model kModel = make_model();\n\n");
 
   // The expected outputs, from this host's core on the same compiled model.
-  const core::Estimator estimator(m);
+  core::Estimator estimator(m);
   std::printf("static_assert(kCaseCount == %d, \"mcu_model.hpp and mcu_model_gen disagree\");\n",
               kCaseCount);
   std::printf("const std::array<Case, kCaseCount> kCases = {{\n");

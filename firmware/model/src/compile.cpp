@@ -46,7 +46,9 @@ CompileResult compile(const ModelSpec& spec) {
   }
   Quantiser qz{res.errors};
   core::Model& m = res.model;
-  m.method = spec.method == Method::baseline ? core::Method::baseline : core::Method::mixed;
+  m.method = spec.method == Method::baseline  ? core::Method::baseline
+             : spec.method == Method::natural ? core::Method::natural
+                                              : core::Method::mixed;
   m.distance = spec.distance == MixDistance::points ? core::MixDistance::points
                                                     : core::MixDistance::polyline;
   m.clamp_cubics = spec.clamp_cubics;
@@ -87,6 +89,39 @@ CompileResult compile(const ModelSpec& spec) {
         dst.cubic[f][j].s_max = qz.q16(std::fmin(c.s_max, lim), lim, what + " s_max");
       }
     }
+    // The natural method's map: |w| <= 64 keeps every product inside the
+    // accumulator's budget (core/src/joint_map.cpp).
+    for (int j = 0; j < kJoints; ++j) {
+      const std::string what = "motion " + src.name + " map " + kJointNames[j];
+      m.map[p].bias[j] = qz.q16(src.map.bias[j], 4096.0, what + " bias");
+      for (int f = 0; f < kFingers; ++f)
+        m.map[p].w[j][f] = qz.q16(src.map.w[j][f], 64.0, what + " w " + kFingerNames[f]);
+    }
+  }
+  for (int j = 0; j < kJoints; ++j) {
+    m.angle_min[j] = qz.q16(spec.angle_min[j], 4096.0, std::string("range min ") + kJointNames[j]);
+    m.angle_max[j] = qz.q16(spec.angle_max[j], 4096.0, std::string("range max ") + kJointNames[j]);
+  }
+  if (spec.mix.sigma_deg > 0) {
+    // Below 1/256 degree sigma would vanish in the filter's Q8 distances.
+    if (spec.mix.sigma_deg < 0.01 || spec.mix.sigma_deg > 512)
+      res.errors.push_back("mix sigma " + std::to_string(spec.mix.sigma_deg) +
+                           " is outside 0.01..512 degrees");
+    m.mix.sigma = qz.q16(spec.mix.sigma_deg, 512.0, "mix sigma");
+    m.mix.stay = core::Fixed<30>::from_raw(qz.q(spec.mix.stay, 30, 1.0, "mix stay"));
+  }
+  if (spec.smooth.enabled) {
+    const Smoothing& sm = spec.smooth;
+    m.smooth.enabled = true;
+    if (!(sm.rate_hz >= 1 && sm.rate_hz <= 10000))
+      res.errors.push_back("smoothing rate must be 1..10000 Hz");
+    m.smooth.rate_hz =
+        static_cast<std::uint16_t>(std::lround(std::fmin(std::fmax(sm.rate_hz, 1), 10000)));
+    m.smooth.min_cutoff_hz = qz.q16(sm.min_cutoff_hz, 10000.0, "smoothing min cut-off");
+    m.smooth.beta = core::Q24::from_raw(qz.q(sm.beta, 24, 100.0, "smoothing beta"));
+    const double w = 2 * M_PI * sm.d_cutoff_hz;
+    m.smooth.d_alpha =
+        core::Fixed<30>::from_raw(qz.q(w / (w + sm.rate_hz), 30, 1.0, "smoothing d cut-off"));
   }
   return res;
 }

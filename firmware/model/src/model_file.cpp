@@ -29,6 +29,12 @@ std::string num(double v) {
   return buf;
 }
 
+int joint_index(const std::string& name) {
+  for (int j = 0; j < kJoints; ++j)
+    if (name == kJointNames[j]) return j;
+  return -1;
+}
+
 int finger_index(const std::string& name) {
   for (int f = 0; f < kFingers; ++f)
     if (name == kFingerNames[f]) return f;
@@ -62,6 +68,12 @@ class Parser {
     return f;
   }
 
+  int joint(const std::string& tok) const {
+    int j = joint_index(tok);
+    if (j < 0) fail("'" + tok + "' is not a joint (the joint CSV column names)");
+    return j;
+  }
+
   std::string name_;
   int line_ = 0;
 };
@@ -82,6 +94,8 @@ ModelSpec Parser::parse(const std::string& text) {
   Motion* motion = nullptr;
   std::size_t motion_points = 0;
   std::array<std::array<bool, kCubicSlots>, kFingers> have_cubic{};
+  std::array<bool, kJoints> have_map{}, have_range{};
+  bool have_mix = false, have_smooth = false;
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
@@ -105,25 +119,59 @@ ModelSpec Parser::parse(const std::string& text) {
     if (!have_header) {
       if (kw != kMagic) fail(std::string("not a model file: expected '") + kMagic + " 1' first");
       expect_count(t, 2, "glovebridge-model VERSION");
-      if (t[1] != std::to_string(kModelFormatVersion))
+      if (t[1] != "1" && t[1] != std::to_string(kModelFormatVersion))
         fail("format version " + t[1] + " is not supported (this build reads " +
              std::to_string(kModelFormatVersion) + ")");
       have_header = true;
       continue;
     }
-    if (motion != nullptr && kw != "point" && kw != "cubic" && kw != "end")
+    if (motion != nullptr && kw != "point" && kw != "cubic" && kw != "map" && kw != "end")
       fail("'" + kw + "' inside motion " + motion->name + " (missing 'end'?)");
     if (kw == "name") {
       expect_count(t, 2, "name NAME");
       spec.name = t[1];
     } else if (kw == "method") {
-      expect_count(t, 2, "method mixed|baseline");
+      expect_count(t, 2, "method mixed|baseline|natural");
       if (t[1] == "mixed")
         spec.method = Method::mixed;
       else if (t[1] == "baseline")
         spec.method = Method::baseline;
+      else if (t[1] == "natural")
+        spec.method = Method::natural;
       else
-        fail("method must be mixed or baseline");
+        fail("method must be mixed, baseline or natural");
+    } else if (kw == "range") {
+      expect_count(t, 4, "range JOINT MIN MAX");
+      int j = joint(t[1]);
+      if (have_range[j]) fail("range for " + t[1] + " given twice");
+      spec.angle_min[j] = number(t[2]);
+      spec.angle_max[j] = number(t[3]);
+      if (!(spec.angle_min[j] < spec.angle_max[j])) fail("MIN must be below MAX");
+      have_range[j] = true;
+    } else if (kw == "mix") {
+      expect_count(t, 4, "mix filter SIGMA STAY");
+      if (have_mix) fail("mix given twice");
+      if (t[1] != "filter") fail("mix kind must be filter");
+      spec.mix.sigma_deg = number(t[2]);
+      spec.mix.stay = number(t[3]);
+      if (!(spec.mix.sigma_deg > 0)) fail("SIGMA must be above 0 degrees");
+      if (!(spec.mix.stay >= 0 && spec.mix.stay <= 1)) fail("STAY must be 0..1");
+      have_mix = true;
+    } else if (kw == "smooth") {
+      expect_count(t, 5, "smooth RATE_HZ MIN_CUTOFF_HZ BETA D_CUTOFF_HZ");
+      if (have_smooth) fail("smooth given twice");
+      spec.smooth.enabled = true;
+      spec.smooth.rate_hz = number(t[1]);
+      spec.smooth.min_cutoff_hz = number(t[2]);
+      spec.smooth.beta = number(t[3]);
+      spec.smooth.d_cutoff_hz = number(t[4]);
+      if (!(spec.smooth.rate_hz >= 1 && spec.smooth.rate_hz <= 10000 &&
+            spec.smooth.rate_hz == std::floor(spec.smooth.rate_hz)))
+        fail("RATE_HZ must be a whole number 1..10000");
+      if (!(spec.smooth.min_cutoff_hz > 0) || !(spec.smooth.d_cutoff_hz > 0) ||
+          !(spec.smooth.beta >= 0))
+        fail("cut-offs must be above 0 Hz and BETA at least 0");
+      have_smooth = true;
     } else if (kw == "distance") {
       expect_count(t, 2, "distance polyline|points");
       if (t[1] == "polyline")
@@ -171,6 +219,15 @@ ModelSpec Parser::parse(const std::string& text) {
       motion->name = t[1];
       motion_points = static_cast<std::size_t>(n);
       have_cubic = {};
+      have_map = {};
+    } else if (kw == "map") {
+      if (motion == nullptr) fail("'map' outside a motion");
+      expect_count(t, 3 + kFingers, "map JOINT BIAS W_THUMB W_INDEX W_MIDDLE W_RING W_LITTLE");
+      int j = joint(t[1]);
+      if (have_map[j]) fail("map for " + t[1] + " given twice");
+      motion->map.bias[j] = number(t[2]);
+      for (int f = 0; f < kFingers; ++f) motion->map.w[j][f] = number(t[3 + f]);
+      have_map[j] = true;
     } else if (kw == "point") {
       if (motion == nullptr) fail("'point' outside a motion");
       expect_count(t, 1 + kFingers, "point S_THUMB S_INDEX S_MIDDLE S_RING S_LITTLE");
@@ -202,6 +259,11 @@ ModelSpec Parser::parse(const std::string& text) {
           if (!have_cubic[f][j])
             fail("motion " + motion->name + " lacks cubic " + kFingerNames[f] + " " +
                  std::to_string(j));
+      if (spec.method == Method::natural)
+        for (int j = 0; j < kJoints; ++j)
+          if (!have_map[j])
+            fail("motion " + motion->name + " lacks the map for " + kJointNames[j] +
+                 " (method natural; 'method' must come before the motions)");
       motion = nullptr;
     } else if (kw == "checksum") {
       expect_count(t, 3, "checksum crc32 0xXXXXXXXX");
@@ -240,8 +302,11 @@ ModelSpec Parser::parse(const std::string& text) {
 
 std::string validate(const ModelSpec& spec) {
   if (spec.motions.size() > 8) return "at most 8 motions (the core's capacity)";
-  if (spec.method == Method::mixed && spec.motions.empty())
-    return "method mixed needs at least one motion";
+  if (spec.method != Method::baseline && spec.motions.empty())
+    return "methods mixed and natural need at least one motion";
+  for (int j = 0; j < kJoints; ++j)
+    if (!(spec.angle_min[j] < spec.angle_max[j]))
+      return std::string("range of ") + kJointNames[j] + ": MIN must be below MAX";
   for (const auto& m : spec.motions) {
     if (m.trajectory.size() < 2 || m.trajectory.size() > 64)
       return "motion " + m.name + ": 2..64 trajectory points (the core's capacity)";
@@ -258,7 +323,11 @@ std::string format_model(const ModelSpec& spec) {
   o << "# glovebridge model file, format described in docs/MODEL_FORMAT.md\n";
   o << kMagic << " " << kModelFormatVersion << "\n";
   o << "name " << spec.name << "\n";
-  o << "method " << (spec.method == Method::baseline ? "baseline" : "mixed") << "\n";
+  o << "method "
+    << (spec.method == Method::baseline  ? "baseline"
+        : spec.method == Method::natural ? "natural"
+                                         : "mixed")
+    << "\n";
   o << "distance " << (spec.distance == MixDistance::points ? "points" : "polyline") << "\n";
   o << "clamp " << (spec.clamp_cubics ? "on" : "off") << "\n";
   if (!spec.provenance.empty()) {
@@ -279,6 +348,18 @@ std::string format_model(const ModelSpec& spec) {
     o << "baseline " << kFingerNames[f] << " " << num(spec.baseline.a[f]) << " "
       << num(spec.baseline.b[f]) << " " << num(spec.baseline.c[f]) << " " << num(spec.baseline.d[f])
       << "\n";
+  const bool natural = spec.method == Method::natural;
+  if (natural) {
+    o << "# natural method: joint ranges (degrees), motion filter, 1-euro smoothing of S\n";
+    for (int j = 0; j < kJoints; ++j)
+      o << "range " << kJointNames[j] << " " << num(spec.angle_min[j]) << " "
+        << num(spec.angle_max[j]) << "\n";
+    if (spec.mix.sigma_deg > 0)
+      o << "mix filter " << num(spec.mix.sigma_deg) << " " << num(spec.mix.stay) << "\n";
+    if (spec.smooth.enabled)
+      o << "smooth " << num(spec.smooth.rate_hz) << " " << num(spec.smooth.min_cutoff_hz) << " "
+        << num(spec.smooth.beta) << " " << num(spec.smooth.d_cutoff_hz) << "\n";
+  }
   for (const auto& m : spec.motions) {
     o << "motion " << m.name << " " << m.trajectory.size() << "\n";
     for (const auto& p : m.trajectory) {
@@ -292,6 +373,12 @@ std::string format_model(const ModelSpec& spec) {
         o << "cubic " << kFingerNames[f] << " " << j;
         for (double v : c.c) o << " " << num(v);
         o << " " << num(c.s_min) << " " << num(c.s_max) << "\n";
+      }
+    if (natural)
+      for (int j = 0; j < kJoints; ++j) {
+        o << "map " << kJointNames[j] << " " << num(m.map.bias[j]);
+        for (double w : m.map.w[j]) o << " " << num(w);
+        o << "\n";
       }
     o << "end\n";
   }

@@ -144,4 +144,83 @@ Output estimate(const model::ModelSpec& spec, const Counts& counts) {
   return estimate_from_sensors(spec, normalise(spec.calibration, counts));
 }
 
+Angles map_joints(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
+                  const Sensors& s) {
+  Angles a{};
+  for (int j = 0; j < model::kJoints; ++j) {
+    double sum = 0;
+    for (std::size_t p = 0; p < spec.motions.size(); ++p) {
+      const model::JointMap& m = spec.motions[p].map;
+      double v = m.bias[j];
+      for (int f = 0; f < model::kFingers; ++f) v += m.w[j][f] * s[f];
+      sum += r[p] * v;
+    }
+    a[j] = std::clamp(sum, spec.angle_min[j], spec.angle_max[j]);
+  }
+  return a;
+}
+
+Output Tracker::step(const Counts& counts) {
+  return step_sensors(normalise(spec_.calibration, counts));
+}
+
+Output Tracker::step_sensors(const Sensors& s_in) {
+  if (spec_.method != model::Method::natural || spec_.motions.empty())
+    return estimate_from_sensors(spec_, s_in);
+  Output out;
+  for (int f = 0; f < model::kFingers; ++f)
+    out.s[f] = std::clamp(s_in[f], -kSensorLimit, kSensorLimit);
+  const int n = static_cast<int>(spec_.motions.size());
+  const model::Smoothing& sm = spec_.smooth;
+  if (sm.enabled) {
+    // The 1-euro filter, on the speed of the residual (core/src/smoothing.cpp).
+    if (!primed_) {
+      s_hat_ = out.s;
+      speed_hat_ = Sensors{};
+    } else {
+      const double rate = std::round(sm.rate_hz);
+      const double wd = 2 * M_PI * sm.d_cutoff_hz;
+      const double d_alpha = wd / (wd + rate);
+      for (int f = 0; f < model::kFingers; ++f) {
+        const double speed = std::clamp((out.s[f] - s_hat_[f]) * rate, -32768.0, 32768.0);
+        speed_hat_[f] += d_alpha * (speed - speed_hat_[f]);
+        // The core saturates the speed at 32768 deg/s and holds fc below 5 kHz.
+        speed_hat_[f] = std::clamp(speed_hat_[f], -32768.0, 32768.0);
+        const double fc = std::min(sm.min_cutoff_hz + sm.beta * std::fabs(speed_hat_[f]), 5000.0);
+        const double w = 2 * M_PI * fc;
+        const double alpha = w / (w + rate);
+        s_hat_[f] += alpha * (out.s[f] - s_hat_[f]);
+        out.s[f] = s_hat_[f];
+      }
+    }
+  }
+  const std::array<double, kMaxMotions> l = motion_distances(spec_, out.s);
+  out.motion_count = n;
+  if (spec_.mix.sigma_deg > 0) {
+    if (!primed_) {
+      belief_ = {};
+      for (int p = 0; p < n; ++p) belief_[p] = 1.0 / n;
+    }
+    double l2_min = std::numeric_limits<double>::infinity();
+    for (int p = 0; p < n; ++p) l2_min = std::min(l2_min, l[p] * l[p]);
+    const double two_var = 2 * spec_.mix.sigma_deg * spec_.mix.sigma_deg;
+    const double stay = spec_.mix.stay;
+    std::array<double, kMaxMotions> post{};
+    double sum = 0;
+    for (int p = 0; p < n; ++p) {
+      const double prior =
+          n > 1 ? stay * belief_[p] + (1 - stay) * (1 - belief_[p]) / (n - 1) : belief_[p];
+      post[p] = prior * std::exp(-(l[p] * l[p] - l2_min) / two_var);
+      sum += post[p];
+    }
+    for (int p = 0; p < n; ++p) belief_[p] = post[p] / sum;
+    out.ratio = belief_;
+  } else {
+    out.ratio = mix_ratios(l, n);
+  }
+  out.angle_deg = map_joints(spec_, out.ratio, out.s);
+  primed_ = true;
+  return out;
+}
+
 }  // namespace glovebridge::reference

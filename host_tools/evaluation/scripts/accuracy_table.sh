@@ -13,7 +13,7 @@ out=${3:-$top/build/accuracy}
 mkdir -p "$out"
 
 # The options the shipped default model is fitted with (firmware/model/default/PROVENANCE.md).
-default_options=(--clamp)
+default_options=(--paper-model --clamp)  # the shipped model before the natural method
 
 run() {  # name, then glovectl eval arguments
   local name=$1
@@ -38,10 +38,10 @@ run paper-time-reference --method paper --pairing time --reference
 run paper-file-labels --method paper --label-source file
 run baseline-file-labels --method baseline --label-source file
 run linear-file-labels --method linear --label-source file
-run default-clamp-time --method default --clamp --pairing time --reference
-run default-clamp --method default --clamp
-run default-dipfit --method default --dip fit
-run default-dipfit-clamp --method default --dip fit --clamp
+run default-clamp-time --method default --paper-model --clamp --pairing time --reference
+run default-clamp --method default --paper-model --clamp
+run default-dipfit --method default --paper-model --dip fit
+run default-dipfit-clamp --method default --paper-model --dip fit --clamp
 run paper-noise2-gain --method paper --noise 2 --gain-error 0.05 --offset-error 3
 run linear-noise2-gain --method linear --noise 2 --gain-error 0.05 --offset-error 3
 

@@ -1,8 +1,12 @@
 #include "glovebridge/evaluation/evaluate.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <map>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "glovebridge/fitting/resample.hpp"
 
@@ -71,45 +75,208 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
   return m;
 }
 
-Metrics run_method(const std::vector<fitting::TrialData>& train,
-                   const std::vector<fitting::TrialData>& test, const model::ModelSpec* given,
-                   const RunOptions& options) {
+std::vector<fitting::NaturalOptions> default_tune_grid(const fitting::NaturalOptions& base) {
+  std::vector<fitting::NaturalOptions> grid;
+  for (double sigma : {25.0, 50.0, 100.0})
+    for (double stay : {0.99, 0.999})
+      for (double lambda : {0.01, 0.1}) {
+        fitting::NaturalOptions o = base;
+        o.mix.sigma_deg = sigma;
+        o.mix.stay = stay;
+        o.lambda_motion = lambda;
+        grid.push_back(o);
+      }
+  return grid;
+}
+
+namespace {
+
+void require_subjects(const std::vector<fitting::TrialData>& trials) {
+  for (const auto& t : trials)
+    if (t.subject.empty())
+      throw std::invalid_argument(t.origin +
+                                  ": no subject (name files S<k>_... or add a `subject` column)");
+}
+
+// Leave `held_out` out: the others train, its trial `calibration_trial` (when
+// > 0) is its user calibration, the rest of its trials are scored.
+void split_subject(const std::vector<fitting::TrialData>& trials, const std::string& held_out,
+                   int calibration_trial, Training& train, std::vector<fitting::TrialData>& test) {
+  for (const auto& t : trials) {
+    if (t.subject != held_out)
+      train.population.push_back(t);
+    else if (calibration_trial > 0 && t.number == calibration_trial)
+      train.calibration.push_back(t);
+    else
+      test.push_back(t);
+  }
+}
+
+std::vector<int> trial_numbers(const std::vector<fitting::TrialData>& trials) {
+  std::vector<int> numbers;
+  for (const auto& t : trials) numbers.push_back(t.number);
+  std::sort(numbers.begin(), numbers.end());
+  numbers.erase(std::unique(numbers.begin(), numbers.end()), numbers.end());
+  return numbers;
+}
+
+// The inner folds of a fold's training data: leave one of the user's trial
+// numbers out when there are personal recordings, else leave one population
+// subject out (with its calibration trial, as the outer protocol has it).
+std::vector<std::pair<Training, std::vector<fitting::TrialData>>> inner_folds(
+    const Training& train, int calibration_trial) {
+  std::vector<std::pair<Training, std::vector<fitting::TrialData>>> folds;
+  if (!train.personal.empty()) {
+    const std::vector<int> numbers = trial_numbers(train.personal);
+    if (numbers.size() < 2) return folds;
+    for (int k : numbers) {
+      Training in;
+      in.population = train.population;
+      std::vector<fitting::TrialData> test;
+      for (const auto& t : train.personal) (t.number == k ? test : in.personal).push_back(t);
+      folds.emplace_back(std::move(in), std::move(test));
+    }
+    return folds;
+  }
+  for (const std::string& held_out : fitting::subjects_of(train.population)) {
+    Training in;
+    std::vector<fitting::TrialData> test;
+    split_subject(train.population, held_out, calibration_trial, in, test);
+    if (!test.empty()) folds.emplace_back(std::move(in), std::move(test));
+  }
+  return folds;
+}
+
+}  // namespace
+
+Metrics run_method(const Training& train, const std::vector<fitting::TrialData>& test,
+                   const model::ModelSpec* given, const RunOptions& options_in) {
+  RunOptions options = options_in;
+  std::string tuned_note;
+  if (options.tune && !given && options.method == EvalMethod::default_model && options.natural) {
+    // Nested: score every candidate by the inner folds' mean RMS, keep the best.
+    // Candidates differ in the per-motion pull (a refit) and the mix (the same
+    // fitted maps), so each inner fold is fitted once per pull.
+    const auto folds = inner_folds(train, options.calibration_trial);
+    const auto grid =
+        options.tune_grid.empty() ? default_tune_grid(options.natural_options) : options.tune_grid;
+    std::vector<double> sum(grid.size(), 0.0);
+    for (const auto& [in_train, in_test] : folds) {
+      std::map<double, model::ModelSpec> by_pull;
+      for (std::size_t g = 0; g < grid.size(); ++g) {
+        auto it = by_pull.find(grid[g].lambda_motion);
+        if (it == by_pull.end())
+          it = by_pull
+                   .emplace(grid[g].lambda_motion,
+                            fitting::fit_natural(in_train.population, in_train.personal,
+                                                 in_train.calibration, options.fit, grid[g]))
+                   .first;
+        model::ModelSpec spec = it->second;
+        spec.mix = grid[g].mix;
+        spec.smooth = grid[g].smooth;
+        auto est = make_core_estimator(spec);
+        std::vector<std::string> names;
+        for (const auto& motion : spec.motions) names.push_back(motion.name);
+        sum[g] += evaluate(in_test, *est, spec.calibration, names, options.eval).overall.rms();
+      }
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      const double score = folds.empty() ? 0 : sum[g] / static_cast<double>(folds.size());
+      if (score < best) {
+        best = score;
+        options.natural_options = grid[g];
+      }
+    }
+    char chosen[160];
+    std::snprintf(chosen, sizeof chosen,
+                  "mix-sigma %g mix-stay %g lambda-motion %g (inner RMS %.3f)",
+                  options.natural_options.mix.sigma_deg, options.natural_options.mix.stay,
+                  options.natural_options.lambda_motion, best);
+    tuned_note = chosen;
+  }
+  const std::vector<fitting::TrialData>& own =
+      train.personal.empty() ? train.population : train.personal;
   model::ModelSpec fitted;
   if (given) {
     fitted = *given;
+  } else if (options.method == EvalMethod::default_model && options.natural) {
+    fitted = fitting::fit_natural(train.population, train.personal, train.calibration, options.fit,
+                                  options.natural_options);
   } else if (needs_model(options.method)) {
-    fitted = fitting::fit_model(train, options.fit);
+    fitted = fitting::fit_model(own, options.fit);
   } else {
     fitted.calibration = options.fit.calibration;
   }
   std::unique_ptr<FrameEstimator> est;
   if (options.method == EvalMethod::linear) {
-    est =
-        make_linear_estimator(fitting::fit_linear(train, options.fit.rate_hz), fitted.calibration);
+    est = make_linear_estimator(fitting::fit_linear(own, options.fit.rate_hz), fitted.calibration);
   } else {
     const model::ModelSpec spec = spec_for(options.method, fitted);
     est = options.reference ? make_reference_estimator(spec) : make_core_estimator(spec);
   }
   std::vector<std::string> names;
   for (const auto& motion : fitted.motions) names.push_back(motion.name);
-  return evaluate(test, *est, fitted.calibration, names, options.eval);
+  Metrics m = evaluate(test, *est, fitted.calibration, names, options.eval);
+  m.tuned = tuned_note;
+  return m;
+}
+
+Metrics run_method(const std::vector<fitting::TrialData>& train,
+                   const std::vector<fitting::TrialData>& test, const model::ModelSpec* given,
+                   const RunOptions& options) {
+  Training t;
+  t.population = train;
+  return run_method(t, test, given, options);
 }
 
 std::vector<Fold> cross_validate_subjects(const std::vector<fitting::TrialData>& trials,
                                           const RunOptions& options) {
-  for (const auto& t : trials)
-    if (t.subject.empty())
-      throw std::invalid_argument(t.origin +
-                                  ": no subject (name files S<k>_... or add a `subject` column)");
+  require_subjects(trials);
   const std::vector<std::string> subjects = fitting::subjects_of(trials);
   if (subjects.size() < 2)
     throw std::invalid_argument("cross-validation by subject needs two or more subjects, found " +
                                 std::to_string(subjects.size()));
   std::vector<Fold> folds;
   for (const std::string& held_out : subjects) {
-    std::vector<fitting::TrialData> train, test;
-    for (const auto& t : trials) (t.subject == held_out ? test : train).push_back(t);
+    Training train;
+    std::vector<fitting::TrialData> test;
+    split_subject(trials, held_out, options.calibration_trial, train, test);
+    if (options.calibration_trial > 0 && train.calibration.empty())
+      throw std::invalid_argument("subject " + held_out + " has no trial " +
+                                  std::to_string(options.calibration_trial) +
+                                  " for --calibration-trial");
+    if (test.empty())
+      throw std::invalid_argument("subject " + held_out + " has no trial left to score");
     folds.push_back({held_out, run_method(train, test, nullptr, options)});
+  }
+  return folds;
+}
+
+std::vector<Fold> cross_validate_trials(const std::vector<fitting::TrialData>& trials,
+                                        const RunOptions& options) {
+  require_subjects(trials);
+  std::vector<Fold> folds;
+  for (const std::string& subject : fitting::subjects_of(trials)) {
+    std::vector<fitting::TrialData> own;
+    for (const auto& t : trials)
+      if (t.subject == subject) own.push_back(t);
+    const std::vector<int> numbers = trial_numbers(own);
+    if (numbers.size() < 2)
+      throw std::invalid_argument("subject " + subject +
+                                  ": leave-one-trial-out needs two or more trial numbers");
+    for (int held_out : numbers) {
+      Training train;
+      std::vector<fitting::TrialData> test;
+      for (const auto& t : trials) {
+        if (t.subject != subject)
+          train.population.push_back(t);
+        else
+          (t.number == held_out ? test : train.personal).push_back(t);
+      }
+      folds.push_back(
+          {subject + "/" + std::to_string(held_out), run_method(train, test, nullptr, options)});
+    }
   }
   return folds;
 }

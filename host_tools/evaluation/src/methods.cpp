@@ -25,6 +25,7 @@ constexpr Named kMethods[] = {
 class CoreEstimator final : public FrameEstimator {
  public:
   explicit CoreEstimator(const core::Model& m) : model_(m), estimator_(model_) {}
+  void reset() override { estimator_.reset(); }
   void step(const sim::CountVector& counts, Prediction& out) override {
     core::Output o;
     estimator_.step(counts, o);
@@ -41,9 +42,10 @@ class CoreEstimator final : public FrameEstimator {
 
 class ReferenceEstimator final : public FrameEstimator {
  public:
-  explicit ReferenceEstimator(model::ModelSpec spec) : spec_(std::move(spec)) {}
+  explicit ReferenceEstimator(model::ModelSpec spec) : tracker_(std::move(spec)) {}
+  void reset() override { tracker_.reset(); }
   void step(const sim::CountVector& counts, Prediction& out) override {
-    const reference::Output o = reference::estimate(spec_, counts);
+    const reference::Output o = tracker_.step(counts);
     out.angle = o.angle_deg;
     out.motion_count = o.motion_count;
     for (std::size_t p = 0; p < out.ratio.size(); ++p)
@@ -51,7 +53,7 @@ class ReferenceEstimator final : public FrameEstimator {
   }
 
  private:
-  model::ModelSpec spec_;
+  reference::Tracker tracker_;
 };
 
 class LinearEstimator final : public FrameEstimator {

@@ -93,6 +93,7 @@ Json folds_json(const std::vector<Fold>& folds) {
   for (const Fold& f : folds) {
     json one = metrics_json(f.metrics);
     one["name"] = f.name;
+    if (!f.metrics.tuned.empty()) one["tuned"] = f.metrics.tuned;
     fj.push_back(one);
     pooled.merge(f.metrics);
     frames += f.metrics.frames;

@@ -10,7 +10,10 @@
 
 namespace glovebridge::core {
 
-enum class Method : std::uint8_t { mixed, baseline };
+// mixed: the paper (eqs. 4-8, eq. 3); baseline: eqs. 1-3; natural: glovebridge's
+// own method (docs/ACCURACY.md): smoothed S, a filtered motion mix, per-motion
+// affine maps from all five readings to every joint, anatomical ranges.
+enum class Method : std::uint8_t { mixed, baseline, natural };
 enum class MixDistance : std::uint8_t { polyline, points };
 
 // S beyond this is saturated (degrees); trajectories lie inside it as well.
@@ -50,6 +53,35 @@ struct Motion {
   std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
 };
 
+// The natural method's joint map of one motion: angle_j = bias_j + sum_f w_jf S_f.
+// w in Q16 (degrees per degree of S; the compiler keeps |w| <= 64), bias Q16 deg.
+struct JointMap {
+  std::array<std::array<Q16, kFingers>, kJoints> w{};
+  std::array<Q16, kJoints> bias{};
+};
+
+// The natural method's motion mix: a forward (hidden Markov) filter over the
+// motions. Each frame, motion p's likelihood is exp(-(l_p^2 - l_min^2) / (2
+// sigma^2)) and the belief carries over with probability `stay` of keeping the
+// motion (the rest spread evenly over the others), so one odd frame cannot
+// flip grip and clamp. sigma = 0 selects the paper's inverse-distance ratios.
+struct MixFilter {
+  Q16 sigma{};       // degrees, > 0
+  Fixed<30> stay{};  // 0..1, Q30: 1 - stay is small and must stay exact
+};
+
+// A 1-euro filter (Casiez, Roussel, Vogel, CHI 2012) on each S: an exponential
+// smoother whose cut-off rises with the speed, so a still hand does not jitter
+// and a moving one is not delayed. alpha = 2 pi fc / (2 pi fc + rate),
+// fc = min_cutoff + beta |dS/dt|, dS/dt itself smoothed with d_alpha.
+struct Smoothing {
+  bool enabled = false;
+  std::uint16_t rate_hz = 75;  // frame rate the filter is tuned for
+  Q16 min_cutoff_hz{};
+  Q24 beta{};           // Hz per degree/second (Q24: a small number that scales a large one)
+  Fixed<30> d_alpha{};  // smoothing factor of the speed estimate, 0..1 (Q30: it is small)
+};
+
 struct Model {
   Method method = Method::mixed;
   MixDistance distance = MixDistance::polyline;
@@ -62,6 +94,12 @@ struct Model {
   std::array<Q16, kFingers> dip_offset{};
   // Eqs. 1-3 (baseline): joint 3 = a S + b, joint 1 = c joint 3 + d, joint 2 = 1.5 joint 1.
   std::array<Q16, kFingers> base_a{}, base_b{}, base_c{}, base_d{};
+  // The natural method (Method::natural); the mix and smoothing apply to it only.
+  std::array<JointMap, kMaxMotions> map{};
+  std::array<Q16, kJoints> angle_min{};  // anatomical range, degrees
+  std::array<Q16, kJoints> angle_max{};
+  MixFilter mix{};
+  Smoothing smooth{};
 };
 
 // Fills Motion::segment, segment_length and the chunk balls from the points.

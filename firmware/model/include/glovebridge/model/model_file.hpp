@@ -10,7 +10,7 @@
 
 namespace glovebridge::model {
 
-inline constexpr int kModelFormatVersion = 1;
+inline constexpr int kModelFormatVersion = 2;  // 2 adds the natural method; 1 is still read
 
 class ModelFileError : public std::runtime_error {
  public:

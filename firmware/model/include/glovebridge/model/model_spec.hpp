@@ -25,6 +25,7 @@ extern const std::array<const char*, kFingers> kFingerNames;
 enum class Method {
   mixed,     // eqs. 4-8 + eq. 3 (the paper's new method)
   baseline,  // eqs. 1-3, one motion only
+  natural,   // glovebridge's method: smoothed S, filtered mix, per-motion joint maps
 };
 
 enum class MixDistance {
@@ -47,12 +48,35 @@ struct Cubic {
   double s_max = 360.0;
 };
 
+// The natural method's map of one motion: angle_j = bias_j + sum_f w[j][f] S_f.
+struct JointMap {
+  std::array<std::array<double, kFingers>, kJoints> w{};
+  std::array<double, kJoints> bias{};
+};
+
 struct Motion {
   std::string name;
   // Reference trajectory T_p in S-space, start (open) to end (completed).
   std::vector<std::array<double, kFingers>> trajectory;
   // cubic[finger][cubic slot]: slot 0 -> joint 3, slot 1 -> joint 2.
   std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
+  JointMap map;  // used by Method::natural only
+};
+
+// The natural method's motion mix (core/model.hpp explains it): sigma 0 means
+// the paper's inverse-distance ratios without a filter.
+struct MixFilter {
+  double sigma_deg = 0.0;
+  double stay = 0.99;
+};
+
+// The natural method's 1-euro filter on S.
+struct Smoothing {
+  bool enabled = false;
+  double rate_hz = 75.0;
+  double min_cutoff_hz = 1.0;
+  double beta = 0.01;  // Hz per degree/second
+  double d_cutoff_hz = 1.0;
 };
 
 // Eq. 3, generalised per finger: joint1 = ratio * joint2 + offset (paper: 2/3, 0).
@@ -69,6 +93,12 @@ struct Baseline {
   std::array<double, kFingers> d{};
 };
 
+constexpr std::array<double, kJoints> filled(double v) {
+  std::array<double, kJoints> a{};
+  for (double& x : a) x = v;
+  return a;
+}
+
 struct ModelSpec {
   std::string name = "unnamed";
   Method method = Method::mixed;
@@ -78,6 +108,11 @@ struct ModelSpec {
   std::vector<Motion> motions;  // at most core::kMaxMotions, each at most kMaxPoints points
   DipCoupling dip;
   Baseline baseline;
+  // The natural method: each joint held inside [angle_min, angle_max] (degrees).
+  std::array<double, kJoints> angle_min = filled(-180.0);
+  std::array<double, kJoints> angle_max = filled(180.0);
+  MixFilter mix;
+  Smoothing smooth;
   std::string provenance;  // free text: data, command, date
 };
 

@@ -3,6 +3,7 @@
 // fixed-point core (firmware/core), written plainly, for tests and tools.
 #include <array>
 #include <cstdint>
+#include <utility>
 
 #include "glovebridge/model/model_spec.hpp"
 
@@ -36,7 +37,31 @@ Angles blend_angles(const model::ModelSpec& spec, const std::array<double, kMaxM
 // Eqs. 1-3.
 Angles baseline(const model::ModelSpec& spec, const Sensors& s);
 
+// The stateless methods (mixed, baseline) of one frame. For the natural
+// method, whose filters need the frames before, use Tracker.
 Output estimate_from_sensors(const model::ModelSpec& spec, const Sensors& s);
 Output estimate(const model::ModelSpec& spec, const Counts& counts);
+
+// The natural method's maps (ratio-weighted, each joint held in its range).
+Angles map_joints(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
+                  const Sensors& s);
+
+// Frame by frame, with the natural method's 1-euro filter and motion filter
+// (the same maths as core::Estimator, in double); other methods pass through
+// to estimate().
+class Tracker {
+ public:
+  explicit Tracker(model::ModelSpec spec) : spec_(std::move(spec)) {}
+  Output step(const Counts& counts);
+  Output step_sensors(const Sensors& s);
+  void reset() { primed_ = false; }
+  const model::ModelSpec& spec() const { return spec_; }
+
+ private:
+  model::ModelSpec spec_;
+  bool primed_ = false;
+  Sensors s_hat_{}, speed_hat_{};
+  std::array<double, kMaxMotions> belief_{};
+};
 
 }  // namespace glovebridge::reference

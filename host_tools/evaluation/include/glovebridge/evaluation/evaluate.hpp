@@ -9,6 +9,7 @@
 #include "glovebridge/evaluation/methods.hpp"
 #include "glovebridge/evaluation/metrics.hpp"
 #include "glovebridge/fitting/fit.hpp"
+#include "glovebridge/fitting/natural_fit.hpp"
 
 namespace glovebridge::evaluation {
 
@@ -31,11 +32,41 @@ struct RunOptions {
   EvalMethod method = EvalMethod::default_model;
   bool reference = false;  // the double reference instead of the fixed-point core
   fitting::FitOptions fit;
+  // `default` is the natural method unless `natural` is false (then the
+  // paper's model as fitted, with --clamp/--dip as given).
+  bool natural = true;
+  fitting::NaturalOptions natural_options;
+  // Leave-one-subject-out with a user calibration: the held-out subject's
+  // trials with this number lend their sensor readings (never their joints) to
+  // the natural method's trajectories, and every method is scored on the
+  // subject's other trials. 0: none, every trial is scored.
+  int calibration_trial = 0;
+  // Nested cross-validation: before each outer fold is fitted, the natural
+  // method's mix and map settings are chosen from `tune_grid` by an inner
+  // cross-validation on that fold's training data only (the same protocol one
+  // level down), never on its test trials.
+  bool tune = false;
+  std::vector<fitting::NaturalOptions> tune_grid;
   EvalOptions eval;
 };
 
-// One method on `test`: the model is `model` when given, else fitted on `train`;
-// `linear` is always fitted on `train`.
+// The grid `--tune` searches: sigma x stay x lambda_motion around the defaults.
+std::vector<fitting::NaturalOptions> default_tune_grid(const fitting::NaturalOptions& base);
+
+// What a fold trains on: other people's recordings, the user's own (a
+// personal model), the user's calibration recording (sensor readings only).
+struct Training {
+  std::vector<fitting::TrialData> population;
+  std::vector<fitting::TrialData> personal;
+  std::vector<fitting::TrialData> calibration;
+};
+
+// One method on `test`: the model is `model` when given, else fitted. Every
+// method but `default` fits on the personal recordings when there are any,
+// else on the population; `default` (natural) uses all three sets.
+Metrics run_method(const Training& train, const std::vector<fitting::TrialData>& test,
+                   const model::ModelSpec* model, const RunOptions& options);
+// The same with population recordings only.
 Metrics run_method(const std::vector<fitting::TrialData>& train,
                    const std::vector<fitting::TrialData>& test, const model::ModelSpec* model,
                    const RunOptions& options);
@@ -49,5 +80,13 @@ struct Fold {
 // Throws std::invalid_argument when a trial has no subject or there are fewer than two.
 std::vector<Fold> cross_validate_subjects(const std::vector<fitting::TrialData>& trials,
                                           const RunOptions& options);
+
+// Personal models, leave one trial out: for each subject and each trial number,
+// fit on that subject's other trials (the natural method also on the other
+// subjects, as its prior), test on the held-out trials. Folds are named
+// "S3/2". Throws std::invalid_argument when a subject has fewer than two trial
+// numbers.
+std::vector<Fold> cross_validate_trials(const std::vector<fitting::TrialData>& trials,
+                                        const RunOptions& options);
 
 }  // namespace glovebridge::evaluation

@@ -52,6 +52,7 @@ struct Metrics {
   bool has_ratios = false;
   HitCount dominant;
   std::map<std::string, HitCount> dominant_by_motion;
+  std::string tuned;  // the settings nested cross-validation chose, when it ran
 
   void add_frame(const fitting::Joints& truth, const fitting::Joints& estimate,
                  const std::string& motion);

@@ -1,0 +1,68 @@
+#include "glovebridge/core/exp_fixed.hpp"
+#include "glovebridge/core/natural.hpp"
+
+namespace glovebridge::core {
+
+void filter_mix(const MixFilter& p, const Distances& l, int count, NaturalState& st, Ratios& r) {
+  r = Ratios{};
+  if (count <= 0) return;
+  constexpr std::int64_t kOne30 = std::int64_t{1} << 30;
+  if (!st.primed) {
+    st.belief = {};
+    for (int q = 0; q < count; ++q) st.belief[q] = static_cast<std::int32_t>(kOne30 / count);
+  }
+  // Squared distances in Q32 deg^2: l < 2^28 in Q16, so l^2 < 2^56.
+  std::array<std::int64_t, kMaxMotions> l2{};
+  std::int64_t l2_min = INT64_MAX;
+  for (int q = 0; q < count; ++q) {
+    l2[q] = std::int64_t{l[q]} * l[q];
+    if (l2[q] < l2_min) l2_min = l2[q];
+  }
+  // 2 sigma^2 in Q16 deg^2 (sigma <= 512 deg: below 2^35); Q32 / Q16 gives Q16.
+  const std::int64_t sigma = p.sigma.raw;
+  const std::int64_t two_var_q16 = (2 * sigma * sigma) >> 16;
+  const std::int64_t two_var = two_var_q16 > 0 ? two_var_q16 : 1;
+  const std::int64_t stay = p.stay.raw;  // Q30
+  std::array<std::uint64_t, kMaxMotions> post{};
+  std::uint64_t sum = 0;
+  for (int q = 0; q < count; ++q) {
+    // x = (l2 - l2_min) / (2 sigma^2) in Q16; the likelihood e^-x in Q30.
+    const std::int64_t x = (l2[q] - l2_min) / two_var;
+    const std::uint32_t like =
+        exp_neg_q30(x > UINT32_MAX ? UINT32_MAX : static_cast<std::uint32_t>(x));
+    const std::int64_t b = st.belief[q];
+    // Prior (Q30): stay in q, or arrive from any other motion evenly. Each
+    // product is below 2^60.
+    std::int64_t prior = b;
+    if (count > 1) prior = round_shift(stay * b + (kOne30 - stay) * (kOne30 - b) / (count - 1), 30);
+    if (prior < 0) prior = 0;
+    // prior Q30 * likelihood Q30 is Q60 (< 2^60), kept as Q30 (<= 2^30).
+    post[q] = (static_cast<std::uint64_t>(prior) * like + (std::uint64_t{1} << 29)) >> 30;
+    sum += post[q];
+  }
+  if (sum == 0) {  // every prior 0 (stay = 1 and a certain belief elsewhere): restart
+    for (int q = 0; q < count; ++q) {
+      post[q] = l2[q] == l2_min ? 1 : 0;
+      sum += post[q];
+    }
+  }
+  std::int64_t total = 0, total16 = 0;
+  int largest = 0;
+  for (int q = 0; q < count; ++q) {
+    // post <= 2^30, shifted by 30: below 2^60.
+    const std::uint64_t v = ((post[q] << 30) + sum / 2) / sum;
+    st.belief[q] = static_cast<std::int32_t>(v);
+    total += st.belief[q];
+    if (st.belief[q] > st.belief[largest]) largest = q;
+  }
+  // Rounding leaves the sums a few LSB off 1.0; the largest absorbs it, in the
+  // belief and in the Q16 ratios reported from it.
+  st.belief[largest] = static_cast<std::int32_t>(st.belief[largest] + (kOne30 - total));
+  for (int q = 0; q < count; ++q) {
+    r[q] = Q16::from_raw(static_cast<std::int32_t>(round_shift(st.belief[q], 14)));
+    total16 += r[q].raw;
+  }
+  r[largest] = Q16::from_raw(static_cast<std::int32_t>(r[largest].raw + (65536 - total16)));
+}
+
+}  // namespace glovebridge::core

@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# Reproduces the figures of docs/ACCURACY.md's "The natural method" section:
+# new user (leave-one-subject-out with a user calibration from trial 1, scored
+# on trials 2-4), personal models (leave-one-trial-out within each subject),
+# ablations, and the still-hand / movement response. One JSON per run in OUT,
+# Markdown tables on stdout. About 5 minutes on this 2-core machine.
+#
+#   host_tools/evaluation/scripts/natural_table.sh [GLOVECTL] [DATA] [OUT]
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../../.." && pwd)
+glovectl=${1:-$top/build/sim-release/host_tools/glovectl/glovectl}
+data=${2:-$top/../shared/data/west-hogan-r2g}
+out=${3:-$top/build/accuracy-natural}
+mkdir -p "$out"
+
+run() {  # name, then glovectl eval arguments
+  local name=$1
+  shift
+  if [ ! -s "$out/$name.json" ]; then
+    echo "glovectl eval --data DATA $* --json" >&2
+    "$glovectl" eval --data "$data" "$@" --json > "$out/$name.json.tmp"
+    mv "$out/$name.json.tmp" "$out/$name.json"
+  fi
+}
+
+new_user=(--cross-validate subject --calibration-trial 1)
+for noise in 0 2; do
+  for method in baseline linear paper default; do
+    run "user-$method-noise$noise" --method "$method" --noise "$noise" "${new_user[@]}"
+  done
+  for method in linear paper default; do
+    run "personal-$method-noise$noise" --method "$method" --noise "$noise" --cross-validate trial
+  done
+done
+# Without the user calibration (the population's trajectories), every trial scored.
+run user-default-nocal --method default --cross-validate subject
+run user-linear-nocal --method linear --cross-validate subject
+# Ablations: what each part adds (no noise; smoothing also with 2 degrees).
+for p in user personal; do
+  if [ "$p" = user ]; then cv=("${new_user[@]}"); else cv=(--cross-validate trial); fi
+  run "$p-no-smooth" --method default --no-smooth "${cv[@]}"
+  run "$p-no-smooth-noise2" --method default --no-smooth --noise 2 "${cv[@]}"
+  run "$p-no-mix-filter" --method default --no-mix-filter "${cv[@]}"
+  run "$p-no-range" --method default --no-range "${cv[@]}"
+  run "$p-one-map" --method default --lambda-motion 1e6 "${cv[@]}"
+  run "$p-file-labels" --method default --label-source file "${cv[@]}"
+  run "$p-reference" --method default --reference "${cv[@]}"
+done
+if [ ! -s "$out/response.json" ]; then
+  "$glovectl" response --data "$data" --json > "$out/response.json"
+fi
+
+python3 - "$out" <<'PY'
+import json, math, os, sys
+out = sys.argv[1]
+def load(name):
+    with open(os.path.join(out, name + ".json")) as f:
+        return json.load(f)
+def no_cmc(j):  # RMS over the 14 joints but thumb_cmc, from the fold-mean joint RMS
+    v = [r for k, r in j["joint_rms_deg"].items() if k != "thumb_cmc"]
+    return math.sqrt(sum(x * x for x in v) / len(v))
+def num(v, pct=False):
+    if v is None:
+        return "-"
+    return f"{100 * v:.1f} %" if pct else f"{v:.2f}"
+def row(label, j):
+    g = j["group_rms_deg"]
+    return (f"| {label} | {num(j['overall_rms_deg'])} | {num(no_cmc(j))} | {num(g['mcp'])} | "
+            f"{num(g['pip'])} | {num(g['dip'])} | {num(g['thumb'])} | "
+            f"{num(j.get('dominant_motion_accuracy'), True)} |")
+head = "| method | 15 joints | 14 (no thumb_cmc) | MCP | PIP | DIP | thumb | dominant |\n|---|---|---|---|---|---|---|---|"
+for noise in (0, 2):
+    print(f"\n#### New user (leave-one-subject-out, calibration trial 1, scored on trials 2-4), noise {noise} deg\n")
+    print(head)
+    for m in ("baseline", "linear", "paper", "default"):
+        print(row(f"`{m}`", load(f"user-{m}-noise{noise}")))
+    print(f"\n#### Personal model (leave-one-trial-out within each subject), noise {noise} deg\n")
+    print(head)
+    for m in ("linear", "paper", "default"):
+        print(row(f"`{m}`", load(f"personal-{m}-noise{noise}")))
+print("\n#### Without the user calibration (leave-one-subject-out, every trial scored), noise 0\n")
+print(head)
+print(row("`linear`", load("user-linear-nocal")))
+print(row("`default`", load("user-default-nocal")))
+print("\n#### Ablations of `default` (no noise unless named)\n")
+print("| variant | new user | personal |\n|---|---|---|")
+for name, label in [("noise0", "the method as shipped"), ("no-smooth", "no smoothing"),
+                    ("no-smooth-noise2", "no smoothing, 2 deg noise"),
+                    ("no-mix-filter", "inverse-distance mix (eq. 5), no filter"),
+                    ("no-range", "no fitted ranges (anatomical limits only)"),
+                    ("one-map", "one map for every motion (lambda-motion 1e6)"),
+                    ("file-labels", "5 motions (one per object)"),
+                    ("reference", "the double reference instead of the core")]:
+    u = load("user-default-noise0" if name == "noise0" else f"user-{name}")
+    p = load("personal-default-noise0" if name == "noise0" else f"personal-{name}")
+    print(f"| {label} | {num(u['overall_rms_deg'])} ({num(u.get('dominant_motion_accuracy'), True)}) "
+          f"| {num(p['overall_rms_deg'])} ({num(p.get('dominant_motion_accuracy'), True)}) |")
+r = load("response")
+print("\n#### Natural output (the shipped model, 75 Hz, 2 deg noise on a still hand)\n")
+print("| figure | value |\n|---|---|")
+for k in ("jitter_rms_deg", "jitter_rms_unsmoothed_deg", "step_frames_median", "step_frames_worst",
+          "step_frames_whole_median", "step_frames_whole_worst", "movement_lag_frames"):
+    print(f"| {k} | {r[k]:.3f} |" if isinstance(r[k], float) else f"| {k} | {r[k]} |")
+PY
