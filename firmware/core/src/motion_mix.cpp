@@ -1,24 +1,24 @@
 #include "glovebridge/core/motion_mix.hpp"
 
+#include <bit>
+
 #include "glovebridge/core/int_math.hpp"
 
 namespace glovebridge::core {
 
 namespace {
 
-std::int64_t d2_to(const std::array<std::int32_t, kFingers>& q, const Sensors& s) {
-  std::int64_t d2 = 0;
-  for (int f = 0; f < kFingers; ++f) {
-    const std::int64_t w = std::int64_t{s[f].raw} - q[f];
-    d2 += w * w;
-  }
-  return d2;
-}
+constexpr std::int32_t raw_of(std::int32_t v) { return v; }
+constexpr std::int32_t raw_of(Q16 v) { return v.raw; }
 
-std::int64_t d2_to_point(const Motion& m, int k, const Sensors& s) {
+// Squared distance from s to a point in Q16 degrees (a trajectory point or a
+// chunk centre), Q32 deg^2. Coordinates are inside +-512 deg (+-2^25), so a
+// difference is below 2^26 and the 5-D sum below 2^55: int64 holds it.
+template <typename Coord>
+std::int64_t d2_to(const std::array<Coord, kFingers>& q, const Sensors& s) {
   std::int64_t d2 = 0;
   for (int f = 0; f < kFingers; ++f) {
-    const std::int64_t w = std::int64_t{s[f].raw} - m.point[k][f].raw;
+    const std::int64_t w = std::int64_t{s[f].raw} - raw_of(q[f]);
     d2 += w * w;
   }
   return d2;
@@ -29,7 +29,7 @@ std::int64_t d2_to_point(const Motion& m, int k, const Sensors& s) {
 // end point is nearest, and the point distances cover it).
 std::int64_t d2_inside_segment(const Motion& m, int k, const Sensors& s) {
   const std::int64_t len = m.segment_length[k];
-  if (len == 0) return INT64_MAX;  // repeated point
+  if (len == 0) return INT64_MAX;  // repeated point, or k is the last point
   std::array<std::int64_t, kFingers> w{};
   std::int64_t dot = 0;  // (P - A_k) . (A_k+1 - A_k), Q32
   for (int f = 0; f < kFingers; ++f) {
@@ -51,13 +51,12 @@ std::int64_t d2_inside_segment(const Motion& m, int k, const Sensors& s) {
   return d2;
 }
 
-}  // namespace
-
-std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance how) {
-  // Coordinates are Q16 degrees inside +-512 deg, so a difference is below 2^26
-  // and a squared 5-D distance below 2^55 (Q32 deg^2): int64 holds every sum.
+// The search without the coarse pass, for motions without coarse points: the
+// chunks nearest first, skipping a chunk whose bounding ball cannot hold a
+// nearer point and a segment whose lower bound cannot win. Returns the exact
+// smallest squared distance, and its floor root in `root`.
+std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, std::int64_t& root) {
   const int n = m.point_count;
-  if (n == 0) return UINT32_MAX;
   const int chunks = (n + kChunkPoints - 1) / kChunkPoints;
   // Visit the chunks nearest first, so the best distance found early lets the
   // ball test skip most of the others.
@@ -85,12 +84,12 @@ std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance 
     const int first = c * kChunkPoints;
     const int end = first + kChunkPoints < n ? first + kChunkPoints : n;
     for (int k = first; k < end; ++k) {
-      w2[k - first] = d2_to_point(m, k, s);
+      w2[k - first] = d2_to(m.point[k], s);
       if (w2[k - first] < best) best = w2[k - first];
     }
     if (how == MixDistance::polyline) {
       // The last segment's far end is the next chunk's first point.
-      if (end < n) w2[end - first] = d2_to_point(m, end, s);
+      if (end < n) w2[end - first] = d2_to(m.point[end], s);
       const int seg_end = end < n ? end : n - 1;
       for (int k = first; k < seg_end; ++k) {
         // |P - F|^2 = w2_k - proj^2 = w2_k+1 - (|e| - proj)^2 >= max(w2) - |e|^2
@@ -108,8 +107,200 @@ std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance 
       best_at_root = best;
     }
   }
-  // sqrt of Q32 deg^2 is Q16 deg; below 2^28 for any two points inside the limit.
-  return static_cast<std::uint32_t>(best_root);
+  root = best_root;
+  return best;
+}
+
+// The coarse pass. Q3 coordinates: each within +-4096, a difference within
+// +-8192 (int16), its square at most 2^26 and a point's 5-D sum below 5 * 2^26
+// (int32). Two versions of its two loops, with the same results: SSE2 (any
+// x86-64), where a multiply-add instruction squares and sums two fingers of
+// four points at once, and plain C++ for every other target.
+using CoarseS = std::array<std::int16_t, kFingers>;
+inline constexpr int kMaskWords = (kCoarseLanes + 63) / 64;
+using Mask = std::array<std::uint64_t, kMaskWords>;
+
+#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__))
+
+using V8s = std::int16_t __attribute__((vector_size(16)));
+using V4i = std::int32_t __attribute__((vector_size(16)));
+
+template <typename V, typename T>
+V load(const T* p) {
+  V v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// w[k] = coarse squared distance to point k for k < lanes (INT32_MAX from n
+// on, so that no lane past the points is ever a candidate); returns the least.
+std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lanes,
+                              std::int32_t* w) {
+  const V8s s01 = {sc[0], sc[1], sc[0], sc[1], sc[0], sc[1], sc[0], sc[1]};
+  const V8s s23 = {sc[2], sc[3], sc[2], sc[3], sc[2], sc[3], sc[2], sc[3]};
+  const V8s s4 = {sc[4], 0, sc[4], 0, sc[4], 0, sc[4], 0};
+  const V4i none = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MAX};
+  const V4i count = {n, n, n, n}, four = {4, 4, 4, 4};
+  V4i index = {0, 1, 2, 3}, lo = none;
+  for (int g = 0; g < lanes / 4; ++g) {
+    const std::int16_t* c = m.coarse[g].data();
+    const V8s d01 = s01 - load<V8s>(c), d23 = s23 - load<V8s>(c + 8), d4 = s4 - load<V8s>(c + 16);
+    V4i v = __builtin_ia32_pmaddwd128(d01, d01) + __builtin_ia32_pmaddwd128(d23, d23) +
+            __builtin_ia32_pmaddwd128(d4, d4);
+    v |= (index >= count) & none;  // v >= 0, so this is INT32_MAX past the points
+    index += four;
+    __builtin_memcpy(w + 4 * g, &v, sizeof v);
+    const V4i less = v < lo;
+    lo = (v & less) | (lo & ~less);
+  }
+  std::int32_t least = lo[0];
+  for (int j = 1; j < 4; ++j) least = lo[j] < least ? lo[j] : least;
+  return least;
+}
+
+// Bit k of `point`: w_k < t; of `both`: w_k and w_k+1 both below t2 + reach_k.
+// Needs w[lanes] (the lane after the last).
+void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes, std::int32_t t,
+                     std::int32_t t2, Mask& point, Mask& both) {
+  const V4i tt = {t, t, t, t}, tt2 = {t2, t2, t2, t2};
+  for (int b = 0; b < lanes; b += 16) {
+    V4i p[4], q[4];
+    for (int i = 0; i < 4; ++i) {
+      const int k = b + 4 * i;
+      const V4i wk = load<V4i>(w + k), next = load<V4i>(w + k + 1);
+      const V4i limit = tt2 + load<V4i>(reach + k);
+      p[i] = wk < tt;
+      q[i] = (wk < limit) & (next < limit);
+    }
+    // Lane masks (-1 or 0) packed to bytes keep their sign: one bit per lane.
+    const auto bits = [](const V4i* v) {
+      return static_cast<std::uint64_t>(
+          static_cast<std::uint16_t>(__builtin_ia32_pmovmskb128(__builtin_ia32_packsswb128(
+              __builtin_ia32_packssdw128(v[0], v[1]), __builtin_ia32_packssdw128(v[2], v[3])))));
+    };
+    point[b / 64] |= bits(p) << (b % 64);
+    both[b / 64] |= bits(q) << (b % 64);
+  }
+}
+
+#else
+
+std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lanes,
+                              std::int32_t* w) {
+  std::int32_t least = INT32_MAX;
+  for (int k = 0; k < lanes; ++k) {
+    const auto& g = m.coarse[k / 4];
+    const int j = 2 * (k % 4);
+    const std::int32_t d[kFingers] = {sc[0] - g[j], sc[1] - g[j + 1], sc[2] - g[8 + j],
+                                      sc[3] - g[8 + j + 1], sc[4] - g[16 + j]};
+    std::int32_t v = 0;
+    for (const std::int32_t e : d) v += e * e;
+    w[k] = k < n ? v : INT32_MAX;
+    least = w[k] < least ? w[k] : least;
+  }
+  return least;
+}
+
+void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes, std::int32_t t,
+                     std::int32_t t2, Mask& point, Mask& both) {
+  for (int k = 0; k < lanes; ++k) {
+    const std::int32_t limit = t2 + reach[k];
+    const std::uint64_t bit = std::uint64_t{1} << (k % 64);
+    if (w[k] < t) point[k / 64] |= bit;
+    if (w[k] < limit && w[k + 1] < limit) both[k / 64] |= bit;
+  }
+}
+
+#endif
+
+// The search with a coarse first pass, in three steps.
+// 1. Every point's squared distance w_k in Q3 coordinates (coarse_distances).
+// 2. A bound says which points and segments can hold the nearest place. In Q3
+//    units, rounding moves each coordinate of S and of every point by at most
+//    1/2: a difference vector moves by at most sqrt(5) < 2.24, so a true
+//    distance and its coarse counterpart differ by at most sqrt(5), and a true
+//    segment length |e| is at most its coarse length Lc + sqrt(5).
+//    The coarsely nearest point, Dc* = sqrt(min w), is truly at most
+//    Dc* + sqrt(5) < R + sqrt(5) away (R = sqrt_above32(min w) > Dc*), so the
+//    answer is too; it is an upper bound U.
+//    Points: one with Dc_k >= R + 5 is truly >= R + 5 - sqrt(5) > U away, so
+//    the candidates are w_k < T = (R + 5)^2.
+//    Segments (only the inside: an end is nearest otherwise, and the points
+//    cover that): with the foot F inside, |P - F|^2 >= W - |e|^2 for W the
+//    larger true squared distance of the two ends (|P - F|^2 = W_k - proj^2,
+//    proj <= |e|, and the same from the other end). With Dc the larger coarse
+//    distance of the ends and L' = ceil(Lc) + 3 >= |e|:
+//      |P - F|^2 >= (Dc - sqrt(5))^2 - L'^2,
+//    which is >= (R + 3)^2 (so |P - F| >= R + 3 > U + 0.76) when
+//      Dc - 3 >= sqrt((R + 3)^2 + L'^2),
+//    which holds when w >= X + 6 sqrt(X) + 9 with X = (R + 3)^2 + L'^2, and so,
+//    with sqrt(X) <= R + 3 + L', when w >= (R + 6)^2 + L'(L' + 6). A segment is
+//    a candidate when both ends have w below T2 + reach_k, T2 = (R + 6)^2,
+//    reach_k = L'(L' + 6) (Motion::coarse_reach). The margin of 0.76 Q3 units
+//    (6,000 Q16 steps) covers the rounding of the exact foot (a few steps).
+// 3. Only the candidates get the exact 64-bit distance. The result is the same
+//    exact minimum as the plain search's: only places that cannot win are left out.
+// T2 < (18320 + 6)^2 and reach < 18323 * 18329, so T2 + reach < 2^30: all int32.
+std::int64_t coarse_search(const Motion& m, const Sensors& s, MixDistance how,
+                           std::uint64_t& root_above) {
+  const int n = m.point_count;
+  const int lanes = (n + 15) / 16 * 16;
+  CoarseS sc;
+  for (int f = 0; f < kFingers; ++f)
+    sc[f] = static_cast<std::int16_t>((s[f].raw + (1 << (kCoarseShift - 1))) >> kCoarseShift);
+  alignas(16) std::array<std::int32_t, kCoarseLanes + 4> w;
+  const std::int32_t lo = coarse_distances(m, sc, n, lanes, w.data());
+  w[lanes] = INT32_MAX;
+  const auto r = static_cast<std::int32_t>(sqrt_above32(static_cast<std::uint32_t>(lo)));
+  const std::int32_t t = (r + 5) * (r + 5), t2 = (r + 6) * (r + 6);
+  Mask point{}, both{};
+  candidate_masks(w.data(), m.coarse_reach.data(), lanes, t, t2, point, both);
+  const int words = (lanes + 63) / 64;
+  std::int64_t best = INT64_MAX;
+  for (int i = 0; i < words; ++i)
+    for (std::uint64_t b = point[i]; b != 0; b &= b - 1) {
+      const std::int64_t d2 = d2_to(m.point[64 * i + std::countr_zero(b)], s);
+      best = d2 < best ? d2 : best;
+    }
+  if (how == MixDistance::polyline) {
+    for (int i = 0; i < words; ++i) {
+      for (std::uint64_t b = both[i]; b != 0; b &= b - 1) {
+        const std::int64_t d2 = d2_inside_segment(m, 64 * i + std::countr_zero(b), s);
+        best = d2 < best ? d2 : best;
+      }
+    }
+  }
+  // The answer is at most the coarsely nearest point's true distance, below
+  // (R + sqrt(5)) Q3 units: a start for the root above it, and close.
+  root_above = static_cast<std::uint64_t>(r + 3) << kCoarseShift;
+  return best;
+}
+
+bool inside_sensor_limit(const Sensors& s) {
+  constexpr std::int32_t kLimit = kSensorLimitDeg << 16;
+  bool inside = true;
+  for (int f = 0; f < kFingers; ++f) inside &= s[f].raw <= kLimit && s[f].raw >= -kLimit;
+  return inside;
+}
+
+}  // namespace
+
+std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance how) {
+  const int n = m.point_count;
+  if (n == 0) return UINT32_MAX;
+  // normalise() keeps S inside the limit; a caller's S beyond it would not fit
+  // the coarse pass's int16 lanes.
+  if (m.coarse_count == n && inside_sensor_limit(s)) {
+    std::uint64_t above = 0;
+    const std::int64_t best = coarse_search(m, s, how, above);
+    const auto v = static_cast<std::uint64_t>(best);
+    const std::uint64_t start = sqrt_start(v);
+    // sqrt of Q32 deg^2 is Q16 deg; below 2^28 for any two points inside the limit.
+    return isqrt64_from(v, above < start ? above : start);
+  }
+  std::int64_t root = 0;
+  chunk_search(m, s, how, root);
+  return static_cast<std::uint32_t>(root);
 }
 
 void mix_ratios(const Distances& l, int count, Ratios& r) {

@@ -36,6 +36,12 @@ struct Cubic {
 inline constexpr int kChunkPoints = 8;
 inline constexpr int kMaxChunks = (kMaxPoints + kChunkPoints - 1) / kChunkPoints;
 
+// The search's coarse first pass works on the points in Q3 degrees (S.raw / 2^13
+// rounded: inside +-4096 for points and S inside the sensor limit) as int16, in
+// groups of 4 points, over a whole number of 16-point blocks.
+inline constexpr int kCoarseShift = 13;
+inline constexpr int kCoarseLanes = (kMaxPoints + 15) / 16 * 16;
+
 struct Motion {
   std::uint8_t point_count = 0;
   std::array<std::array<Q16, kFingers>, kMaxPoints> point{};  // trajectory T_p in S-space
@@ -47,6 +53,17 @@ struct Motion {
   // of them, including the first point of the next chunk.
   std::array<std::array<std::int32_t, kFingers>, kMaxChunks> chunk_centre{};
   std::array<std::int32_t, kMaxChunks> chunk_radius{};
+  // Derived too, for the coarse first pass: the points in Q3 degrees, group g
+  // holding points 4g..4g+3 as fingers (0, 1) of each point, then (2, 3), then
+  // (4, 0): the pairs a multiply-add instruction takes (0 past the last point);
+  // and each segment's reach term L'(L' + 6) for the search's bound, L' its
+  // length in those units rounded up, plus 3 (0 past the last segment).
+  // coarse_count == point_count says they are filled; a model whose
+  // derived fields were written out without them (or with a point beyond the
+  // sensor limit) is searched by the chunks alone, with the same results.
+  std::uint8_t coarse_count = 0;
+  alignas(16) std::array<std::array<std::int16_t, 24>, kCoarseLanes / 4> coarse{};
+  alignas(16) std::array<std::int32_t, kCoarseLanes> coarse_reach{};
   std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
 };
 
@@ -64,7 +81,8 @@ struct Model {
   std::array<Q16, kFingers> base_a{}, base_b{}, base_c{}, base_d{};
 };
 
-// Fills Motion::segment, segment_length and the chunk balls from the points.
+// Fills Motion::segment, segment_length, the chunk balls and the coarse points
+// from the points.
 // Call after the points change; model::compile() does.
 void prepare_segments(Motion& m);
 
