@@ -25,20 +25,31 @@ Q16 eval_cubic(const std::array<Q12, 4>& a, Q16 s) {
 }
 
 void blend_coefficients(const Model& model, const Ratios& r, const Sensors& s, Angles& out) {
-  const int n = model.motion_count;
+  // Eq. 8: ratio Q16 * coefficient Q12 summed in 64 bits (each product below
+  // 2^17 * 2^31 = 2^48, a sum of 16 below 2^52), back to Q12. The ratios are
+  // >= 0 and sum to 1, so each mix lies between the motions' coefficients and
+  // fits 32 bits without a saturation. Motion by motion, so that a motion with
+  // ratio 0 (another one hit exactly) costs nothing and the ten cubics' sums
+  // are one straight run per motion; integer sums in any order are the same.
+  std::array<std::array<std::int64_t, 4>, kFingers * kCubicSlots> sum{};
+  for (int p = 0; p < model.motion_count; ++p) {
+    const std::int64_t ratio = r[p].raw;
+    if (ratio == 0) continue;
+    const auto& cubic = model.motion[p].cubic;
+    for (int f = 0; f < kFingers; ++f)
+      for (int j = 0; j < kCubicSlots; ++j)
+        for (int k = 0; k < 4; ++k) sum[f * kCubicSlots + j][k] += ratio * cubic[f][j].a[k].raw;
+  }
   for (int f = 0; f < kFingers; ++f) {
     for (int j = 0; j < kCubicSlots; ++j) {
-      // Eq. 8: ratio Q16 * coefficient Q12 summed in 64 bits, back to Q12. The
-      // ratios are >= 0 and sum to 1, so each mix lies between the motions'
-      // coefficients and fits 32 bits without a saturation.
-      std::array<std::int64_t, 4> sum{};
-      for (int p = 0; p < n; ++p) {
-        const auto& a = model.motion[p].cubic[f][j].a;
-        for (int k = 0; k < 4; ++k) sum[k] += std::int64_t{r[p].raw} * a[k].raw;
-      }
-      std::array<std::int32_t, 4> mixed{};
-      for (int k = 0; k < 4; ++k) mixed[k] = static_cast<std::int32_t>(round_shift(sum[k], 16));
-      out[f * kSlots + j] = q12_to_q16(horner_q12(mixed, s[f].raw));
+      const auto& c = sum[f * kCubicSlots + j];
+      // Horner as horner_q12 does, on the mixed coefficients (each within
+      // int32), saturated once to Q16: the Q12 result times 16 saturates the
+      // same way as saturating in Q12 first and then in Q16.
+      const std::int64_t x = s[f].raw;
+      std::int64_t acc = round_shift(c[3], 16);
+      for (int k = 2; k >= 0; --k) acc = round_shift(acc * x, 24) + round_shift(c[k], 16);
+      out[f * kSlots + j] = Q16::from_raw(saturate32(acc * 16));
     }
   }
 }

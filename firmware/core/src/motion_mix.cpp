@@ -140,18 +140,26 @@ std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lan
   const V8s s23 = {sc[2], sc[3], sc[2], sc[3], sc[2], sc[3], sc[2], sc[3]};
   const V8s s4 = {sc[4], 0, sc[4], 0, sc[4], 0, sc[4], 0};
   const V4i none = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MAX};
-  const V4i count = {n, n, n, n}, four = {4, 4, 4, 4};
-  V4i index = {0, 1, 2, 3}, lo = none;
-  for (int g = 0; g < lanes / 4; ++g) {
+  V4i lo = none;
+  const auto group = [&](int g) {
     const std::int16_t* c = m.coarse[g].data();
     const V8s d01 = s01 - load<V8s>(c), d23 = s23 - load<V8s>(c + 8), d4 = s4 - load<V8s>(c + 16);
-    V4i v = __builtin_ia32_pmaddwd128(d01, d01) + __builtin_ia32_pmaddwd128(d23, d23) +
-            __builtin_ia32_pmaddwd128(d4, d4);
-    v |= (index >= count) & none;  // v >= 0, so this is INT32_MAX past the points
-    index += four;
+    return __builtin_ia32_pmaddwd128(d01, d01) + __builtin_ia32_pmaddwd128(d23, d23) +
+           __builtin_ia32_pmaddwd128(d4, d4);
+  };
+  const auto keep = [&](int g, V4i v) {
     __builtin_memcpy(w + 4 * g, &v, sizeof v);
     const V4i less = v < lo;
     lo = (v & less) | (lo & ~less);
+  };
+  int g = 0;
+  for (; g < n / 4; ++g) keep(g, group(g));
+  // The group with the last points, and any after it: lanes past the points
+  // become INT32_MAX (v >= 0, so v | INT32_MAX is INT32_MAX).
+  const V4i count = {n, n, n, n};
+  for (; g < lanes / 4; ++g) {
+    const V4i index = {4 * g, 4 * g + 1, 4 * g + 2, 4 * g + 3};
+    keep(g, group(g) | ((index >= count) & none));
   }
   std::int32_t least = lo[0];
   for (int j = 1; j < 4; ++j) least = lo[j] < least ? lo[j] : least;
@@ -241,13 +249,10 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
 // 3. Only the candidates get the exact 64-bit distance. The result is the same
 //    exact minimum as the plain search's: only places that cannot win are left out.
 // T2 < (18320 + 6)^2 and reach < 18323 * 18329, so T2 + reach < 2^30: all int32.
-std::int64_t coarse_search(const Motion& m, const Sensors& s, MixDistance how,
+std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc, MixDistance how,
                            std::uint64_t& root_above) {
   const int n = m.point_count;
   const int lanes = (n + 15) / 16 * 16;
-  CoarseS sc;
-  for (int f = 0; f < kFingers; ++f)
-    sc[f] = static_cast<std::int16_t>((s[f].raw + (1 << (kCoarseShift - 1))) >> kCoarseShift);
   alignas(16) std::array<std::int32_t, kCoarseLanes + 4> w;
   const std::int32_t lo = coarse_distances(m, sc, n, lanes, w.data());
   w[lanes] = INT32_MAX;
@@ -276,10 +281,18 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, MixDistance how,
   return best;
 }
 
-bool inside_sensor_limit(const Sensors& s) {
-  constexpr std::int32_t kLimit = kSensorLimitDeg << 16;
+// S in Q3, rounded to nearest; false when some S is beyond the sensor limit
+// (normalise() keeps S inside it; a caller's S beyond it would not fit the
+// coarse pass's int16 lanes).
+bool coarse_sensors(const Sensors& s, CoarseS& sc) {
+  constexpr std::uint32_t kLimit = std::uint32_t{kSensorLimitDeg} << 16;
   bool inside = true;
-  for (int f = 0; f < kFingers; ++f) inside &= s[f].raw <= kLimit && s[f].raw >= -kLimit;
+  for (int f = 0; f < kFingers; ++f) {
+    const std::int32_t v = s[f].raw;
+    inside &= static_cast<std::uint32_t>(v) + kLimit <= 2 * kLimit;  // modulo 2^32: -limit..limit
+    // (v + 2^12) >> 13 without the overflow for v near INT32_MAX.
+    sc[f] = static_cast<std::int16_t>((v >> kCoarseShift) + ((v >> (kCoarseShift - 1)) & 1));
+  }
   return inside;
 }
 
@@ -288,11 +301,10 @@ bool inside_sensor_limit(const Sensors& s) {
 std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance how) {
   const int n = m.point_count;
   if (n == 0) return UINT32_MAX;
-  // normalise() keeps S inside the limit; a caller's S beyond it would not fit
-  // the coarse pass's int16 lanes.
-  if (m.coarse_count == n && inside_sensor_limit(s)) {
+  CoarseS sc;
+  if (m.coarse_count == n && coarse_sensors(s, sc)) {
     std::uint64_t above = 0;
-    const std::int64_t best = coarse_search(m, s, how, above);
+    const std::int64_t best = coarse_search(m, s, sc, how, above);
     const auto v = static_cast<std::uint64_t>(best);
     const std::uint64_t start = sqrt_start(v);
     // sqrt of Q32 deg^2 is Q16 deg; below 2^28 for any two points inside the limit.
