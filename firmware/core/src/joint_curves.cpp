@@ -3,26 +3,28 @@
 namespace glovebridge::core {
 namespace {
 
-// Coefficients are Q12; x = S/256 is Q24 and its raw bits are S's Q16 raw bits,
-// |x| <= 2. With |a[k]| < 2^31 the accumulator stays below 15 * 2^31 < 2^35, so
-// acc * x < 2^60 never overflows and one saturation at the end suffices.
-std::int32_t horner_q12(const std::array<std::int32_t, 4>& a, std::int32_t x_q24) {
-  std::int64_t acc = a[3];
-  for (int k = 2; k >= 0; --k) acc = round_shift(acc * x_q24, 24) + a[k];
-  return saturate32(acc);
+constexpr std::int64_t raw_of(std::int64_t v) { return v; }
+constexpr std::int64_t raw_of(Q12 v) { return v.raw; }
+
+// Horner in x = S / 256: Q24, whose raw bits are S's in Q16, so |x| <= 2 inside
+// the sensor limit. On Q12 coefficients each within int32 (a model's own, or a
+// convex mix of them) the Q12 accumulator obeys |acc| <= 2 |acc'| + |a_k| + 1,
+// so it stays below 15 * 2^31 + 3 < 2^35 and acc * x below 2^60: no overflow.
+// Not saturated here: each caller saturates once, at the end.
+template <typename Coefficients>
+std::int64_t horner_q12(const Coefficients& a, std::int64_t x_q24) {
+  std::int64_t acc = raw_of(a[3]);
+  for (int k = 2; k >= 0; --k) acc = round_shift(acc * x_q24, 24) + raw_of(a[k]);
+  return acc;
 }
 
-Q16 q12_to_q16(std::int32_t v) { return Q16::from_raw(saturate32(std::int64_t{v} * 16)); }
-
-std::array<std::int32_t, 4> raw4(const std::array<Q12, 4>& a) {
-  return {a[0].raw, a[1].raw, a[2].raw, a[3].raw};
-}
+// Q12 (below 2^39 at every caller) to Q16, with the one saturation: saturating
+// in Q12 first and then in Q16 would give the same.
+Q16 q12_to_q16(std::int64_t v) { return Q16::from_raw(saturate32(v * 16)); }
 
 }  // namespace
 
-Q16 eval_cubic(const std::array<Q12, 4>& a, Q16 s) {
-  return q12_to_q16(horner_q12(raw4(a), s.raw));
-}
+Q16 eval_cubic(const std::array<Q12, 4>& a, Q16 s) { return q12_to_q16(horner_q12(a, s.raw)); }
 
 void blend_coefficients(const Model& model, const Ratios& r, const Sensors& s, Angles& out) {
   // Eq. 8: ratio Q16 * coefficient Q12 summed in 64 bits (each product below
@@ -43,37 +45,53 @@ void blend_coefficients(const Model& model, const Ratios& r, const Sensors& s, A
   for (int f = 0; f < kFingers; ++f) {
     for (int j = 0; j < kCubicSlots; ++j) {
       const auto& c = sum[f * kCubicSlots + j];
-      // Horner as horner_q12 does, on the mixed coefficients (each within
-      // int32), saturated once to Q16: the Q12 result times 16 saturates the
-      // same way as saturating in Q12 first and then in Q16.
-      const std::int64_t x = s[f].raw;
-      std::int64_t acc = round_shift(c[3], 16);
-      for (int k = 2; k >= 0; --k) acc = round_shift(acc * x, 24) + round_shift(c[k], 16);
-      out[f * kSlots + j] = Q16::from_raw(saturate32(acc * 16));
+      const std::array<std::int64_t, 4> mixed = {round_shift(c[0], 16), round_shift(c[1], 16),
+                                                 round_shift(c[2], 16), round_shift(c[3], 16)};
+      out[f * kSlots + j] = q12_to_q16(horner_q12(mixed, s[f].raw));
     }
   }
 }
 
-bool blend_angles(const Model& model, const Ratios& r, const Sensors& s, Angles& out) {
-  const int n = model.motion_count;
+namespace {
+
+// One motion's ten cubics, each at S (held inside its fitted range when Clamp),
+// times the ratio, added to sum (Q28). Returns true when some S was held.
+template <bool Clamp>
+bool add_motion_angles(const Motion& m, std::int64_t ratio, const Sensors& s,
+                       std::array<std::int64_t, kFingers * kCubicSlots>& sum) {
   bool clamped = false;
   for (int f = 0; f < kFingers; ++f) {
     for (int j = 0; j < kCubicSlots; ++j) {
-      std::int64_t sum = 0;  // ratio Q16 * angle Q12: Q28
-      for (int p = 0; p < n; ++p) {
-        if (r[p].raw == 0) continue;
-        const Cubic& c = model.motion[p].cubic[f][j];
-        Q16 x = s[f];
-        if (model.clamp_cubics) {
-          const Q16 held = clamp(x, c.s_min, c.s_max);
-          clamped |= held != x;
-          x = held;
-        }
-        sum += std::int64_t{r[p].raw} * horner_q12(raw4(c.a), x.raw);
+      const Cubic& c = m.cubic[f][j];
+      Q16 x = s[f];
+      if constexpr (Clamp) {
+        const Q16 held = clamp(x, c.s_min, c.s_max);
+        clamped |= held != x;
+        x = held;
       }
-      out[f * kSlots + j] = q12_to_q16(saturate32(round_shift(sum, 16)));
+      sum[f * kCubicSlots + j] += ratio * horner_q12(c.a, x.raw);
     }
   }
+  return clamped;
+}
+
+}  // namespace
+
+bool blend_angles(const Model& model, const Ratios& r, const Sensors& s, Angles& out) {
+  // Ratio Q16 * angle Q12 summed in 64 bits: Q28, below 2^16 * 2^35 * 16
+  // motions = 2^55. Motion by motion, as blend_coefficients; each motion's
+  // angle is left unsaturated (it is within 2^35), the mix saturated once.
+  std::array<std::int64_t, kFingers * kCubicSlots> sum{};
+  bool clamped = false;
+  for (int p = 0; p < model.motion_count; ++p) {
+    const std::int64_t ratio = r[p].raw;
+    if (ratio == 0) continue;
+    clamped |= model.clamp_cubics ? add_motion_angles<true>(model.motion[p], ratio, s, sum)
+                                  : add_motion_angles<false>(model.motion[p], ratio, s, sum);
+  }
+  for (int f = 0; f < kFingers; ++f)
+    for (int j = 0; j < kCubicSlots; ++j)
+      out[f * kSlots + j] = q12_to_q16(round_shift(sum[f * kCubicSlots + j], 16));
   return clamped;
 }
 
