@@ -231,8 +231,9 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
 //    The coarsely nearest point, Dc* = sqrt(min w), is truly at most
 //    Dc* + sqrt(5) < R + sqrt(5) away (R = sqrt_above32(min w) > Dc*), so the
 //    answer is too; it is an upper bound U.
-//    Points: one with Dc_k >= R + 5 is truly >= R + 5 - sqrt(5) > U away, so
-//    the candidates are w_k < T = (R + 5)^2.
+//    Points: one with Dc_k >= Dc* + 2 sqrt(5) is truly at least Dc* + sqrt(5)
+//    away, no nearer than the coarsely nearest point, so the candidates are
+//    w_k < T with T = lo + 9 R + 21 > (Dc* + 2 sqrt(5))^2 (lo = min w).
 //    Segments (only the inside: an end is nearest otherwise, and the points
 //    cover that): with the foot F inside, |P - F|^2 >= W - |e|^2 for W the
 //    larger true squared distance of the two ends (|P - F|^2 = W_k - proj^2,
@@ -248,7 +249,7 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
 //    (6,000 Q16 steps) covers the rounding of the exact foot (a few steps).
 // 3. Only the candidates get the exact 64-bit distance. The result is the same
 //    exact minimum as the plain search's: only places that cannot win are left out.
-// T2 < (18320 + 6)^2 and reach < 18323 * 18329, so T2 + reach < 2^30: all int32.
+// T, T2 < (18320 + 6)^2 and reach < 18323 * 18329, so T2 + reach < 2^30: all int32.
 std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc, MixDistance how,
                            std::uint64_t& root_above) {
   const int n = m.point_count;
@@ -257,7 +258,8 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc,
   const std::int32_t lo = coarse_distances(m, sc, n, lanes, w.data());
   w[lanes] = INT32_MAX;
   const auto r = static_cast<std::int32_t>(sqrt_above32(static_cast<std::uint32_t>(lo)));
-  const std::int32_t t = (r + 5) * (r + 5), t2 = (r + 6) * (r + 6);
+  // T = lo + 9 R + 21 > (sqrt(lo) + 2 sqrt(5))^2 = lo + 4 sqrt(5) sqrt(lo) + 20.
+  const std::int32_t t = lo + 9 * r + 21, t2 = (r + 6) * (r + 6);
   Mask point{}, both{};
   candidate_masks(w.data(), m.coarse_reach.data(), lanes, t, t2, point, both);
   const int words = (lanes + 63) / 64;
@@ -290,8 +292,10 @@ bool coarse_sensors(const Sensors& s, CoarseS& sc) {
   for (int f = 0; f < kFingers; ++f) {
     const std::int32_t v = s[f].raw;
     inside &= static_cast<std::uint32_t>(v) + kLimit <= 2 * kLimit;  // modulo 2^32: -limit..limit
-    // (v + 2^12) >> 13 without the overflow for v near INT32_MAX.
-    sc[f] = static_cast<std::int16_t>((v >> kCoarseShift) + ((v >> (kCoarseShift - 1)) & 1));
+    // (v + 2^12) >> 13, wrapping (not overflowing) for v near INT32_MAX, where
+    // the result is not used.
+    const auto up = static_cast<std::int32_t>(static_cast<std::uint32_t>(v) + (1u << 12));
+    sc[f] = static_cast<std::int16_t>(up >> kCoarseShift);
   }
   return inside;
 }
