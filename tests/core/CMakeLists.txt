@@ -5,7 +5,8 @@ add_executable(core_tests
   test_reference_match.cpp
   test_allocations.cpp
   test_model_file.cpp
-  test_compile.cpp)
+  test_compile.cpp
+  test_coarse_search.cpp)
 target_link_libraries(core_tests PRIVATE glovebridge_core glovebridge_model glovebridge_reference
                       glovebridge_recording GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE
