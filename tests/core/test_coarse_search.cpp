@@ -22,6 +22,7 @@ using core::MixDistance;
 namespace {
 
 constexpr std::int32_t kLimit = core::kSensorLimitDeg << 16;
+constexpr std::int32_t kStep = 1 << core::kCoarseShift, kHalfStep = kStep / 2;  // in Q16 steps
 
 // Every point and every segment, the formulas of motion_mix.cpp written out
 // again without any skipping.
@@ -140,9 +141,9 @@ TEST(CoarseSearch, PrepareFillsTheCoarsePoints) {
     const int j = 2 * (k % 4);
     const std::int16_t got[core::kFingers] = {g[j], g[j + 1], g[8 + j], g[8 + j + 1], g[16 + j]};
     for (int f = 0; f < core::kFingers; ++f) {
-      // Q3, rounded to nearest: within half a Q3 step (4096 Q16 steps).
+      // Rounded to nearest: within half a coarse step.
       const std::int64_t back = std::int64_t{got[f]} << core::kCoarseShift;
-      ASSERT_LE(std::abs(back - m.point[k][f].raw), 4096) << k << " " << f;
+      ASSERT_LE(std::abs(back - m.point[k][f].raw), kHalfStep) << k << " " << f;
     }
     ASSERT_EQ(g[16 + j + 1], 0);  // the pad lane of the (4, 0) pair
   }
@@ -208,7 +209,7 @@ TEST(CoarseSearch, EqualsTheExhaustiveSearchOnCurvedModels) {
 }
 
 // S in the middle, the points around it at nearly the same distance: within
-// the coarse pass's own uncertainty (2 sqrt(5) Q3 steps, 0.56 degrees), so that
+// the coarse pass's own uncertainty (2 sqrt(5) coarse steps, 0.28 degrees), so that
 // only the exact distances can tell the nearest, and a threshold any tighter
 // than the bound leaves it out.
 TEST(CoarseSearch, NearTiesBetweenPoints) {
@@ -232,9 +233,9 @@ TEST(CoarseSearch, NearTiesBetweenPoints) {
 }
 
 // The worst case of the rounding, built on purpose: every coordinate of S just
-// below a half Q3 step (rounded down), of A and B just above one (rounded up),
+// below a half coarse step (rounded down), of A and B just above one (rounded up),
 // A beyond S in every finger and B short of it. A's coarse distance then comes
-// out up to sqrt(5) Q3 steps too long and B's up to sqrt(5) too short, so A can
+// out up to sqrt(5) steps too long and B's up to sqrt(5) too short, so A can
 // be the nearest point while coarsely up to 2 sqrt(5) = 4.47 steps farther than
 // B: the margin the threshold must keep.
 TEST(CoarseSearch, TheRoundingsWorstCaseForPoints) {
@@ -247,10 +248,10 @@ TEST(CoarseSearch, TheRoundingsWorstCaseForPoints) {
     m.point_count = 2;
     const int ja = far(rng), jb = ja + j(rng) - 1;
     for (int f = 0; f < core::kFingers; ++f) {
-      const std::int32_t sf = base(rng) * 8192 + 4095;
+      const std::int32_t sf = base(rng) * kStep + kHalfStep - 1;
       s[f] = core::Q16::from_raw(sf);
-      m.point[i % 2][f] = core::Q16::from_raw(sf + (ja + j(rng)) * 8192 + 2);      // A
-      m.point[1 - i % 2][f] = core::Q16::from_raw(sf - (jb + j(rng)) * 8192 + 2);  // B
+      m.point[i % 2][f] = core::Q16::from_raw(sf + (ja + j(rng)) * kStep + 2);      // A
+      m.point[1 - i % 2][f] = core::Q16::from_raw(sf - (jb + j(rng)) * kStep + 2);  // B
     }
     core::prepare_segments(m);
     if (m.coarse_count != 2) continue;
@@ -262,7 +263,9 @@ TEST(CoarseSearch, TheRoundingsWorstCaseForPoints) {
       double sum = 0;
       for (int f = 0; f < core::kFingers; ++f) {
         const std::int32_t a = s[f].raw, b = m.point[k][f].raw;
-        const double d = coarse ? ((a + 4096) >> 13) - ((b + 4096) >> 13) : (a - b) / 8192.0;
+        const int sh = core::kCoarseShift;
+        const double d =
+            coarse ? ((a + kHalfStep) >> sh) - ((b + kHalfStep) >> sh) : (a - b) / double{kStep};
         sum += d * d;
       }
       return std::sqrt(sum);
@@ -333,7 +336,7 @@ TEST(CoarseSearch, ExactHitsOnPointsAndSegments) {
 }
 
 // Points in the corners of the sensor range, S in the opposite ones: the
-// largest coarse distances (5 x 8192^2) and thresholds the int32 lanes hold.
+// largest coarse distances (5 x 16384^2) and thresholds the int32 lanes hold.
 TEST(CoarseSearch, PointsAndSensorsAtTheLimits) {
   core::Motion m;
   m.point_count = 6;

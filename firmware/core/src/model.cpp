@@ -6,7 +6,7 @@ namespace glovebridge::core {
 
 namespace {
 
-// The Q3 copy of the points for the search's first pass (motion_mix.cpp). A
+// The Q4 copy of the points for the search's first pass (motion_mix.cpp). A
 // point beyond the sensor limit would not fit the int16 arithmetic there: such
 // a motion keeps coarse_count 0 and is searched without the first pass.
 void prepare_coarse(Motion& m) {
@@ -19,7 +19,7 @@ void prepare_coarse(Motion& m) {
     for (int f = 0; f < kFingers; ++f) {
       const std::int32_t v = m.point[k][f].raw;
       if (v > kLimit || v < -kLimit) return;
-      // Rounded to nearest: |v / 2^13 - q| <= 1/2, the bound the search relies on.
+      // Rounded to nearest: |v / 2^12 - q| <= 1/2, the bound the search relies on.
       q[k][f] = static_cast<std::int16_t>((v + (1 << (kCoarseShift - 1))) >> kCoarseShift);
     }
   for (int k = 0; k < m.point_count; ++k) {
@@ -32,13 +32,13 @@ void prepare_coarse(Motion& m) {
     g[16 + 2 * j] = q[k][4];
   }
   for (int k = 0; k + 1 < m.point_count; ++k) {
-    std::int64_t len2 = 0;  // each difference <= 8192, so the sum < 5 * 2^26
+    std::int64_t len2 = 0;  // each difference <= 16384, so the sum < 5 * 2^28
     for (int f = 0; f < kFingers; ++f) {
       const std::int64_t e = q[k + 1][f] - q[k][f];
       len2 += e * e;
     }
     // L' >= the coarse length + 3 (the floor root + 1 is above the length);
-    // L' <= 18323, so L'(L' + 6) < 2^29.
+    // L' <= 36640, so L'(L' + 6) < 1.35e9 < 2^31.
     const std::int32_t l = static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(len2))) + 4;
     m.coarse_reach[k] = l * (l + 6);
   }

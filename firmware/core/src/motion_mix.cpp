@@ -111,8 +111,8 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
   return best;
 }
 
-// The coarse pass. Q3 coordinates: each within +-4096, a difference within
-// +-8192 (int16), its square at most 2^26 and a point's 5-D sum below 5 * 2^26
+// The coarse pass. Q4 coordinates: each within +-8192, a difference within
+// +-16384 (int16), its square at most 2^28 and a point's 5-D sum below 5 * 2^28
 // (int32). Two versions of its two loops, with the same results: SSE2 (any
 // x86-64), where a multiply-add instruction squares and sums two fingers of
 // four points at once, and plain C++ for every other target.
@@ -175,10 +175,9 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
     V4i p[4], q[4];
     for (int i = 0; i < 4; ++i) {
       const int k = b + 4 * i;
-      const V4i wk = load<V4i>(w + k), next = load<V4i>(w + k + 1);
-      const V4i limit = tt2 + load<V4i>(reach + k);
+      const V4i wk = load<V4i>(w + k), next = load<V4i>(w + k + 1), rk = load<V4i>(reach + k);
       p[i] = wk < tt;
-      q[i] = (wk < limit) & (next < limit);
+      q[i] = (wk - rk < tt2) & (next - rk < tt2);  // w < t2 + reach, without overflow
     }
     // Lane masks (-1 or 0) packed to bytes keep their sign: one bit per lane.
     const auto bits = [](const V4i* v) {
@@ -212,18 +211,17 @@ std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lan
 void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes, std::int32_t t,
                      std::int32_t t2, Mask& point, Mask& both) {
   for (int k = 0; k < lanes; ++k) {
-    const std::int32_t limit = t2 + reach[k];
     const std::uint64_t bit = std::uint64_t{1} << (k % 64);
     if (w[k] < t) point[k / 64] |= bit;
-    if (w[k] < limit && w[k + 1] < limit) both[k / 64] |= bit;
+    if (w[k] - reach[k] < t2 && w[k + 1] - reach[k] < t2) both[k / 64] |= bit;
   }
 }
 
 #endif
 
 // The search with a coarse first pass, in three steps.
-// 1. Every point's squared distance w_k in Q3 coordinates (coarse_distances).
-// 2. A bound says which points and segments can hold the nearest place. In Q3
+// 1. Every point's squared distance w_k in Q4 coordinates (coarse_distances).
+// 2. A bound says which points and segments can hold the nearest place. In Q4
 //    units, rounding moves each coordinate of S and of every point by at most
 //    1/2: a difference vector moves by at most sqrt(5) < 2.24, so a true
 //    distance and its coarse counterpart differ by at most sqrt(5), and a true
@@ -245,11 +243,12 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
 //    which holds when w >= X + 6 sqrt(X) + 9 with X = (R + 3)^2 + L'^2, and so,
 //    with sqrt(X) <= R + 3 + L', when w >= (R + 6)^2 + L'(L' + 6). A segment is
 //    a candidate when both ends have w below T2 + reach_k, T2 = (R + 6)^2,
-//    reach_k = L'(L' + 6) (Motion::coarse_reach). The margin of 0.76 Q3 units
-//    (6,000 Q16 steps) covers the rounding of the exact foot (a few steps).
+//    reach_k = L'(L' + 6) (Motion::coarse_reach). The margin of 0.76 Q4 units
+//    (3,000 Q16 steps) covers the rounding of the exact foot (a few steps).
 // 3. Only the candidates get the exact 64-bit distance. The result is the same
 //    exact minimum as the plain search's: only places that cannot win are left out.
-// T, T2 < (18320 + 6)^2 and reach < 18323 * 18329, so T2 + reach < 2^30: all int32.
+// w < 5 * 2^28, so R <= 36638, T < 5 * 2^28 + 9 * 36638 + 21, T2 <= 36644^2 and
+// reach <= 36640 * 36646: each below 2^31, and w - reach does not overflow.
 std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc, MixDistance how,
                            std::uint64_t& root_above) {
   const int n = m.point_count;
@@ -278,12 +277,12 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc,
     }
   }
   // The answer is at most the coarsely nearest point's true distance, below
-  // (R + sqrt(5)) Q3 units: a start for the root above it, and close.
+  // (R + sqrt(5)) Q4 units: a start for the root above it, and close.
   root_above = static_cast<std::uint64_t>(r + 3) << kCoarseShift;
   return best;
 }
 
-// S in Q3, rounded to nearest; false when some S is beyond the sensor limit
+// S in Q4, rounded to nearest; false when some S is beyond the sensor limit
 // (normalise() keeps S inside it; a caller's S beyond it would not fit the
 // coarse pass's int16 lanes).
 bool coarse_sensors(const Sensors& s, CoarseS& sc) {
@@ -294,7 +293,8 @@ bool coarse_sensors(const Sensors& s, CoarseS& sc) {
     inside &= static_cast<std::uint32_t>(v) + kLimit <= 2 * kLimit;  // modulo 2^32: -limit..limit
     // (v + 2^12) >> 13, wrapping (not overflowing) for v near INT32_MAX, where
     // the result is not used.
-    const auto up = static_cast<std::int32_t>(static_cast<std::uint32_t>(v) + (1u << 12));
+    const auto up =
+        static_cast<std::int32_t>(static_cast<std::uint32_t>(v) + (1u << (kCoarseShift - 1)));
     sc[f] = static_cast<std::int16_t>(up >> kCoarseShift);
   }
   return inside;

@@ -36,10 +36,10 @@ struct Cubic {
 inline constexpr int kChunkPoints = 8;
 inline constexpr int kMaxChunks = (kMaxPoints + kChunkPoints - 1) / kChunkPoints;
 
-// The search's coarse first pass works on the points in Q3 degrees (S.raw / 2^13
-// rounded: inside +-4096 for points and S inside the sensor limit) as int16, in
+// The search's coarse first pass works on the points in Q4 degrees (S.raw / 2^12
+// rounded: inside +-8192 for points and S inside the sensor limit) as int16, in
 // groups of 4 points, over a whole number of 16-point blocks.
-inline constexpr int kCoarseShift = 13;
+inline constexpr int kCoarseShift = 12;
 inline constexpr int kCoarseLanes = (kMaxPoints + 15) / 16 * 16;
 
 struct Motion {
@@ -53,7 +53,7 @@ struct Motion {
   // of them, including the first point of the next chunk.
   std::array<std::array<std::int32_t, kFingers>, kMaxChunks> chunk_centre{};
   std::array<std::int32_t, kMaxChunks> chunk_radius{};
-  // Derived too, for the coarse first pass: the points in Q3 degrees, group g
+  // Derived too, for the coarse first pass: the points in Q4 degrees, group g
   // holding points 4g..4g+3 as fingers (0, 1) of each point, then (2, 3), then
   // (4, 0): the pairs a multiply-add instruction takes (0 past the last point);
   // and each segment's reach term L'(L' + 6) for the search's bound, L' its
