@@ -113,14 +113,16 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
 
 // The coarse pass. Q4 coordinates: each within +-8192, a difference within
 // +-16384 (int16), its square at most 2^28 and a point's 5-D sum below 5 * 2^28
-// (int32). Two versions of its two loops, with the same results: SSE2 (any
-// x86-64), where a multiply-add instruction squares and sums two fingers of
-// four points at once, and plain C++ for every other target.
-using CoarseS = std::array<std::int16_t, kFingers>;
+// (int32). Two versions of S's rounding and the two loops, with the same
+// results: SSE2 (any x86-64; GCC's and Clang's vector types and builtins, no
+// header), where a multiply-add instruction squares and sums two fingers of
+// four points at once, and plain C++ for every other target (and for a build
+// with GLOVEBRIDGE_CORE_PORTABLE, which tests it on x86).
 inline constexpr int kMaskWords = (kCoarseLanes + 63) / 64;
 using Mask = std::array<std::uint64_t, kMaskWords>;
 
-#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__))
+#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(GLOVEBRIDGE_CORE_PORTABLE)
 
 using V8s = std::int16_t __attribute__((vector_size(16)));
 using V4i = std::int32_t __attribute__((vector_size(16)));
@@ -134,11 +136,32 @@ V load(const T* p) {
 
 // w[k] = coarse squared distance to point k for k < lanes (INT32_MAX from n
 // on, so that no lane past the points is ever a candidate); returns the least.
+// S in Q4, in the lanes of Motion::coarse: fingers (0, 1) four times, (2, 3),
+// (4, 0).
+struct CoarseS {
+  V8s s01, s23, s4;
+};
+
+bool coarse_sensors(const Sensors& s, CoarseS& sc) {
+  constexpr std::int32_t kLimit = kSensorLimitDeg << 16, kHalf = 1 << (kCoarseShift - 1);
+  const V4i v = load<V4i>(s.data()), v4 = {s[4].raw, 0, 0, 0};
+  const V4i limit = {kLimit, kLimit, kLimit, kLimit};
+  const V4i out = (v > limit) | (v < -limit) | (v4 > limit) | (v4 < -limit);
+  if ((out[0] | out[1] | out[2] | out[3]) != 0) return false;
+  // Inside the limit, v + 2^11 cannot overflow.
+  const V4i q = (v + kHalf) >> kCoarseShift, q4 = (v4 + kHalf) >> kCoarseShift;
+  // Each lane fits int16, so the saturating pack is a plain narrowing.
+  const V4i q01 = __builtin_ia32_pshufd(q, 0x44), q23 = __builtin_ia32_pshufd(q, 0xEE);
+  const V4i q40 = __builtin_ia32_pshufd(q4, 0x44);  // (q4, 0, q4, 0)
+  sc.s01 = __builtin_ia32_packssdw128(q01, q01);
+  sc.s23 = __builtin_ia32_packssdw128(q23, q23);
+  sc.s4 = __builtin_ia32_packssdw128(q40, q40);
+  return true;
+}
+
 std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lanes,
                               std::int32_t* w) {
-  const V8s s01 = {sc[0], sc[1], sc[0], sc[1], sc[0], sc[1], sc[0], sc[1]};
-  const V8s s23 = {sc[2], sc[3], sc[2], sc[3], sc[2], sc[3], sc[2], sc[3]};
-  const V8s s4 = {sc[4], 0, sc[4], 0, sc[4], 0, sc[4], 0};
+  const V8s s01 = sc.s01, s23 = sc.s23, s4 = sc.s4;
   const V4i none = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MAX};
   V4i lo = none;
   const auto group = [&](int g) {
@@ -191,6 +214,21 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
 }
 
 #else
+
+using CoarseS = std::array<std::int16_t, kFingers>;
+
+// S in Q4, rounded to nearest; false when some S is beyond the sensor limit
+// (normalise() keeps S inside it; a caller's S beyond it would not fit the
+// coarse pass's int16 lanes).
+bool coarse_sensors(const Sensors& s, CoarseS& sc) {
+  constexpr std::int32_t kLimit = kSensorLimitDeg << 16, kHalf = 1 << (kCoarseShift - 1);
+  for (int f = 0; f < kFingers; ++f) {
+    const std::int32_t v = s[f].raw;
+    if (v > kLimit || v < -kLimit) return false;
+    sc[f] = static_cast<std::int16_t>((v + kHalf) >> kCoarseShift);
+  }
+  return true;
+}
 
 std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lanes,
                               std::int32_t* w) {
@@ -280,24 +318,6 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc,
   // (R + sqrt(5)) Q4 units: a start for the root above it, and close.
   root_above = static_cast<std::uint64_t>(r + 3) << kCoarseShift;
   return best;
-}
-
-// S in Q4, rounded to nearest; false when some S is beyond the sensor limit
-// (normalise() keeps S inside it; a caller's S beyond it would not fit the
-// coarse pass's int16 lanes).
-bool coarse_sensors(const Sensors& s, CoarseS& sc) {
-  constexpr std::uint32_t kLimit = std::uint32_t{kSensorLimitDeg} << 16;
-  bool inside = true;
-  for (int f = 0; f < kFingers; ++f) {
-    const std::int32_t v = s[f].raw;
-    inside &= static_cast<std::uint32_t>(v) + kLimit <= 2 * kLimit;  // modulo 2^32: -limit..limit
-    // (v + 2^12) >> 13, wrapping (not overflowing) for v near INT32_MAX, where
-    // the result is not used.
-    const auto up =
-        static_cast<std::int32_t>(static_cast<std::uint32_t>(v) + (1u << (kCoarseShift - 1)));
-    sc[f] = static_cast<std::int16_t>(up >> kCoarseShift);
-  }
-  return inside;
 }
 
 }  // namespace
