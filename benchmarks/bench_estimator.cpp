@@ -2,26 +2,15 @@
 // 3 motions x 32 points with genuinely cubic joint curves (docs/PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
-#include <random>
-#include <vector>
-
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/model/compile.hpp"
 #include "glovebridge/reference/reference_estimator.hpp"
+#include "step_inputs.hpp"
 #include "test_models.hpp"  // tests/core: the same model generator as the tests
 
 using namespace glovebridge;
 
 namespace {
-
-std::vector<core::Counts> inputs() {
-  std::mt19937 rng(1);
-  std::uniform_int_distribution<int> c(0, 4095);
-  std::vector<core::Counts> v(1024);
-  for (auto& x : v)
-    for (auto& k : x) k = static_cast<std::uint16_t>(c(rng));
-  return v;
-}
 
 model::ModelSpec spec_for(int clamp) {
   auto spec = test_models::curved_model(3, 32, 2);
@@ -29,11 +18,15 @@ model::ModelSpec spec_for(int clamp) {
   return spec;
 }
 
+bench::Inputs kind(std::int64_t arg) {
+  return arg != 0 ? bench::Inputs::hand : bench::Inputs::uniform;
+}
+
 void BM_FixedStep(benchmark::State& state) {
   const auto spec = spec_for(static_cast<int>(state.range(0)));
   const auto res = model::compile(spec);
   const core::Estimator est(res.model);
-  const auto in = inputs();
+  const auto in = bench::step_inputs(spec, kind(state.range(1)), 1024);
   core::Output out;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -44,7 +37,7 @@ void BM_FixedStep(benchmark::State& state) {
 
 void BM_DoubleStep(benchmark::State& state) {
   const auto spec = spec_for(static_cast<int>(state.range(0)));
-  const auto in = inputs();
+  const auto in = bench::step_inputs(spec, kind(state.range(1)), 1024);
   std::size_t i = 0;
   for (auto _ : state) {
     auto out = reference::estimate(spec, in[i++ & 1023]);
@@ -54,6 +47,7 @@ void BM_DoubleStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_FixedStep)->Arg(0)->Arg(1)->ArgName("clamp");
-BENCHMARK(BM_DoubleStep)->Arg(0)->Arg(1)->ArgName("clamp");
+// Arguments: clamp (0 off, 1 on), hand (0: uniform inputs, 1: hand inputs).
+BENCHMARK(BM_FixedStep)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"clamp", "hand"});
+BENCHMARK(BM_DoubleStep)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"clamp", "hand"});
 BENCHMARK_MAIN();

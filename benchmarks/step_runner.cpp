@@ -2,11 +2,11 @@
 // instructions spent inside Estimator::step and divides by N.
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <string>
 
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/model/compile.hpp"
+#include "step_inputs.hpp"
 #include "test_models.hpp"  // tests/core: the same model generator as the tests
 
 using namespace glovebridge;
@@ -16,9 +16,6 @@ int main(int argc, char** argv) {
   const int motions = argc > 2 ? std::atoi(argv[2]) : 3;
   const int points = argc > 3 ? std::atoi(argv[3]) : 32;
   const bool clamp = argc > 4 && std::string(argv[4]) == "clamp";
-  // "uniform": counts drawn over the whole 12-bit range (mostly far from every
-  // trajectory: the search prunes least). "hand": poses near the motions'
-  // trajectories, as a real hand mostly is, 3 degrees of scatter.
   const bool hand = argc > 5 && std::string(argv[5]) == "hand";
   auto spec = test_models::curved_model(motions, points, 2);
   spec.clamp_cubics = clamp;
@@ -28,24 +25,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   const core::Estimator est(res.model);
-  std::mt19937 rng(1);
-  std::uniform_int_distribution<int> c(0, 4095);
-  std::normal_distribution<double> scatter(0.0, 3.0);
+  // Drawn before the collection starts: only Estimator::step is counted.
+  const auto inputs =
+      bench::step_inputs(spec, hand ? bench::Inputs::hand : bench::Inputs::uniform, n);
   core::Output out;
   long checksum = 0;
-  for (int i = 0; i < n; ++i) {
-    core::Counts in{};
-    if (hand) {
-      const auto& m = spec.motions[static_cast<std::size_t>(c(rng)) % spec.motions.size()];
-      const auto& p = m.trajectory[static_cast<std::size_t>(c(rng)) % m.trajectory.size()];
-      for (int f = 0; f < 5; ++f) {
-        const double raw =
-            (p[f] + scatter(rng) - spec.calibration.offset[f]) / spec.calibration.gain[f];
-        in[f] = static_cast<std::uint16_t>(raw < 0 ? 0 : (raw > 4095 ? 4095 : raw));
-      }
-    } else {
-      for (auto& k : in) k = static_cast<std::uint16_t>(c(rng));
-    }
+  for (const auto& in : inputs) {
     est.step(in, out);
     checksum += out.angle[4].raw;
   }
