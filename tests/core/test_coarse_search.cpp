@@ -60,9 +60,22 @@ std::uint32_t exhaustive(const core::Motion& m, const core::Sensors& s, MixDista
 
 // The same motion without its coarse points: distance_to_motion then takes the
 // chunk search.
+// (A build without the coarse pass, GLOVEBRIDGE_COARSE_SEARCH 0, has only the
+// chunk search: then both sides are it.)
 core::Motion without_coarse(core::Motion m) {
+#if GLOVEBRIDGE_COARSE_SEARCH
   m.coarse_count = 0;
+#endif
   return m;
+}
+
+// Every point inside the sensor limit, as compile() ensures (the generators
+// here can step past it).
+bool inside_limit(const core::Motion& m) {
+  for (int k = 0; k < m.point_count; ++k)
+    for (const core::Q16 v : m.point[k])
+      if (v.raw > kLimit || v.raw < -kLimit) return false;
+  return true;
 }
 
 struct Search {
@@ -132,6 +145,7 @@ core::Q16 deg(double v) {
 
 }  // namespace
 
+#if GLOVEBRIDGE_COARSE_SEARCH
 TEST(CoarseSearch, PrepareFillsTheCoarsePoints) {
   std::mt19937 rng(1);
   const core::Motion m = random_motion(rng, 37, 0, 500);
@@ -150,13 +164,16 @@ TEST(CoarseSearch, PrepareFillsTheCoarsePoints) {
   for (int k = 37; k < core::kCoarseLanes; ++k) ASSERT_EQ(m.coarse_reach[k], 0);
   EXPECT_EQ(m.coarse_reach[36], 0);  // no segment after the last point
 }
+#endif
 
 TEST(CoarseSearch, PointsBeyondTheLimitTurnTheCoarsePassOff) {
   core::Motion m;
   m.point_count = 2;
   m.point[1][3] = core::Q16::from_raw(kLimit + 1);  // only a hand-made model can do this
   core::prepare_segments(m);
+#if GLOVEBRIDGE_COARSE_SEARCH
   EXPECT_EQ(m.coarse_count, 0);
+#endif
   const core::Sensors s{};
   EXPECT_EQ(core::distance_to_motion(m, s, MixDistance::polyline),
             exhaustive(m, s, MixDistance::polyline));
@@ -226,7 +243,7 @@ TEST(CoarseSearch, NearTiesBetweenPoints) {
       for (int f = 0; f < core::kFingers; ++f) m.point[k][f] = deg(s[f].raw / 65536.0 + r * dir[f]);
     }
     core::prepare_segments(m);
-    if (m.coarse_count != m.point_count) continue;  // a point beyond the limit
+    if (!inside_limit(m)) continue;
     for (const auto how : {MixDistance::points, MixDistance::polyline})
       EXPECT_SAME_SEARCH(m, s, how);
   }
@@ -254,7 +271,7 @@ TEST(CoarseSearch, TheRoundingsWorstCaseForPoints) {
       m.point[1 - i % 2][f] = core::Q16::from_raw(sf - (jb + j(rng)) * kStep + 2);  // B
     }
     core::prepare_segments(m);
-    if (m.coarse_count != 2) continue;
+    if (!inside_limit(m)) continue;
     EXPECT_SAME_SEARCH(m, s, MixDistance::points);
     EXPECT_SAME_SEARCH(m, s, MixDistance::polyline);
     // Count the cases where the truly nearest point is coarsely over 3.5 steps
@@ -307,7 +324,7 @@ TEST(CoarseSearch, SegmentsWhoseFootIsNextToAnEnd) {
       for (int k = 0; k < 3; ++k) m.point[i % 2 ? k : (k < 2 ? 1 - k : 2)][f] = deg(pts[k]);
     }
     core::prepare_segments(m);
-    if (m.coarse_count != 3) continue;
+    if (!inside_limit(m)) continue;
     EXPECT_SAME_SEARCH(m, s, MixDistance::polyline);
     segment_won += exhaustive(m, s, MixDistance::polyline) < exhaustive(m, s, MixDistance::points);
   }
@@ -347,7 +364,9 @@ TEST(CoarseSearch, PointsAndSensorsAtTheLimits) {
   for (int k = 0; k < 6; ++k)
     for (int f = 0; f < core::kFingers; ++f) m.point[k][f] = core::Q16::from_raw(corners[k][f]);
   core::prepare_segments(m);
+#if GLOVEBRIDGE_COARSE_SEARCH
   ASSERT_EQ(m.coarse_count, 6);
+#endif
   for (int k = 0; k < 6; ++k) {
     core::Sensors s{};
     for (int f = 0; f < core::kFingers; ++f) s[f] = core::Q16::from_raw(-corners[k][f]);

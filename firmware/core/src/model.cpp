@@ -6,6 +6,7 @@ namespace glovebridge::core {
 
 namespace {
 
+#if GLOVEBRIDGE_COARSE_SEARCH
 // The Q4 copy of the points for the search's first pass (motion_mix.cpp). A
 // point beyond the sensor limit would not fit the int16 arithmetic there: such
 // a motion keeps coarse_count 0 and is searched without the first pass.
@@ -44,6 +45,9 @@ void prepare_coarse(Motion& m) {
   }
   m.coarse_count = m.point_count;
 }
+#else
+void prepare_coarse(Motion&) {}
+#endif
 
 }  // namespace
 

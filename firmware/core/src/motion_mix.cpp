@@ -111,6 +111,8 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
   return best;
 }
 
+#if GLOVEBRIDGE_COARSE_SEARCH
+
 // The coarse pass. Q4 coordinates: each within +-8192, a difference within
 // +-16384 (int16), its square at most 2^28 and a point's 5-D sum below 5 * 2^28
 // (int32). Two versions of S's rounding and the two loops, with the same
@@ -320,11 +322,14 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc,
   return best;
 }
 
+#endif  // GLOVEBRIDGE_COARSE_SEARCH
+
 }  // namespace
 
 std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance how) {
   const int n = m.point_count;
   if (n == 0) return UINT32_MAX;
+#if GLOVEBRIDGE_COARSE_SEARCH
   CoarseS sc;
   if (m.coarse_count == n && coarse_sensors(s, sc)) {
     std::uint64_t above = 0;
@@ -334,6 +339,7 @@ std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance 
     // sqrt of Q32 deg^2 is Q16 deg; below 2^28 for any two points inside the limit.
     return isqrt64_from(v, above < start ? above : start);
   }
+#endif
   std::int64_t root = 0;
   chunk_search(m, s, how, root);
   return static_cast<std::uint32_t>(root);

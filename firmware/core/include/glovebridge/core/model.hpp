@@ -36,6 +36,19 @@ struct Cubic {
 inline constexpr int kChunkPoints = 8;
 inline constexpr int kMaxChunks = (kMaxPoints + kChunkPoints - 1) / kChunkPoints;
 
+// The distance search's coarse first pass (motion_mix.cpp) pays where a vector
+// multiply-add exists (SSE2 on x86-64, NEON on ARMv8); elsewhere, as on a
+// Cortex-M4, it is left out (with its fields here, code and flash) and the
+// search uses the chunk balls alone, with the same results. A build may set
+// GLOVEBRIDGE_COARSE_SEARCH to 0 or 1 either way.
+#ifndef GLOVEBRIDGE_COARSE_SEARCH
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define GLOVEBRIDGE_COARSE_SEARCH 1
+#else
+#define GLOVEBRIDGE_COARSE_SEARCH 0
+#endif
+#endif
+
 // The search's coarse first pass works on the points in Q4 degrees (S.raw / 2^12
 // rounded: inside +-8192 for points and S inside the sensor limit) as int16, in
 // groups of 4 points, over a whole number of 16-point blocks.
@@ -61,9 +74,11 @@ struct Motion {
   // coarse_count == point_count says they are filled; a model whose
   // derived fields were written out without them (or with a point beyond the
   // sensor limit) is searched by the chunks alone, with the same results.
+#if GLOVEBRIDGE_COARSE_SEARCH
   std::uint8_t coarse_count = 0;
   alignas(16) std::array<std::array<std::int16_t, 24>, kCoarseLanes / 4> coarse{};
   alignas(16) std::array<std::int32_t, kCoarseLanes> coarse_reach{};
+#endif
   std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
 };
 
