@@ -287,7 +287,7 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
 //    (3,000 Q16 steps) covers the rounding of the exact foot (a few steps).
 // 3. Only the candidates get the exact 64-bit distance. The result is the same
 //    exact minimum as the plain search's: only places that cannot win are left out.
-// w < 5 * 2^28, so R <= 36638, T < 5 * 2^28 + 9 * 36638 + 21, T2 <= 36644^2 and
+// w < 5 * 2^28, so R <= 36644, T < 5 * 2^28 + 9 * 36644 + 21, T2 <= 36650^2 and
 // reach <= 36640 * 36646: each below 2^31, and w - reach does not overflow.
 std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc, MixDistance how,
                            std::uint64_t& root_above) {

@@ -1,5 +1,6 @@
 #pragma once
 // Integer square roots and helpers, written out so that no float hides in the core.
+#include <array>
 #include <bit>
 #include <cstdint>
 
@@ -32,17 +33,29 @@ constexpr std::uint64_t sqrt_start(std::uint64_t v) {
 // floor(sqrt(v)) for any 64-bit v, in about six steps for 64-bit inputs.
 constexpr std::uint32_t isqrt64(std::uint64_t v) { return isqrt64_from(v, sqrt_start(v)); }
 
-// An integer strictly above sqrt(v), and at most floor(sqrt(v)) + 2, for any
-// 32-bit v: four Newton steps from sqrt_start, without the test for the end.
-// Each step stays >= floor(sqrt(v)) (as above); the ratio to the root goes
-// from at most 2 to 1.25, 1.025, 1.0003 and 1 + 5e-8, which is less than 0.01
-// above the root for every 32-bit v. For thresholds, where being above is what
-// counts and the exact root would cost a loop with a test per step.
+// ceil(16 sqrt(i + 1)) for i = 0..255 (the root of 256 (i + 1), rounded up):
+// a start for sqrt_above32 within 1.6 % above the root.
+constexpr std::array<std::uint16_t, 256> make_sqrt_table() {
+  std::array<std::uint16_t, 256> t{};
+  for (std::uint64_t i = 0; i < 256; ++i)
+    t[i] = static_cast<std::uint16_t>(isqrt64(256 * (i + 1) - 1) + 1);
+  return t;
+}
+inline constexpr std::array<std::uint16_t, 256> kSqrtTable = make_sqrt_table();
+
+// An integer strictly above sqrt(v), by at most 2 + sqrt(v) / 5000, for any
+// 32-bit v, with one division: the top 7 or 8 bits of v (shifted by an even e)
+// give, from the table, 16 sqrt(top + 1) >= 16 sqrt(v / 2^e) rounded up, so
+// x0 = ceil(table[top] 2^(e/2) / 16) is above sqrt(v) by at most 1.6 % (top >=
+// 64 when e > 0) plus 1. One Newton step keeps x >= floor(sqrt(v)) (AM-GM) and
+// takes the ratio to below 1 + 1.3e-4. For thresholds, where being above is
+// what counts and the exact root would cost a loop with a division per step.
 constexpr std::uint32_t sqrt_above32(std::uint32_t v) {
   if (v == 0) return 1;
-  std::uint32_t x = static_cast<std::uint32_t>(sqrt_start(v));
-  for (int i = 0; i < 4; ++i) x = (x + v / x) >> 1;
-  return x + 1;
+  const int b = bit_length(v);
+  const int e = b > 8 ? (b - 7) & ~1 : 0;
+  const std::uint32_t x0 = ((std::uint32_t{kSqrtTable[v >> e]} << (e / 2)) + 15) >> 4;
+  return ((x0 + v / x0) >> 1) + 1;
 }
 
 }  // namespace glovebridge::core
