@@ -452,3 +452,29 @@ TEST(IntMath, IsqrtFromAnyStartAboveTheRoot) {
     ASSERT_EQ(core::isqrt64_from(v, start > 0 ? start : 1), root) << v << " from " << start;
   }
 }
+
+TEST(IntMath, IsqrtNearIsTheFloorRootEverywhere) {
+  std::vector<std::uint64_t> v = {0,
+                                  1,
+                                  2,
+                                  3,
+                                  4,
+                                  255,
+                                  256,
+                                  257,
+                                  65535,
+                                  65536,
+                                  ~0ull,
+                                  ~0ull - 1,
+                                  1ull << 62,
+                                  (1ull << 62) - 1,
+                                  0xFFFFFFFE00000001ull};
+  for (std::uint64_t r = 1; r < (1ull << 32); r = r * 3 + 1) {
+    v.push_back(r * r - 1);
+    v.push_back(r * r);
+    v.push_back(r * r + 1);
+  }
+  std::mt19937_64 rng(31);
+  for (int i = 0; i < 300000; ++i) v.push_back(rng() >> (rng() % 64));
+  for (const std::uint64_t x : v) ASSERT_EQ(core::isqrt64_near(x), core::isqrt64(x)) << x;
+}

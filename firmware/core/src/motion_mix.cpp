@@ -289,8 +289,7 @@ void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes
 //    exact minimum as the plain search's: only places that cannot win are left out.
 // w < 5 * 2^28, so R <= 36644, T < 5 * 2^28 + 9 * 36644 + 21, T2 <= 36650^2 and
 // reach <= 36640 * 36646: each below 2^31, and w - reach does not overflow.
-std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc, MixDistance how,
-                           std::uint64_t& root_above) {
+std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc, MixDistance how) {
   const int n = m.point_count;
   const int lanes = (n + 15) / 16 * 16;
   alignas(16) std::array<std::int32_t, kCoarseLanes + 4> w;
@@ -316,9 +315,6 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const CoarseS& sc,
       }
     }
   }
-  // The answer is at most the coarsely nearest point's true distance, below
-  // (R + sqrt(5)) Q4 units: a start for the root above it, and close.
-  root_above = static_cast<std::uint64_t>(r + 3) << kCoarseShift;
   return best;
 }
 
@@ -332,12 +328,8 @@ std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance 
 #if GLOVEBRIDGE_COARSE_SEARCH
   CoarseS sc;
   if (m.coarse_count == n && coarse_sensors(s, sc)) {
-    std::uint64_t above = 0;
-    const std::int64_t best = coarse_search(m, s, sc, how, above);
-    const auto v = static_cast<std::uint64_t>(best);
-    const std::uint64_t start = sqrt_start(v);
     // sqrt of Q32 deg^2 is Q16 deg; below 2^28 for any two points inside the limit.
-    return isqrt64_from(v, above < start ? above : start);
+    return isqrt64_near(static_cast<std::uint64_t>(coarse_search(m, s, sc, how)));
   }
 #endif
   std::int64_t root = 0;

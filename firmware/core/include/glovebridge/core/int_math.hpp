@@ -43,19 +43,37 @@ constexpr std::array<std::uint16_t, 256> make_sqrt_table() {
 }
 inline constexpr std::array<std::uint16_t, 256> kSqrtTable = make_sqrt_table();
 
-// An integer strictly above sqrt(v), by at most 2 + sqrt(v) / 5000, for any
-// 32-bit v, with one division: the top 7 or 8 bits of v (shifted by an even e)
-// give, from the table, 16 sqrt(top + 1) >= 16 sqrt(v / 2^e) rounded up, so
-// x0 = ceil(table[top] 2^(e/2) / 16) is above sqrt(v) by at most 1.6 % (top >=
-// 64 when e > 0) plus 1. One Newton step keeps x >= floor(sqrt(v)) (AM-GM) and
-// takes the ratio to below 1 + 1.3e-4. For thresholds, where being above is
-// what counts and the exact root would cost a loop with a division per step.
-constexpr std::uint32_t sqrt_above32(std::uint32_t v) {
-  if (v == 0) return 1;
+// A start above sqrt(v) for v >= 1: the top 7 or 8 bits of v (shifted by an
+// even e) give, from the table, 16 sqrt(top + 1) >= 16 sqrt(v / 2^e) rounded
+// up, so ceil(table[top] 2^(e/2) / 16) is above sqrt(v), by at most 1.6 % when
+// e > 0 (then top >= 64) and by less than 1 + sqrt(v) when e = 0 (v < 256).
+constexpr std::uint64_t sqrt_table_start(std::uint64_t v) {
   const int b = bit_length(v);
   const int e = b > 8 ? (b - 7) & ~1 : 0;
-  const std::uint32_t x0 = ((std::uint32_t{kSqrtTable[v >> e]} << (e / 2)) + 15) >> 4;
+  return ((std::uint64_t{kSqrtTable[v >> e]} << (e / 2)) + 15) >> 4;
+}
+
+// An integer strictly above sqrt(v), by at most 2 + sqrt(v) / 5000, for any
+// 32-bit v, with one division: one Newton step from the table start keeps
+// x >= floor(sqrt(v)) (AM-GM) and takes the ratio to below 1 + 1.3e-4 (or, for
+// v < 256, within 2 of the root). For thresholds, where being above is what
+// counts and the exact root would cost a loop with a division per step.
+constexpr std::uint32_t sqrt_above32(std::uint32_t v) {
+  if (v == 0) return 1;
+  const auto x0 = static_cast<std::uint32_t>(sqrt_table_start(v));
   return ((x0 + v / x0) >> 1) + 1;
+}
+
+// floor(sqrt(v)) for any 64-bit v, with three divisions and no test per step:
+// from the table start (ratio to the root at most 2), three Newton steps take
+// the ratio below 1.0003 (v < 256, root < 16) or 1 + 4e-17 (otherwise, from
+// 1.016), so x is the floor root or one above it; one square decides.
+constexpr std::uint32_t isqrt64_near(std::uint64_t v) {
+  if (v == 0) return 0;
+  std::uint64_t x = sqrt_table_start(v);
+  for (int i = 0; i < 3; ++i) x = (x + v / x) >> 1;
+  if (x > UINT32_MAX) x = UINT32_MAX;  // still >= floor(sqrt(v)); x * x fits
+  return static_cast<std::uint32_t>(x * x > v ? x - 1 : x);
 }
 
 }  // namespace glovebridge::core
