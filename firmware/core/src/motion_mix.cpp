@@ -136,14 +136,14 @@ V load(const T* p) {
   return v;
 }
 
-// w[k] = coarse squared distance to point k for k < lanes (INT32_MAX from n
-// on, so that no lane past the points is ever a candidate); returns the least.
 // S in Q4, in the lanes of Motion::coarse: fingers (0, 1) four times, (2, 3),
 // (4, 0).
 struct CoarseS {
   V8s s01, s23, s4;
 };
 
+// S rounded to Q4 into those lanes; false when some S is beyond the sensor
+// limit (as the plain version below).
 bool coarse_sensors(const Sensors& s, CoarseS& sc) {
   constexpr std::int32_t kLimit = kSensorLimitDeg << 16, kHalf = 1 << (kCoarseShift - 1);
   const V4i v = load<V4i>(s.data()), v4 = {s[4].raw, 0, 0, 0};
@@ -161,6 +161,8 @@ bool coarse_sensors(const Sensors& s, CoarseS& sc) {
   return true;
 }
 
+// w[k] = coarse squared distance to point k for k < lanes (INT32_MAX from n
+// on, so that no lane past the points is ever a candidate); returns the least.
 std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lanes,
                               std::int32_t* w) {
   const V8s s01 = sc.s01, s23 = sc.s23, s4 = sc.s4;
