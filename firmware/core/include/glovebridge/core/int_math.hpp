@@ -1,5 +1,6 @@
 #pragma once
-// Integer square root and helpers, written out so that no float hides in the core.
+// Integer square roots and helpers, written out so that no float hides in the core.
+#include <array>
 #include <bit>
 #include <cstdint>
 
@@ -8,18 +9,71 @@ namespace glovebridge::core {
 // Number of significant bits: bit_length(0) = 0, bit_length(1) = 1, bit_length(255) = 8.
 constexpr int bit_length(std::uint64_t v) { return static_cast<int>(std::bit_width(v)); }
 
-// floor(sqrt(v)) for any 64-bit v. Newton's iteration from an initial guess
-// above the root (2^ceil(bits/2)) decreases monotonically onto the floor root,
-// in about six steps for 64-bit inputs.
-constexpr std::uint32_t isqrt64(std::uint64_t v) {
+// floor(sqrt(v)) by Newton's iteration from any start x0 >= floor(sqrt(v)).
+// From such a start the integer step floor((x + v / x) / 2) never goes below
+// the floor root (AM-GM) and strictly decreases while above it, so the first
+// step that does not decrease ends on the root. A start close above the root
+// saves steps.
+constexpr std::uint32_t isqrt64_from(std::uint64_t v, std::uint64_t x0) {
   if (v < 2) return static_cast<std::uint32_t>(v);
-  std::uint64_t x = std::uint64_t{1} << ((bit_length(v) + 1) / 2);
+  std::uint64_t x = x0;
   for (;;) {
     const std::uint64_t y = (x + v / x) >> 1;
     if (y >= x) break;
     x = y;
   }
   return static_cast<std::uint32_t>(x);
+}
+
+// The power of two 2^ceil(bits/2): above sqrt(v), and at most twice it.
+constexpr std::uint64_t sqrt_start(std::uint64_t v) {
+  return std::uint64_t{1} << ((bit_length(v) + 1) / 2);
+}
+
+// floor(sqrt(v)) for any 64-bit v, in about six steps for 64-bit inputs.
+constexpr std::uint32_t isqrt64(std::uint64_t v) { return isqrt64_from(v, sqrt_start(v)); }
+
+// ceil(16 sqrt(i + 1)) for i = 0..255 (the root of 256 (i + 1), rounded up):
+// a start for sqrt_above32 within 1.6 % above the root.
+constexpr std::array<std::uint16_t, 256> make_sqrt_table() {
+  std::array<std::uint16_t, 256> t{};
+  for (std::uint64_t i = 0; i < 256; ++i)
+    t[i] = static_cast<std::uint16_t>(isqrt64(256 * (i + 1) - 1) + 1);
+  return t;
+}
+inline constexpr std::array<std::uint16_t, 256> kSqrtTable = make_sqrt_table();
+
+// A start above sqrt(v) for v >= 1: the top 7 or 8 bits of v (shifted by an
+// even e) give, from the table, 16 sqrt(top + 1) >= 16 sqrt(v / 2^e) rounded
+// up, so ceil(table[top] 2^(e/2) / 16) is above sqrt(v), by at most 1.6 % when
+// e > 0 (then top >= 64) and by less than 1 + sqrt(v) when e = 0 (v < 256).
+constexpr std::uint64_t sqrt_table_start(std::uint64_t v) {
+  const int b = bit_length(v);
+  const int e = b > 8 ? (b - 7) & ~1 : 0;
+  return ((std::uint64_t{kSqrtTable[v >> e]} << (e / 2)) + 15) >> 4;
+}
+
+// An integer strictly above sqrt(v), by at most 2 + sqrt(v) / 5000, for any
+// 32-bit v, with one division: one Newton step from the table start keeps
+// x >= floor(sqrt(v)) (AM-GM) and takes the ratio to below 1 + 1.3e-4 (or, for
+// v < 256, within 2 of the root). For thresholds, where being above is what
+// counts and the exact root would cost a loop with a division per step.
+constexpr std::uint32_t sqrt_above32(std::uint32_t v) {
+  if (v == 0) return 1;
+  const auto x0 = static_cast<std::uint32_t>(sqrt_table_start(v));
+  return ((x0 + v / x0) >> 1) + 1;
+}
+
+// floor(sqrt(v)) for any 64-bit v, with three divisions and no test per step:
+// from the table start (ratio to the root at most 2), three Newton steps take
+// the ratio below 1.0003 (v < 256, root < 16) or 1 + 4e-17 (otherwise, from
+// 1.016), so x is the floor root or one above it; one square decides.
+constexpr std::uint32_t isqrt64_near(std::uint64_t v) {
+  if (v == 0) return 0;
+  std::uint64_t x = sqrt_table_start(v);
+  for (int i = 0; i < 3; ++i) x = (x + v / x) >> 1;
+  if (x > UINT32_MAX) x = UINT32_MAX;  // still >= floor(sqrt(v)); x * x fits
+  return static_cast<std::uint32_t>(x * x > v ? x - 1 : x);
 }
 
 }  // namespace glovebridge::core

@@ -39,6 +39,25 @@ struct Cubic {
 inline constexpr int kChunkPoints = 8;
 inline constexpr int kMaxChunks = (kMaxPoints + kChunkPoints - 1) / kChunkPoints;
 
+// The distance search's coarse first pass (motion_mix.cpp) pays where a vector
+// multiply-add exists (SSE2 on x86-64, NEON on ARMv8); elsewhere, as on a
+// Cortex-M4, it is left out (with its fields here, code and flash) and the
+// search uses the chunk balls alone, with the same results. A build may set
+// GLOVEBRIDGE_COARSE_SEARCH to 0 or 1 either way.
+#ifndef GLOVEBRIDGE_COARSE_SEARCH
+#if defined(__SSE2__) || defined(__ARM_NEON)
+#define GLOVEBRIDGE_COARSE_SEARCH 1
+#else
+#define GLOVEBRIDGE_COARSE_SEARCH 0
+#endif
+#endif
+
+// The search's coarse first pass works on the points in Q4 degrees (S.raw / 2^12
+// rounded: inside +-8192 for points and S inside the sensor limit) as int16, in
+// groups of 4 points, over a whole number of 16-point blocks.
+inline constexpr int kCoarseShift = 12;
+inline constexpr int kCoarseLanes = (kMaxPoints + 15) / 16 * 16;
+
 struct Motion {
   std::uint8_t point_count = 0;
   std::array<std::array<Q16, kFingers>, kMaxPoints> point{};  // trajectory T_p in S-space
@@ -50,6 +69,19 @@ struct Motion {
   // of them, including the first point of the next chunk.
   std::array<std::array<std::int32_t, kFingers>, kMaxChunks> chunk_centre{};
   std::array<std::int32_t, kMaxChunks> chunk_radius{};
+  // Derived too, for the coarse first pass: the points in Q4 degrees, group g
+  // holding points 4g..4g+3 as fingers (0, 1) of each point, then (2, 3), then
+  // (4, 0): the pairs a multiply-add instruction takes (0 past the last point);
+  // and each segment's reach term L'(L' + 6) for the search's bound, L' its
+  // length in those units rounded up, plus 3 (0 past the last segment).
+  // coarse_count == point_count says they are filled; a model whose
+  // derived fields were written out without them (or with a point beyond the
+  // sensor limit) is searched by the chunks alone, with the same results.
+#if GLOVEBRIDGE_COARSE_SEARCH
+  std::uint8_t coarse_count = 0;
+  alignas(16) std::array<std::array<std::int16_t, 24>, kCoarseLanes / 4> coarse{};
+  alignas(16) std::array<std::int32_t, kCoarseLanes> coarse_reach{};
+#endif
   std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
 };
 
@@ -102,7 +134,8 @@ struct Model {
   Smoothing smooth{};
 };
 
-// Fills Motion::segment, segment_length and the chunk balls from the points.
+// Fills Motion::segment, segment_length, the chunk balls and the coarse points
+// from the points.
 // Call after the points change; model::compile() does.
 void prepare_segments(Motion& m);
 
