@@ -8,14 +8,18 @@
 #    capacities and the generated flash model must reproduce the host's outputs
 #    bit for bit, the bare-metal image must link, and its size is checked
 #    against the budget in docs/PERFORMANCE.md.
+#    The hal inputs and outputs suites run there too, except the tests that
+#    start a thread (see qemu_cannot below and docs/BOARDS.md): the packaged
+#    programs are built from the same build trees by 32-package-arm.sh.
 # Environment: CROSS_ARCHES (default "aarch64 armhf"), CROSS_SUITES (default
-# "core sim bridge": the tests/<suite> folders built and run; the rest of the tree
-# is configured but not built, to keep the stage inside its time budget).
+# "core sim bridge inputs outputs": the tests/<suite> folders built and run; the
+# rest of the tree is configured but not built, to keep the stage inside its
+# time budget).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
 arches=${CROSS_ARCHES:-aarch64 armhf}
-suites=${CROSS_SUITES:-core sim bridge}
+suites=${CROSS_SUITES:-core sim bridge inputs outputs}
 jobs=$(nproc)
 stage_start=$(date +%s)
 
@@ -65,6 +69,18 @@ wrap() {
   chmod +x "$out"
 }
 
+# Tests that cannot run under Debian 12's qemu-user (7.2) and why. Creating a
+# thread there hangs (qemu-aarch64) or crashes (qemu-arm): a three-line
+# std::thread program does the same, so it is the emulator, not our code. The
+# tests below start one: the PTY glove emulator's thread (SerialGlovePty), or
+# libusb's event thread (libusb_init). They run natively in the amd64 builds.
+# Tests that start a program from a shell or CMake script cannot use CMake's
+# emulator hook (below); the bridge's one runs here with a wrapper.
+declare -A qemu_cannot=(
+  [bridge]='^bridge_main_job$'
+  [inputs]='^(SerialPty\.(Dg5HandshakeThenStream|Dg5PollModeAsksForEachPacket|Dg5WithPadByte|WirelessStreamsWithoutCommands|Dg16WithInterleavedInfoPackets|NoisyLineIsCountedAndNeverStops|UnplugIsLostReplugRedoesTheHandshake|SilentGloveIsLostAfterTheSilenceTime)|LibusbSource\.NoGloveOnThisMachineIsATimeoutWithAReason|CalibrationFlow\.EndToEndOnAPtyGloveWithAPipeButton|inputs_probe_cli)$'
+  [outputs]='^outputs\.(can_dbc_canmatrix|candump_log2asc|cli_roundtrip)$')
+
 for a in $arches; do
   t0=$(date +%s)
   dir=build/cross-$a
@@ -76,6 +92,9 @@ for a in $arches; do
       core) targets+=(core_tests glovebridge_core) ;;
       sim) targets+=(sim_tests) ;;
       bridge) targets+=(bridge_tests glovebridge) ;;
+      inputs) targets+=(inputs_usb_tests inputs_serial_tests inputs_iio_tests inputs_calibration_tests
+        inputs_board_tests) ;;
+      outputs) targets+=(outputs_tests) ;;
       *) echo "20-cross: unknown suite $s" >&2; exit 2 ;;
     esac
   done
@@ -87,7 +106,10 @@ for a in $arches; do
   grep -q "ARM" <<<"$kind" || { echo "20-cross: core_tests is not an ARM binary" >&2; exit 1; }
   for s in $suites; do
     echo "--- cross $a: ctest tests/$s under ${qemu[$a]}"
-    ctest --test-dir "$dir/tests/$s" -j "$jobs" --output-on-failure --timeout 300 -E '^bridge_main_job$'
+    excluded=()
+    [ -z "${qemu_cannot[$s]:-}" ] || excluded=(-E "${qemu_cannot[$s]}")
+    ctest --test-dir "$dir/tests/$s" -j "$jobs" --output-on-failure --timeout 300 --no-tests=error \
+      "${excluded[@]}"
   done
   if [[ " $suites " == *" bridge "* ]]; then
     echo "--- cross $a: bridge main job (tests/bridge/run_main_job.sh) under ${qemu[$a]}"
