@@ -22,7 +22,8 @@
 # from each entry into Estimator::step until control is back in main: the
 # instructions of the step and of everything it calls (libgcc, PLT stubs),
 # which is what callgrind's --toggle-collect counts. It also counts the entries:
-# anything but exactly N is an error.
+# anything but exactly N is an error. ARM_STEPS changes N (default 2,000, as
+# callgrind_step.sh), ARM_BY_SYMBOL=1 adds the count per symbol.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 target=${1:?usage: $0 aarch64|armhf|cortex-m4|x86_64 [MOTIONS POINTS [clamp|noclamp [uniform|hand]]]}
@@ -65,13 +66,16 @@ case $target in
       objs+=("$o")
     done
     cmake --build "$top/build/cross-armhf" -j 2 --target glovebridge_model >/dev/null
-    # The 64-bit division the step calls (__aeabi_ldivmod) comes from the M4
-    # image's libgcc (arm-none-eabi, thumb/v7e-m+fp/hard), named before the
-    # armhf one so that it is the one linked.
+    # The 64-bit division the step calls (__aeabi_ldivmod, __udivmoddi4) comes
+    # from the M4 image's libgcc (arm-none-eabi, thumb/v7e-m+fp/hard): a partial
+    # link of the core with it takes just those members. The linker refuses to
+    # mix M-profile and A-profile objects unless told (--no-warn-mismatch); the
+    # code is the same either way, and qemu's default CPU runs both.
     m4_libgcc=$(arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -print-libgcc-file-name)
+    arm-none-eabi-ld -r "${objs[@]}" "$m4_libgcc" -o "$work/m4-core-libgcc.o" 2>/dev/null
     arm-linux-gnueabihf-g++ "${release_flags[@]}" "${includes[@]}" "$top/benchmarks/step_runner.cpp" \
-      "$top/build/cross-armhf/firmware/model/libglovebridge_model.a" "${objs[@]}" "$m4_libgcc" -lz \
-      -o "$runner"
+      "$top/build/cross-armhf/firmware/model/libglovebridge_model.a" "$work/m4-core-libgcc.o" -lz \
+      -Wl,--no-warn-mismatch -Wl,-z,noexecstack -o "$runner"
     run=(qemu-arm-static -L /usr/arm-linux-gnueabihf) ;;
   x86_64)
     runner=$top/build/sim-release/benchmarks/step_runner
@@ -85,10 +89,19 @@ step=$("$nm" "$runner" | awk '$3 ~ /^_ZNK11glovebridge4core9Estimator4step/ {pri
 [ "$(wc -w <<<"$step")" -eq 1 ] || { echo "arm_instructions.sh: no single Estimator::step symbol in $runner" >&2; exit 1; }
 
 result=$work/count-$target-$motions-$points-$clamp-$inputs
-"${run[@]}" -singlestep -d exec,nochain -D >(awk -v step="$step" -f "$top/benchmarks/counting.awk" > "$result") \
+# ARM_BY_SYMBOL=1: also the count per symbol, in $result.symbols.
+by_symbol=""
+[ -z "${ARM_BY_SYMBOL:-}" ] || by_symbol=$result.symbols
+rm -f "$result" "$result.symbols"
+"${run[@]}" -singlestep -d exec,nochain -D >(awk -v step="$step" -v by_symbol="$by_symbol" \
+  -f "$top/benchmarks/counting.awk" > "$result") \
   "$runner" "$n" "$motions" "$points" "$clamp" "$inputs" > "$work/runner.out"
 # The log's reader ends when qemu closes the log; wait for its result.
 for _ in $(seq 100); do [ -s "$result" ] && break; sleep 0.1; done
+if [ -n "$by_symbol" ]; then
+  for _ in $(seq 100); do [ -s "$by_symbol" ] && break; sleep 0.1; done
+fi
 read -r total calls < "$result"
 [ "$calls" -eq "$n" ] || { echo "arm_instructions.sh: $calls entries into the step, expected $n" >&2; exit 1; }
+[ -z "$by_symbol" ] || { echo "per symbol ($by_symbol):"; head -8 "$by_symbol"; }
 echo "$target: instructions per step ($motions motions x $points points, $clamp, $inputs inputs): $((total / n)) ($total over $n steps; runner: $(cat "$work/runner.out"))"

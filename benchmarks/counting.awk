@@ -3,6 +3,8 @@
 # outside the program's own symbols) and prints "INSTRUCTIONS ENTRIES": the
 # lines from each entry into the function named by -v step=SYMBOL until
 # control is back in main, and how many entries there were.
+# With -v by_symbol=FILE it also writes those instructions per symbol to FILE,
+# most first ("(outside the program)": PLT stubs and shared libraries).
 # Used by benchmarks/arm_instructions.sh.
 $1 == "Trace" {
   if (!inside) {
@@ -10,6 +12,14 @@ $1 == "Trace" {
   } else if ($5 == "main") {
     inside = 0
   }
-  if (inside) count++
+  if (inside) {
+    count++
+    if (by_symbol != "") per[$5 == "" ? "(outside the program)" : $5]++
+  }
 }
-END { printf "%d %d\n", count, entries }
+END {
+  printf "%d %d\n", count, entries
+  if (by_symbol != "") {
+    for (s in per) printf "%d %s\n", per[s], s | ("sort -rn > " by_symbol)
+  }
+}

@@ -8,18 +8,25 @@
 #    capacities and the generated flash model must reproduce the host's outputs
 #    bit for bit, the bare-metal image must link, and its size is checked
 #    against the budget in docs/PERFORMANCE.md.
-#    The hal inputs and outputs suites run there too, except the tests that
-#    start a thread (see qemu_cannot below and docs/BOARDS.md): the packaged
-#    programs are built from the same build trees by 32-package-arm.sh.
+#    The hal inputs and outputs suites run there too (on armhf only by default),
+#    except the tests that start a thread (see qemu_cannot below and
+#    docs/BOARDS.md). The packaged programs are built from the same build trees
+#    by 32-package-arm.sh.
 # Environment: CROSS_ARCHES (default "aarch64 armhf"), CROSS_SUITES (default
 # "core sim bridge inputs outputs": the tests/<suite> folders built and run; the
 # rest of the tree is configured but not built, to keep the stage inside its
-# time budget).
+# time budget), CROSS_HAL_ARCHES (default "armhf": where the inputs and outputs
+# suites of the default CROSS_SUITES run).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
 arches=${CROSS_ARCHES:-aarch64 armhf}
 suites=${CROSS_SUITES:-core sim bridge inputs outputs}
+# The hal suites parse and encode bytes (serial packets, USB reports, CAN
+# frames). What ARM can change there against the amd64 builds is an unsigned
+# char, 32-bit sizes and longs, and alignment: armhf has all of them, aarch64
+# only the first, so by default they run on armhf alone (about a minute less).
+hal_arches=${CROSS_HAL_ARCHES:-armhf}
 jobs=$(nproc)
 stage_start=$(date +%s)
 
@@ -86,8 +93,12 @@ for a in $arches; do
   dir=build/cross-$a
   echo "--- cross $a: configure"
   configure "$a"
+  arch_suites=$suites
+  if [ -z "${CROSS_SUITES:-}" ] && [[ " $hal_arches " != *" $a "* ]]; then
+    arch_suites="core sim bridge"
+  fi
   targets=()
-  for s in $suites; do
+  for s in $arch_suites; do
     case $s in
       core) targets+=(core_tests glovebridge_core) ;;
       sim) targets+=(sim_tests) ;;
@@ -104,14 +115,14 @@ for a in $arches; do
   kind=$(file -L "$dir/tests/core/core_tests")
   echo "$kind"
   grep -q "ARM" <<<"$kind" || { echo "20-cross: core_tests is not an ARM binary" >&2; exit 1; }
-  for s in $suites; do
+  for s in $arch_suites; do
     echo "--- cross $a: ctest tests/$s under ${qemu[$a]}"
     excluded=()
     [ -z "${qemu_cannot[$s]:-}" ] || excluded=(-E "${qemu_cannot[$s]}")
     ctest --test-dir "$dir/tests/$s" -j "$jobs" --output-on-failure --timeout 300 --no-tests=error \
       "${excluded[@]}"
   done
-  if [[ " $suites " == *" bridge "* ]]; then
+  if [[ " $arch_suites " == *" bridge "* ]]; then
     echo "--- cross $a: bridge main job (tests/bridge/run_main_job.sh) under ${qemu[$a]}"
     wrap "$a" "$top/$dir/firmware/bridge/glovebridge" "$dir/glovebridge-qemu"
     bash tests/bridge/run_main_job.sh "$dir/glovebridge-qemu" boards/sim.board \
