@@ -85,7 +85,7 @@ case $target in
 esac
 
 case $target in aarch64) nm=aarch64-linux-gnu-nm ;; x86_64) nm=nm ;; *) nm=arm-linux-gnueabihf-nm ;; esac
-step=$("$nm" "$runner" | awk '$3 ~ /^_ZNK11glovebridge4core9Estimator4step/ {print $3}')
+step=$("$nm" "$runner" | awk '$3 ~ /^_ZNK?11glovebridge4core9Estimator4step/ {print $3}')
 [ "$(wc -w <<<"$step")" -eq 1 ] || { echo "arm_instructions.sh: no single Estimator::step symbol in $runner" >&2; exit 1; }
 
 result=$work/count-$target-$motions-$points-$clamp-$inputs

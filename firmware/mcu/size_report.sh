@@ -6,7 +6,7 @@ set -euo pipefail
 dir=$1
 elf=$dir/core_link_test.elf
 here=$(cd "$(dirname "$0")" && pwd)
-step=_ZNK11glovebridge4core9Estimator4stepERKSt5arrayItLj5EERNS0_6OutputE
+step=_ZN11glovebridge4core9Estimator4stepERKSt5arrayItLj5EERNS0_6OutputE
 
 arm-none-eabi-size -A "$elf" | grep -E '^\.(text|rodata|data|bss|init|fini)\b'
 read -r text data bss _ < <(arm-none-eabi-size "$elf" | tail -1)
