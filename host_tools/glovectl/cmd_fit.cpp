@@ -8,6 +8,7 @@
 #include "fit_cli.hpp"
 #include "glovebridge/fitting/fit.hpp"
 #include "glovebridge/fitting/natural_fit.hpp"
+#include "glovebridge/fitting/sensor_recording.hpp"
 #include "glovebridge/model/model_file.hpp"
 
 namespace glovebridge::glovectl {
@@ -16,8 +17,9 @@ namespace {
 struct FitArgs {
   FitCli fit;
   std::string out;
-  std::string personal;     // the user's own joint recordings: a personal model
-  std::string calibration;  // the user's own recordings, sensor readings only
+  std::string personal;               // the user's own joint recordings: a personal model
+  std::string calibration;            // the user's own recordings, sensor readings only
+  std::vector<std::string> captures;  // MOTION=FILE: `glovectl capture` of a real glove
   std::string name = "fitted";
   bool json = false;
 };
@@ -41,11 +43,22 @@ void run(const FitArgs& a) {
                        std::to_string(subjects.size()) + " subjects; " + utc_date();
   if (!a.personal.empty()) options.provenance += "; personal: " + a.personal;
   if (!a.calibration.empty()) options.provenance += "; user calibration: " + a.calibration;
-  std::vector<fitting::TrialData> personal, calibration;
+  std::vector<fitting::TrialData> personal;
+  std::vector<fitting::SensorRecording> calibration;
   if (!a.personal.empty()) personal = fitting::load_trials(a.personal, a.fit.labels());
-  if (!a.calibration.empty()) calibration = fitting::load_trials(a.calibration, a.fit.labels());
+  if (!a.calibration.empty())
+    calibration = fitting::sensor_recordings(fitting::load_trials(a.calibration, a.fit.labels()));
+  for (const std::string& c : a.captures) {
+    const auto eq = c.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == c.size())
+      throw std::invalid_argument("--calibration-capture '" + c + "': expected MOTION=FILE");
+    calibration.push_back(
+        fitting::read_capture(c.substr(eq + 1), c.substr(0, eq), options.calibration));
+    options.provenance += "; capture " + c;
+  }
   if (a.fit.paper_model && (!personal.empty() || !calibration.empty()))
-    throw std::invalid_argument("--personal and --calibration-data need the natural method");
+    throw std::invalid_argument(
+        "--personal, --calibration-data and --calibration-capture need the natural method");
   const model::ModelSpec spec =
       a.fit.paper_model
           ? fitting::fit_model(trials, options)
@@ -88,6 +101,10 @@ void add_fit_command(CLI::App& app) {
                   "the user's own recording of the key motions: only its sensor readings and "
                   "labels are used, for the motion trajectories")
       ->check(CLI::ExistingPath);
+  cmd->add_option("--calibration-capture", args->captures,
+                  "MOTION=FILE, repeatable: a user calibration from the real glove, one "
+                  "`glovectl capture` of each key motion (counts through eq. 4 of "
+                  "--calibration-from)");
   cmd->add_flag("--json", args->json, "print a JSON summary");
   cmd->callback([args] { run(*args); });
 }

@@ -133,5 +133,37 @@ TEST(GlovectlCli, CalibrateReplacesOnlyTheCalibration) {
   EXPECT_EQ(model::format_model(model::read_model_file(model)), model::format_model(after));
 }
 
+TEST(GlovectlCli, UserCalibrationFromACapture) {
+  TempDir dir("capcli");
+  testing::write_recording(dir.file("S1_a.csv"), testing::two_motions(), 2, 60, 1.0, 3);
+  const std::string model = dir.file("m.gbm");
+  const auto plain = model::read_model_file(
+      (run_command(kGlovectl + " fit --data " + dir.str() + " --out " + model), model));
+  const std::string motion = plain.motions[0].name;
+  const std::string cap = dir.file("grip.jsonl");
+  {
+    std::ofstream out(cap);
+    out << R"({"event":"start","source":"test"})"
+        << "\n";
+    for (int k = 0; k <= 10; ++k)
+      out << R"({"event":"frame","n":)" << k << R"(,"t_us":)" << k * 13333 << R"(,"counts":[)"
+          << 1000 + 100 * k << ",1000,1000,1000," << 1000 + 50 * k << "]}\n";
+  }
+  auto r = run_command(kGlovectl + " fit --data " + dir.str() + " --out " + model +
+                       " --points 11 --calibration-capture " + motion + "=" + cap);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto spec = model::read_model_file(model);
+  EXPECT_NEAR(spec.motions[0].trajectory.back()[0], 0.1 * 2000 - 100, 1e-9);
+  EXPECT_NEAR(spec.motions[0].trajectory.back()[4], 0.1 * 1500 - 100, 1e-9);
+  EXPECT_NE(spec.provenance.find("capture " + motion + "="), std::string::npos);
+  std::ofstream(cap, std::ios::app) << "{broken\n";
+  r = run_command(kGlovectl + " fit --data " + dir.str() + " --out " + model +
+                  " --calibration-capture " + motion + "=" + cap);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("grip.jsonl:13: not a JSON object"), std::string::npos) << r.output;
+  // The model file from before is untouched by the refused fit.
+  EXPECT_EQ(model::read_model_file(model).motions[0].trajectory, spec.motions[0].trajectory);
+}
+
 }  // namespace
 }  // namespace glovebridge

@@ -143,7 +143,8 @@ TEST_F(RealData, NaturalMethodBeatsLinearForANewUserWithACalibration) {
   EXPECT_NEAR(reference.overall.rms(), natural.overall.rms(), 0.01);
   // No joint leaves the anatomical limits.
   model::ModelSpec spec =
-      fitting::fit_natural(train.population, {}, train.calibration, fitting::FitOptions{}, {});
+      fitting::fit_natural(train.population, {}, fitting::sensor_recordings(train.calibration),
+                           fitting::FitOptions{}, {});
   for (int j = 0; j < model::kJoints; ++j) {
     EXPECT_GE(spec.angle_min[j], fitting::kAnatomicalMin[j]);
     EXPECT_LE(spec.angle_max[j], fitting::kAnatomicalMax[j]);

@@ -32,6 +32,9 @@ for noise in 0 2; do
     run "personal-$method-noise$noise" --method "$method" --noise "$noise" --cross-validate trial
   done
 done
+# Nested cross-validation of the mix and map settings (about 10 minutes).
+run user-default-tuned --method default --tune "${new_user[@]}"
+run personal-default-tuned --method default --tune --cross-validate trial
 # Without the user calibration (the population's trajectories), every trial scored.
 run user-default-nocal --method default --cross-validate subject
 run user-linear-nocal --method linear --cross-validate subject
@@ -74,11 +77,18 @@ for noise in (0, 2):
     print(head)
     for m in ("baseline", "linear", "paper", "default"):
         print(row(f"`{m}`", load(f"user-{m}-noise{noise}")))
+    if noise == 0:
+        print(row("`default --tune`", load("user-default-tuned")))
     print(f"\n#### Personal model (leave-one-trial-out within each subject), noise {noise} deg\n")
     print(head)
     for m in ("linear", "paper", "default"):
         print(row(f"`{m}`", load(f"personal-{m}-noise{noise}")))
-print("\n#### Without the user calibration (leave-one-subject-out, every trial scored), noise 0\n")
+    if noise == 0:
+        print(row("`default --tune`", load("personal-default-tuned")))
+print("\n#### Nested cross-validation of the mix and map settings (about 10 minutes).
+run user-default-tuned --method default --tune "${new_user[@]}"
+run personal-default-tuned --method default --tune --cross-validate trial
+# Without the user calibration (leave-one-subject-out, every trial scored), noise 0\n")
 print(head)
 print(row("`linear`", load("user-linear-nocal")))
 print(row("`default`", load("user-default-nocal")))

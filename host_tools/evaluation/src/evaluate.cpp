@@ -169,7 +169,8 @@ Metrics run_method(const Training& train, const std::vector<fitting::TrialData>&
           it = by_pull
                    .emplace(grid[g].lambda_motion,
                             fitting::fit_natural(in_train.population, in_train.personal,
-                                                 in_train.calibration, options.fit, grid[g]))
+                                                 fitting::sensor_recordings(in_train.calibration),
+                                                 options.fit, grid[g]))
                    .first;
         model::ModelSpec spec = it->second;
         spec.mix = grid[g].mix;
@@ -201,7 +202,8 @@ Metrics run_method(const Training& train, const std::vector<fitting::TrialData>&
   if (given) {
     fitted = *given;
   } else if (options.method == EvalMethod::default_model && options.natural) {
-    fitted = fitting::fit_natural(train.population, train.personal, train.calibration, options.fit,
+    fitted = fitting::fit_natural(train.population, train.personal,
+                                  fitting::sensor_recordings(train.calibration), options.fit,
                                   options.natural_options);
   } else if (needs_model(options.method)) {
     fitted = fitting::fit_model(own, options.fit);

@@ -86,7 +86,7 @@ double percentile(std::vector<double>& v, double q) {
 
 model::ModelSpec fit_natural(const std::vector<TrialData>& population,
                              const std::vector<TrialData>& personal,
-                             const std::vector<TrialData>& calibration, const FitOptions& fit,
+                             const std::vector<SensorRecording>& calibration, const FitOptions& fit,
                              const NaturalOptions& options) {
   // Cubics, eq. 3, eqs. 1-3 and the trajectories as for the paper's method,
   // from everyone: a personal cubic from two or three trials can explode
@@ -96,19 +96,20 @@ model::ModelSpec fit_natural(const std::vector<TrialData>& population,
   model::ModelSpec spec = fit_model(everyone, fit);
   spec.method = model::Method::natural;
   // A personal model follows the user's own trajectories.
-  auto own_trajectories = [&](const std::vector<TrialData>& trials) {
-    std::map<std::string, std::vector<const TrialData*>> by_motion;
-    for (const TrialData& t : trials)
-      if (!t.motion.empty()) by_motion[t.motion].push_back(&t);
-    for (model::Motion& m : spec.motions) {
-      auto it = by_motion.find(m.name);
-      if (it == by_motion.end()) continue;  // not recorded: the population's stays
-      m.trajectory.clear();
-      for (const Joints& row : average_trajectory(it->second, fit.points))
-        m.trajectory.push_back(sensors_of(row));
+  auto own_trajectories = [&](const std::vector<SensorRecording>& recs) {
+    std::map<std::string, std::vector<const SensorRecording*>> by_motion;
+    for (const SensorRecording& r : recs)
+      if (!r.motion.empty()) by_motion[r.motion].push_back(&r);
+    for (const auto& [name, list] : by_motion) {
+      auto m = std::find_if(spec.motions.begin(), spec.motions.end(),
+                            [&](const model::Motion& x) { return x.name == name; });
+      if (m == spec.motions.end())
+        throw std::invalid_argument(list.front()->origin + ": motion '" + name +
+                                    "' is not one of the model's motions");
+      m->trajectory = average_sensor_trajectory(list, fit.points);
     }
   };
-  own_trajectories(personal);
+  own_trajectories(sensor_recordings(personal));
 
   const std::vector<TrialData> pop = uniform(population, fit.rate_hz);
   const std::vector<TrialData> mine =

@@ -8,6 +8,7 @@
 
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
+#include "glovebridge/fitting/sensor_recording.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
 namespace glovebridge::fitting {
@@ -30,14 +31,14 @@ extern const std::array<double, model::kJoints> kAnatomicalMax;
 
 // population: other people's recordings (joints known). personal: the user's
 // own recordings with joints (a personal model; may be empty). calibration:
-// the user's own recordings of which only the simulated sensor readings and
-// the motion label are used, for the trajectories (may be empty).
+// the user's own readings of the key motions (a capture, or a trial's
+// simulated readings), for the trajectories (may be empty).
 // The cubics, eq. 3 and eqs. 1-3 are fitted too (fit_model on the personal
 // recordings when given, else the population), so `paper` and `baseline` run
 // from the same model.
 model::ModelSpec fit_natural(const std::vector<TrialData>& population,
                              const std::vector<TrialData>& personal,
-                             const std::vector<TrialData>& calibration, const FitOptions& fit,
+                             const std::vector<SensorRecording>& calibration, const FitOptions& fit,
                              const NaturalOptions& options);
 
 }  // namespace glovebridge::fitting
