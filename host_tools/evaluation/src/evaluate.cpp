@@ -77,8 +77,8 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
 
 std::vector<fitting::NaturalOptions> default_tune_grid(const fitting::NaturalOptions& base) {
   std::vector<fitting::NaturalOptions> grid;
-  for (double sigma : {25.0, 50.0, 100.0})
-    for (double stay : {0.99, 0.999})
+  for (double sigma : {25.0, 50.0, 100.0, 200.0, 400.0})
+    for (double stay : {0.99, 0.999, 0.9999})
       for (double lambda : {0.01, 0.1}) {
         fitting::NaturalOptions o = base;
         o.mix.sigma_deg = sigma;

@@ -50,7 +50,8 @@ struct RunOptions {
   EvalOptions eval;
 };
 
-// The grid `--tune` searches: sigma x stay x lambda_motion around the defaults.
+// The grid `--tune` searches: sigma (25..400 deg) x stay (0.99..0.9999) x
+// lambda_motion (0.01, 0.1): 30 candidates.
 std::vector<fitting::NaturalOptions> default_tune_grid(const fitting::NaturalOptions& base);
 
 // What a fold trains on: other people's recordings, the user's own (a
