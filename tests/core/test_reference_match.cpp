@@ -53,19 +53,27 @@ void compare(core::Estimator& est, reference::Tracker& tracker, const core::Coun
   ++w.frames;
 }
 
-void random_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w) {
+// Core and reference in lockstep over n frames that `next` draws from rng.
+template <typename Next>
+void run_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w, Next next) {
   const auto res = model::compile(spec);
   ASSERT_TRUE(res.ok()) << res.errors.front();
   core::Estimator est(res.model);
   reference::Tracker tracker(spec);
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> c(0, 4095);
   for (int i = 0; i < n; ++i) {
-    core::Counts counts{};
-    for (auto& v : counts) v = static_cast<std::uint16_t>(c(rng));
-    compare(est, tracker, counts, w);
+    compare(est, tracker, next(rng), w);
     if (::testing::Test::HasFatalFailure()) return;
   }
+}
+
+void random_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w) {
+  std::uniform_int_distribution<int> c(0, 4095);
+  run_frames(spec, n, seed, w, [&](std::mt19937& rng) {
+    core::Counts counts{};
+    for (auto& v : counts) v = static_cast<std::uint16_t>(c(rng));
+    return counts;
+  });
 }
 
 // Random poses across the full range, reached at a hand's speed: each count
@@ -76,24 +84,22 @@ void random_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w)
 // 1e-5 degree is amplified several times a frame; on movements it decays.
 void random_walk_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w,
                         int step = 150) {
-  const auto res = model::compile(spec);
-  ASSERT_TRUE(res.ok()) << res.errors.front();
-  core::Estimator est(res.model);
-  reference::Tracker tracker(spec);
-  std::mt19937 rng(seed);
   std::uniform_int_distribution<int> c(0, 4095);
+  bool started = false;
   std::array<int, model::kFingers> at{}, target{};
-  for (int f = 0; f < model::kFingers; ++f) at[f] = target[f] = c(rng);
-  for (int i = 0; i < n; ++i) {
+  run_frames(spec, n, seed, w, [&](std::mt19937& rng) {
+    if (!started) {  // the first pose: where the walk starts
+      for (int f = 0; f < model::kFingers; ++f) at[f] = target[f] = c(rng);
+      started = true;
+    }
     core::Counts counts{};
     for (int f = 0; f < model::kFingers; ++f) {
       if (at[f] == target[f]) target[f] = c(rng);
       at[f] += std::clamp(target[f] - at[f], -step, step);
       counts[f] = static_cast<std::uint16_t>(at[f]);
     }
-    compare(est, tracker, counts, w);
-    if (::testing::Test::HasFatalFailure()) return;
-  }
+    return counts;
+  });
 }
 
 }  // namespace

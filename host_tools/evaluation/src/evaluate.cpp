@@ -6,6 +6,7 @@
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "glovebridge/fitting/resample.hpp"
@@ -147,55 +148,64 @@ std::vector<std::pair<Training, std::vector<fitting::TrialData>>> inner_folds(
   return folds;
 }
 
+std::vector<std::string> motion_names(const model::ModelSpec& spec) {
+  std::vector<std::string> names;
+  for (const auto& motion : spec.motions) names.push_back(motion.name);
+  return names;
+}
+
+// Nested cross-validation: every candidate of the grid scored by the mean RMS
+// of the inner folds of `train`; returns the best and a note of the choice.
+// Candidates differ in the per-motion pull (a refit) and the mix (the same
+// fitted maps), so each inner fold is fitted once per pull.
+std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& train,
+                                                             const RunOptions& options) {
+  const auto folds = inner_folds(train, options.calibration_trial);
+  const auto grid =
+      options.tune_grid.empty() ? default_tune_grid(options.natural_options) : options.tune_grid;
+  std::vector<double> sum(grid.size(), 0.0);
+  for (const auto& [in_train, in_test] : folds) {
+    std::map<double, model::ModelSpec> by_pull;
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      auto it = by_pull.find(grid[g].lambda_motion);
+      if (it == by_pull.end())
+        it = by_pull
+                 .emplace(grid[g].lambda_motion,
+                          fitting::fit_natural(in_train.population, in_train.personal,
+                                               fitting::sensor_recordings(in_train.calibration),
+                                               options.fit, grid[g]))
+                 .first;
+      model::ModelSpec spec = it->second;
+      spec.mix = grid[g].mix;
+      spec.smooth = grid[g].smooth;
+      auto est = make_core_estimator(spec);
+      sum[g] +=
+          evaluate(in_test, *est, spec.calibration, motion_names(spec), options.eval).overall.rms();
+    }
+  }
+  fitting::NaturalOptions chosen = options.natural_options;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    const double score = folds.empty() ? 0 : sum[g] / static_cast<double>(folds.size());
+    if (score < best) {
+      best = score;
+      chosen = grid[g];
+    }
+  }
+  char note[160];
+  std::snprintf(note, sizeof note, "mix-sigma %g mix-stay %g lambda-motion %g (inner RMS %.3f)",
+                chosen.mix.sigma_deg, chosen.mix.stay, chosen.lambda_motion, best);
+  return {chosen, note};
+}
+
 }  // namespace
 
 Metrics run_method(const Training& train, const std::vector<fitting::TrialData>& test,
                    const model::ModelSpec* given, const RunOptions& options_in) {
   RunOptions options = options_in;
   std::string tuned_note;
-  if (options.tune && !given && options.method == EvalMethod::default_model && options.natural) {
-    // Nested: score every candidate by the inner folds' mean RMS, keep the best.
-    // Candidates differ in the per-motion pull (a refit) and the mix (the same
-    // fitted maps), so each inner fold is fitted once per pull.
-    const auto folds = inner_folds(train, options.calibration_trial);
-    const auto grid =
-        options.tune_grid.empty() ? default_tune_grid(options.natural_options) : options.tune_grid;
-    std::vector<double> sum(grid.size(), 0.0);
-    for (const auto& [in_train, in_test] : folds) {
-      std::map<double, model::ModelSpec> by_pull;
-      for (std::size_t g = 0; g < grid.size(); ++g) {
-        auto it = by_pull.find(grid[g].lambda_motion);
-        if (it == by_pull.end())
-          it = by_pull
-                   .emplace(grid[g].lambda_motion,
-                            fitting::fit_natural(in_train.population, in_train.personal,
-                                                 fitting::sensor_recordings(in_train.calibration),
-                                                 options.fit, grid[g]))
-                   .first;
-        model::ModelSpec spec = it->second;
-        spec.mix = grid[g].mix;
-        spec.smooth = grid[g].smooth;
-        auto est = make_core_estimator(spec);
-        std::vector<std::string> names;
-        for (const auto& motion : spec.motions) names.push_back(motion.name);
-        sum[g] += evaluate(in_test, *est, spec.calibration, names, options.eval).overall.rms();
-      }
-    }
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t g = 0; g < grid.size(); ++g) {
-      const double score = folds.empty() ? 0 : sum[g] / static_cast<double>(folds.size());
-      if (score < best) {
-        best = score;
-        options.natural_options = grid[g];
-      }
-    }
-    char chosen[160];
-    std::snprintf(chosen, sizeof chosen,
-                  "mix-sigma %g mix-stay %g lambda-motion %g (inner RMS %.3f)",
-                  options.natural_options.mix.sigma_deg, options.natural_options.mix.stay,
-                  options.natural_options.lambda_motion, best);
-    tuned_note = chosen;
-  }
+  if (options.tune && !given && options.method == EvalMethod::default_model && options.natural)
+    std::tie(options.natural_options, tuned_note) = tune_natural(train, options);
   const std::vector<fitting::TrialData>& own =
       train.personal.empty() ? train.population : train.personal;
   model::ModelSpec fitted;
@@ -217,9 +227,7 @@ Metrics run_method(const Training& train, const std::vector<fitting::TrialData>&
     const model::ModelSpec spec = spec_for(options.method, fitted);
     est = options.reference ? make_reference_estimator(spec) : make_core_estimator(spec);
   }
-  std::vector<std::string> names;
-  for (const auto& motion : fitted.motions) names.push_back(motion.name);
-  Metrics m = evaluate(test, *est, fitted.calibration, names, options.eval);
+  Metrics m = evaluate(test, *est, fitted.calibration, motion_names(fitted), options.eval);
   m.tuned = tuned_note;
   return m;
 }
