@@ -22,7 +22,14 @@ int main(int argc, char** argv) {
   const bool natural = argc > 6 && std::string(argv[6]) == "natural";
   auto spec = test_models::curved_model(motions, points, 2);
   spec.clamp_cubics = clamp;
-  if (natural) spec = test_models::natural_variant(spec, 2);
+  if (natural) {
+    spec = test_models::natural_variant(spec, 2);
+    // The dearest path: the shipped filter settings with the open-hand reset,
+    // and square terms in every map (as a personal model has them).
+    spec.mix = {400.0, 0.9999, 0.15};
+    for (auto& m : spec.motions)
+      for (auto& row : m.map.w2) row.fill(0.5);
+  }
   const auto res = model::compile(spec);
   if (!res.ok()) {
     std::fprintf(stderr, "%s\n", res.errors.front().c_str());

@@ -18,7 +18,7 @@ if(NOT EXISTS "${GLOVEBRIDGE_MCU_MODEL}")
 endif()
 
 # The capacities reach every translation unit: the core's and ours must agree.
-add_compile_definitions(GLOVEBRIDGE_MAX_MOTIONS=4 GLOVEBRIDGE_MAX_POINTS=32)
+add_compile_definitions(GLOVEBRIDGE_MAX_MOTIONS=4 GLOVEBRIDGE_MAX_POINTS=32 GLOVEBRIDGE_MAP_SQUARES=0)
 # Per-function stack use (.su files beside the objects) for docs/PERFORMANCE.md.
 add_compile_options(-fstack-usage)
 set(top ${CMAKE_CURRENT_SOURCE_DIR}/../..)

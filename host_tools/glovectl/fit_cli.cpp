@@ -5,6 +5,15 @@
 #include "glovebridge/model/model_file.hpp"
 
 namespace glovebridge::glovectl {
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+}  // namespace
 
 void FitCli::add_to(CLI::App& cmd) {
   cmd.add_option("--data", data, "joint CSV file, or a folder of them")->required();
@@ -12,8 +21,9 @@ void FitCli::add_to(CLI::App& cmd) {
                  "choose and rename motion labels: label=motion,... (a bare label keeps its name; "
                  "labels not listed are left out)");
   cmd.add_option("--label-source", label_source,
-                 "where labels come from: the `motion` column, or the file name without S<k>_")
-      ->check(CLI::IsMember({"column", "file"}))
+                 "where labels come from: the `motion` column, the file name without S<k>_, or "
+                 "variant (motion/file: one trajectory per object, scored by motion)")
+      ->check(CLI::IsMember({"column", "file", "variant"}))
       ->capture_default_str();
   cmd.add_option("--points", points, "K, trajectory points per motion (2..64)")
       ->check(CLI::Range(2, fitting::kMaxPoints))
@@ -49,14 +59,20 @@ void FitCli::add_to(CLI::App& cmd) {
                  "natural: pull of each motion's map toward the pooled one")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd.add_option("--mix-sigma", natural.mix.sigma_deg,
-                 "natural: width of a motion's likelihood in degrees of distance")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd.add_option("--mix-stay", natural.mix.stay,
-                 "natural: per-frame probability that the motion stays the same")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  cmd.add_option("--mix-sigma", mix_sigma,
+                 "natural: width of a motion's likelihood in degrees of distance (default: " +
+                     num(natural.mix.sigma_deg) + ", a personal model " +
+                     num(natural.personal_mix.sigma_deg) + ")")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--mix-stay", mix_stay,
+                 "natural: per-frame probability that the motion stays the same (default: " +
+                     num(natural.mix.stay) + ")")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_option("--mix-reset", mix_reset,
+                 "natural: restart the motion belief while S is within this fraction of the "
+                 "grasp's extent of the open hand, 0: never (default: " +
+                     num(natural.mix.reset) + ")")
+      ->check(CLI::Range(0.0, 0.99));
   cmd.add_flag("--no-mix-filter", no_mix_filter,
                "natural: inverse-distance ratios (eq. 5) instead of the motion filter");
   cmd.add_option("--smooth-cutoff", natural.smooth.min_cutoff_hz,
@@ -71,6 +87,12 @@ void FitCli::add_to(CLI::App& cmd) {
                  "natural: frame rate of the glove the model is for, Hz (eval: --rate)")
       ->check(CLI::Range(1.0, 10000.0))
       ->capture_default_str();
+  cmd.add_flag("--variant-maps", natural.variant_maps,
+               "natural, with --label-source variant: a joint map per variant (default: one per "
+               "motion, shared by its variants)");
+  cmd.add_flag("--no-squares", no_squares,
+               "natural: no square terms in a personal model's joint maps (affine maps, as the "
+               "microcontroller build needs)");
   cmd.add_flag("--no-smooth", no_smooth, "natural: no smoothing of S");
   cmd.add_flag("--no-range", no_range, "natural: no joint ranges (+-180 degrees)");
 }
@@ -79,14 +101,22 @@ fitting::NaturalOptions FitCli::natural_options(double frame_rate_hz) const {
   fitting::NaturalOptions n = natural;
   if (frame_rate_hz > 0) n.smooth.rate_hz = frame_rate_hz;
   n.smooth.enabled = !no_smooth;
-  if (no_mix_filter) n.mix.sigma_deg = 0;
+  for (model::MixFilter* m : {&n.mix, &n.personal_mix}) {  // an option given sets both
+    if (mix_sigma) m->sigma_deg = *mix_sigma;
+    if (mix_stay) m->stay = *mix_stay;
+    if (mix_reset) m->reset = *mix_reset;
+  }
+  n.squares = !no_squares;
+  if (no_mix_filter) n.mix.sigma_deg = n.personal_mix.sigma_deg = 0;
   if (no_range) n.range_margin_deg = 1e6;  // every range is then the anatomical limit
   return n;
 }
 
 fitting::LabelOptions FitCli::labels() const {
   fitting::LabelOptions l;
-  l.source = label_source == "file" ? fitting::LabelSource::file : fitting::LabelSource::column;
+  l.source = label_source == "file"      ? fitting::LabelSource::file
+             : label_source == "variant" ? fitting::LabelSource::variant
+                                         : fitting::LabelSource::column;
   if (!motions.empty()) l.map = fitting::parse_motion_map(motions);
   return l;
 }
@@ -118,13 +148,17 @@ std::string FitCli::arguments() const {
   if (paper_model) return a + " --paper-model";
   char nat[256];
   std::snprintf(nat, sizeof nat,
-                " --lambda-pool %g --lambda-personal %g --lambda-motion %g --mix-sigma %g "
-                "--mix-stay %g --smooth-cutoff %g --smooth-beta %g --smooth-rate %g",
+                " --lambda-pool %g --lambda-personal %g --lambda-motion %g --smooth-cutoff %g "
+                "--smooth-beta %g --smooth-rate %g",
                 natural.lambda_pool, natural.lambda_personal, natural.lambda_motion,
-                natural.mix.sigma_deg, natural.mix.stay, natural.smooth.min_cutoff_hz,
-                natural.smooth.beta, natural.smooth.rate_hz);
+                natural.smooth.min_cutoff_hz, natural.smooth.beta, natural.smooth.rate_hz);
   a += nat;
+  if (mix_sigma) a += " --mix-sigma " + num(*mix_sigma);
+  if (mix_stay) a += " --mix-stay " + num(*mix_stay);
+  if (mix_reset) a += " --mix-reset " + num(*mix_reset);
+  if (natural.variant_maps) a += " --variant-maps";
   if (no_mix_filter) a += " --no-mix-filter";
+  if (no_squares) a += " --no-squares";
   if (no_smooth) a += " --no-smooth";
   if (no_range) a += " --no-range";
   return a;

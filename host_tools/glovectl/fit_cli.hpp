@@ -2,6 +2,7 @@
 // The options `fit` and `eval --cross-validate` share: which data, which
 // motions, and how a model is fitted from them.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "glovebridge/fitting/dataset.hpp"
@@ -25,6 +26,9 @@ struct FitCli {
   bool paper_model = false;
   fitting::NaturalOptions natural;
   bool no_smooth = false;
+  bool no_squares = false;
+  // Given: sets the mix of population and personal models alike.
+  std::optional<double> mix_sigma, mix_stay, mix_reset;
   bool no_mix_filter = false;
   bool no_range = false;
 

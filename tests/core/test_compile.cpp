@@ -26,6 +26,27 @@ TEST(Compile, RefusesMoreThanTheCoreHolds) {
   EXPECT_FALSE(model::compile(spec).ok());
 }
 
+TEST(Compile, OpenHandResetFromTheTrajectories) {
+  auto spec = test_models::natural_variant(test_models::curved_model(2, 8, 1), 1);
+  spec.motions[0].trajectory.front() = {0, 0, 0, 0, 0};
+  spec.motions[0].trajectory.back() = {35, 40, 0, 0, 0};
+  spec.motions[1].trajectory.front() = {10, 0, 0, 0, 0};
+  spec.motions[1].trajectory.back() = {5, 0, 0, 0, 120};
+  // Open hand (5, 0, 0, 0, 0); extent the mean of 50 and 120.
+  const auto open = model::open_hand(spec.motions);
+  EXPECT_DOUBLE_EQ(open.pose[0], 5);
+  EXPECT_DOUBLE_EQ(open.extent, 85);
+  auto res = model::compile(spec);
+  ASSERT_TRUE(res.ok());
+  EXPECT_EQ(res.model.mix.reset_d2, 0);  // no reset asked for
+  spec.mix.reset = 0.2;
+  res = model::compile(spec);
+  ASSERT_TRUE(res.ok());
+  EXPECT_EQ(res.model.mix.open[0].raw, 5 << 16);
+  EXPECT_EQ(res.model.mix.open[4].raw, 0);
+  EXPECT_NEAR(std::ldexp(static_cast<double>(res.model.mix.reset_d2), -32), 17.0 * 17.0, 1e-6);
+}
+
 TEST(Compile, SegmentsArePrecomputedFromThePoints) {
   const auto spec = test_models::curved_model(1, 5, 1);
   const auto res = model::compile(spec);

@@ -44,6 +44,25 @@ TEST(ModelFile, RoundTripsExactly) {
   EXPECT_TRUE(back.clamp_cubics);
 }
 
+TEST(ModelFile, NaturalPartsRoundTrip) {
+  // The mix's open-hand reset and square terms in the maps are written only
+  // when present, so an affine model without a reset reads as it always did.
+  auto spec = test_models::natural_variant(test_models::curved_model(2, 5, 4), 4);
+  const std::string affine = model::format_model(spec);
+  EXPECT_NE(affine.find("mix filter 20 0.94999999999999996\n"), std::string::npos);
+  spec.mix.reset = 0.15;
+  spec.motions[1].map.w2[3] = {0.5, -1.25, 0, 0, 2};
+  const std::string text = model::format_model(spec);
+  const auto back = model::parse_model(text, "x");
+  EXPECT_EQ(model::format_model(back), text);
+  EXPECT_DOUBLE_EQ(back.mix.reset, 0.15);
+  EXPECT_EQ(back.motions[1].map.w2[3], spec.motions[1].map.w2[3]);
+  EXPECT_TRUE(back.motions[1].map.has_squares());
+  EXPECT_FALSE(back.motions[0].map.has_squares());
+  const auto plain = model::parse_model(affine, "x");
+  EXPECT_EQ(plain.mix.reset, 0.0);
+}
+
 TEST(ModelFile, DefaultModelParsesAndHasItsFourMotions) {
   // Fitted from the West/Hogan recordings: one motion per label (PROVENANCE.md).
   const auto& spec = model::default_model();
@@ -89,9 +108,8 @@ struct BadCase {
 
 class ModelFileBad : public ::testing::TestWithParam<BadCase> {};
 
-TEST_P(ModelFileBad, IsRefusedWithLineAndReason) {
-  const BadCase& bc = GetParam();
-  std::string text = model::format_model(test_models::curved_model(2, 4, 3));
+// Edits `text` as the case says and expects the error to name the edited line.
+void expect_refused(const std::string& text, const BadCase& bc) {
   std::string body = reseal(text);
   const auto pos = body.find(bc.edit_from);
   ASSERT_NE(pos, std::string::npos) << bc.edit_from;
@@ -104,6 +122,29 @@ TEST_P(ModelFileBad, IsRefusedWithLineAndReason) {
   // The error names the line that was edited.
   EXPECT_NE(err.find("m.gbm:" + std::to_string(line) + ":"), std::string::npos) << err;
 }
+
+TEST_P(ModelFileBad, IsRefusedWithLineAndReason) {
+  expect_refused(model::format_model(test_models::curved_model(2, 4, 3)), GetParam());
+}
+
+class NaturalModelFileBad : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(NaturalModelFileBad, IsRefusedWithLineAndReason) {
+  expect_refused(
+      model::format_model(test_models::natural_variant(test_models::curved_model(2, 4, 3), 3)),
+      GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, NaturalModelFileBad,
+    ::testing::Values(BadCase{"mix filter 20 0.94999999999999996",
+                              "mix filter 20 0.94999999999999996 1.5", "RESET must be 0..1"},
+                      BadCase{"mix filter 20 0.94999999999999996",
+                              "mix filter 20 0.94999999999999996 0.1 2", "mix filter SIGMA"},
+                      BadCase{"map thumb_cmc ", "map thumb_cmc 1 ", "map JOINT BIAS"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      return "case" + std::to_string(info.index);
+    });
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ModelFileBad,

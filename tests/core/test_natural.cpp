@@ -26,6 +26,18 @@ core::Distances distances(std::initializer_list<double> deg) {
   return l;
 }
 
+// S far from any open hand: the filters below have no reset (reset_d2 0).
+const core::Sensors kFar{};
+
+// A natural-method model over curved trajectories, every joint's range lo..hi.
+model::ModelSpec natural_model(int motions, double lo, double hi) {
+  auto spec = test_models::curved_model(motions, 8, 1);
+  spec.method = model::Method::natural;
+  spec.angle_min.fill(lo);
+  spec.angle_max.fill(hi);
+  return spec;
+}
+
 std::int32_t sum(const core::Ratios& r, int n) {
   std::int32_t s = 0;
   for (int i = 0; i < n; ++i) s += r[i].raw;
@@ -52,7 +64,7 @@ TEST(MotionFilter, SumsToOneAndFollowsTheNearestMotion) {
   core::NaturalState st;
   core::Ratios r{};
   for (int k = 0; k < 50; ++k) {
-    core::filter_mix(p, distances({5, 30, 40}), 3, st, r);
+    core::filter_mix(p, distances({5, 30, 40}), kFar, 3, st, r);
     st.primed = true;
     ASSERT_EQ(sum(r, 3), 65536);
   }
@@ -67,18 +79,60 @@ TEST(MotionFilter, OneOddFrameDoesNotFlipTheMotion) {
   core::NaturalState st;
   core::Ratios r{};
   for (int k = 0; k < 100; ++k) {
-    core::filter_mix(p, distances({3, 12}), 2, st, r);
+    core::filter_mix(p, distances({3, 12}), kFar, 2, st, r);
     st.primed = true;
   }
-  core::filter_mix(p, distances({12, 3}), 2, st, r);
+  core::filter_mix(p, distances({12, 3}), kFar, 2, st, r);
   EXPECT_GT(r[0].raw, r[1].raw) << "one odd frame flipped the motion";
   int frames = 1;
   while (r[1].raw <= r[0].raw && frames < 100) {
-    core::filter_mix(p, distances({12, 3}), 2, st, r);
+    core::filter_mix(p, distances({12, 3}), kFar, 2, st, r);
     ++frames;
   }
   EXPECT_LE(frames, 10);
   EXPECT_GE(frames, 2);
+}
+
+TEST(MotionFilter, OpenHandRestartsAStickyBelief) {
+  // stay 0.9999: after a long grasp of motion 0 the belief hardly moves when
+  // the next grasp (motion 1) starts, unless the hand passes the open pose.
+  core::MixFilter p{q(20),
+                    core::Fixed<30>::from_raw(static_cast<std::int32_t>(0.9999 * (1 << 30)))};
+  p.open = {q(10), q(10), q(10), q(10), q(10)};
+  p.reset_d2 = std::int64_t{25} << 32;  // radius 5 degrees
+  const core::Sensors closed = {q(100), q(120), q(130), q(120), q(100)};
+  core::Sensors open = p.open;
+  open[2] = q(13);  // 3 degrees from the open pose: inside the radius
+  core::Sensors edge = p.open;
+  edge[0] = q(15.5);  // 5.5 degrees: outside
+  EXPECT_TRUE(core::hand_open(p, open));
+  EXPECT_FALSE(core::hand_open(p, edge));
+  EXPECT_FALSE(core::hand_open(p, closed));
+  auto frames_to_switch = [&](bool pass_open) {
+    core::NaturalState st;
+    core::Ratios r{};
+    for (int k = 0; k < 500; ++k) {
+      core::filter_mix(p, distances({10, 20}), closed, 2, st, r);
+      st.primed = true;
+    }
+    if (pass_open) {
+      core::filter_mix(p, distances({2, 2}), open, 2, st, r);
+      EXPECT_EQ(r[0].raw, 32768) << "the open hand restarts from an even belief";
+      EXPECT_EQ(r[1].raw, 32768);
+    }
+    int frames = 0;
+    do {
+      core::filter_mix(p, distances({20, 10}), closed, 2, st, r);
+      ++frames;
+    } while (r[1].raw <= r[0].raw && frames < 1000);
+    return frames;
+  };
+  const int with_reset = frames_to_switch(true);
+  const int without = frames_to_switch(false);
+  EXPECT_LE(with_reset, 2);
+  EXPECT_GT(without, 10 * with_reset) << "the contrast that makes the reset matter";
+  p.reset_d2 = 0;  // no reset: the open pose is a frame like any other
+  EXPECT_FALSE(core::hand_open(p, open));
 }
 
 TEST(MotionFilter, InverseDistanceWouldFlipAtOnce) {
@@ -130,18 +184,34 @@ TEST(Smoothing, StillHandIsQuietAndAStepIsFollowed) {
   EXPECT_LE(frames, 3) << "reached " << out;
 }
 
+TEST(JointMap, SquareTermsAddToTheAffineMap) {
+  // angle_j = 10 + j * (S_index / 100)^2 - 0.5 (S_little / 100)^2, nothing else.
+  auto spec = natural_model(1, -100, 300);
+  for (int j = 0; j < model::kJoints; ++j) {
+    spec.motions[0].map.w[j] = {};
+    spec.motions[0].map.bias[j] = 10;
+    spec.motions[0].map.w2[j] = {0, static_cast<double>(j), 0, 0, -0.5};
+  }
+  const auto res = model::compile(spec);
+  ASSERT_TRUE(res.ok());
+  core::Estimator est(res.model);
+  core::Output out;
+  for (const core::Counts& c :
+       {core::Counts{2000, 3000, 100, 900, 4000}, core::Counts{0, 500, 2600, 1200, 50}}) {
+    est.step(c, out);
+    const double si = out.s[1].raw / 65536.0 / 100, sl = out.s[4].raw / 65536.0 / 100;
+    for (int j = 0; j < model::kJoints; ++j)
+      EXPECT_NEAR(out.angle[j].raw / 65536.0, 10 + j * si * si - 0.5 * sl * sl, 2e-3) << j;
+  }
+}
+
 TEST(JointMap, RangesHoldEveryJointAndFlagIt) {
-  auto spec = test_models::curved_model(2, 8, 1);
-  spec.method = model::Method::natural;
+  auto spec = natural_model(2, -10, 100);
   for (auto& m : spec.motions)
     for (int j = 0; j < model::kJoints; ++j) {
       m.map.w[j] = {2, 2, 2, 2, 2};  // far beyond any joint at a full fist
       m.map.bias[j] = 0;
     }
-  for (int j = 0; j < model::kJoints; ++j) {
-    spec.angle_min[j] = -10;
-    spec.angle_max[j] = 100;
-  }
   const auto res = model::compile(spec);
   ASSERT_TRUE(res.ok());
   core::Estimator est(res.model);

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "glovebridge/core/estimator.hpp"
+#include "glovebridge/core/natural.hpp"
 #include "glovebridge/model/compile.hpp"
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/reference/reference_estimator.hpp"
@@ -28,29 +29,35 @@ constexpr double kSensorTolDeg = 0.01;
 struct Worst {
   double angle = 0, ratio = 0;
   long frames = 0;
+  long open_frames = 0;  // frames on which the open-hand reset restarted the belief
 };
 
 // The core and the reference step in lockstep: the natural method's filters
 // carry state from frame to frame in both.
-void compare(core::Estimator& est, reference::Tracker& tracker, const core::Counts& c, Worst& w) {
+core::Output compare(core::Estimator& est, reference::Tracker& tracker, const core::Counts& c,
+                     Worst& w) {
   core::Output out;
   est.step(c, out);
   const auto ref = tracker.step(c);
-  ASSERT_EQ(out.motion_count, ref.motion_count);
+  if (out.motion_count != ref.motion_count) {
+    ADD_FAILURE() << "motion count " << out.motion_count << " against " << ref.motion_count;
+    return out;
+  }
   for (int f = 0; f < model::kFingers; ++f)
-    ASSERT_NEAR(out.s[f].raw / 65536.0, ref.s[f], kSensorTolDeg) << "S of finger " << f;
+    EXPECT_NEAR(out.s[f].raw / 65536.0, ref.s[f], kSensorTolDeg) << "S of finger " << f;
   for (int j = 0; j < model::kJoints; ++j) {
     const double e = std::fabs(out.angle[j].raw / 65536.0 - ref.angle_deg[j]);
     w.angle = std::max(w.angle, e);
-    ASSERT_LE(e, kAngleTolDeg) << "joint " << model::kJointNames[j] << " counts " << c[0] << ","
+    EXPECT_LE(e, kAngleTolDeg) << "joint " << model::kJointNames[j] << " counts " << c[0] << ","
                                << c[1] << "," << c[2] << "," << c[3] << "," << c[4];
   }
   for (int p = 0; p < ref.motion_count; ++p) {
     const double e = std::fabs(out.ratio[p].raw / 65536.0 - ref.ratio[p]);
     w.ratio = std::max(w.ratio, e);
-    ASSERT_LE(e, kRatioTol) << "ratio " << p;
+    EXPECT_LE(e, kRatioTol) << "ratio " << p;
   }
   ++w.frames;
+  return out;
 }
 
 // Core and reference in lockstep over n frames that `next` draws from rng.
@@ -62,8 +69,9 @@ void run_frames(const model::ModelSpec& spec, int n, unsigned seed, Worst& w, Ne
   reference::Tracker tracker(spec);
   std::mt19937 rng(seed);
   for (int i = 0; i < n; ++i) {
-    compare(est, tracker, next(rng), w);
-    if (::testing::Test::HasFatalFailure()) return;
+    const core::Output out = compare(est, tracker, next(rng), w);
+    if (::testing::Test::HasFailure()) return;
+    if (core::hand_open(res.model.mix, out.s)) ++w.open_frames;
   }
 }
 
@@ -118,8 +126,31 @@ TEST(ReferenceMatch, NaturalMethodFrames) {
   }
   random_walk_frames(test_models::natural_variant(test_models::curved_model(8, 64, 7), 7), 5000, 7,
                      w);
+  // Square terms in every map (a personal model's), the first filter above.
+  auto squares = test_models::natural_variant(test_models::curved_model(3, 32, 5), 5);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> q(-0.5, 0.5);
+  for (auto& m : squares.motions)
+    for (auto& row : m.map.w2)
+      for (double& v : row) v = q(rng);
+  random_walk_frames(squares, 5000, 9, w);
+  // The shipped model with a sticky filter and the open-hand reset; the
+  // radius is most of the grasp's extent, so the walk crosses it often. (Not the
+  // random maps above: they disagree by 1000 degrees at the range's ends, where
+  // one Q16 step of a ratio is worth 0.015 degrees, and a sticky filter holds
+  // ratios between 0 and 1 there for longer than the filter above.)
+  auto sticky = model::default_model();
+  sticky.mix = {200.0, 0.9999, 0.9};
+  Worst reset;
+  random_walk_frames(sticky, 10000, 8, reset);
+  EXPECT_GT(reset.open_frames, 500) << "the walk must cross the reset radius to test it";
+  EXPECT_LT(reset.open_frames, 9500);
+  w.frames += reset.frames;
+  w.angle = std::max(w.angle, reset.angle);
+  w.ratio = std::max(w.ratio, reset.ratio);
   std::cout << "natural-method frames: " << w.frames << ", worst angle error " << w.angle
-            << " deg, worst ratio error " << w.ratio << "\n";
+            << " deg, worst ratio error " << w.ratio << "; open-hand resets " << reset.open_frames
+            << " of " << reset.frames << " frames\n";
   EXPECT_GE(w.frames, 30000);
 }
 

@@ -148,6 +148,65 @@ TEST(CrossValidate, OneFoldPerSubjectAndEveryFrameOnce) {
   EXPECT_THROW(cross_validate_subjects(one, o), std::invalid_argument);
 }
 
+// Says the same mix on every frame and counts the resets.
+class FixedMix : public FrameEstimator {
+ public:
+  explicit FixedMix(std::vector<double> ratio) : ratio_(std::move(ratio)) {}
+  void reset() override { ++resets; }
+  void step(const sim::CountVector&, Prediction& out) override {
+    out = {};
+    out.motion_count = static_cast<int>(ratio_.size());
+    for (std::size_t i = 0; i < ratio_.size(); ++i) out.ratio[i] = ratio_[i];
+  }
+  int resets = 0;
+
+ private:
+  std::vector<double> ratio_;
+};
+
+fitting::TrialData still_trial(const std::string& subject, const std::string& motion, int number) {
+  fitting::TrialData t;
+  t.subject = subject;
+  t.motion = motion;
+  t.number = number;
+  t.origin = subject + "_" + motion + ":" + std::to_string(number);
+  for (int k = 0; k < 20; ++k) {
+    t.t.push_back(0.01 * k);
+    t.joints.push_back(fitting::Joints{});
+  }
+  return t;
+}
+
+TEST(Evaluate, VariantsScoreAsTheirKeyMotion) {
+  // pinch has the largest single ratio, but grip's two variants together have
+  // more: the dominant motion is grip, and the scores are by key motion.
+  FixedMix est({0.3, 0.3, 0.4});
+  const std::vector<std::string> names = {"grip/box", "grip/can", "pinch"};
+  const std::vector<fitting::TrialData> trials = {still_trial("S1", "grip/can", 1),
+                                                  still_trial("S1", "pinch/pen", 2)};
+  const Metrics m = evaluate(trials, est, fitting::FitOptions::default_calibration(), names, {});
+  ASSERT_EQ(m.dominant_by_motion.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.dominant_by_motion.at("grip").share(), 1.0);
+  EXPECT_DOUBLE_EQ(m.dominant_by_motion.at("pinch").share(), 0.0);
+  EXPECT_EQ(m.motion.count("grip/can"), 0u);
+  EXPECT_EQ(m.motion.count("grip"), 1u);
+}
+
+TEST(Evaluate, ContinuousPlaybackResetsOnlyBetweenSubjects) {
+  const std::vector<fitting::TrialData> trials = {
+      still_trial("S1", "a", 2), still_trial("S2", "a", 1), still_trial("S1", "b", 1)};
+  const auto cal = fitting::FitOptions::default_calibration();
+  FixedMix apart({1.0});
+  evaluate(trials, apart, cal, {"a"}, {});
+  EXPECT_EQ(apart.resets, 3);  // every trial afresh
+  EvalOptions session;
+  session.continuous = true;
+  FixedMix together({1.0});
+  const Metrics m = evaluate(trials, together, cal, {"a"}, session);
+  EXPECT_EQ(together.resets, 2);  // S1's two trials back to back, then S2
+  EXPECT_EQ(m.frames, 60);        // every frame still scored once
+}
+
 TEST(Methods, NamesRoundTripAndSpecsFollowThePaper) {
   for (const auto& name : method_names()) {
     const auto m = parse_method(name);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
 #include "glovebridge/model/model_file.hpp"
@@ -48,6 +50,18 @@ TEST(LoadTrials, LabelsChosenMappedAndFromFileNames) {
   by_file.source = LabelSource::file;
   const auto files = load_trials(dir.str(), by_file);
   for (const auto& t : files) EXPECT_EQ(t.motion, "box");
+
+  // Variants: the column's motion (after the map), the file's object after '/'.
+  LabelOptions variants;
+  variants.source = LabelSource::variant;
+  variants.map = parse_motion_map("grip=power,point");
+  const auto v = load_trials(dir.str(), variants);
+  ASSERT_EQ(v.size(), 8u);
+  std::set<std::string> names;
+  for (const auto& t : v) names.insert(t.motion);
+  EXPECT_EQ(names, (std::set<std::string>{"power/box", "point/box"}));
+  EXPECT_EQ(model::key_motion("power/box"), "power");
+  EXPECT_EQ(model::key_motion("power"), "power");
 }
 
 TEST(Fit, AverageTrajectoryIgnoresTrialDuration) {

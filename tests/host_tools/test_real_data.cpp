@@ -67,6 +67,7 @@ TEST_F(RealData, ShippedDefaultModelIsTheRefit) {
   }
   expect_close(shipped.mix.sigma_deg, refit.mix.sigma_deg, "mix sigma");
   expect_close(shipped.mix.stay, refit.mix.stay, "mix stay");
+  expect_close(shipped.mix.reset, refit.mix.reset, "mix reset");
   EXPECT_EQ(shipped.smooth.enabled, refit.smooth.enabled);
   expect_close(shipped.smooth.beta, refit.smooth.beta, "smoothing beta");
   expect_close(shipped.smooth.min_cutoff_hz, refit.smooth.min_cutoff_hz, "smoothing cut-off");

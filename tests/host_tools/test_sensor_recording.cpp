@@ -113,5 +113,28 @@ TEST(SensorTrajectory, ACalibrationReplacesOnlyItsMotionsTrajectory) {
   EXPECT_THROW(fit_natural(trials, {}, {mine}, o, {}), std::invalid_argument);
 }
 
+TEST(NaturalFit, SquareTermsOnlyInAPersonalModel) {
+  // The synthetic joints are cubic in S: a personal model's maps take the
+  // curvature; other people's model stays affine (and so fits the MCU build),
+  // and --no-squares keeps a personal one affine too.
+  TempDir dir("squares");
+  testing::write_recording(dir.file("S1_a.csv"), testing::two_motions(), 2, 80, 1.0, 5);
+  testing::write_recording(dir.file("S2_a.csv"), testing::two_motions(), 2, 80, 1.0, 6);
+  std::vector<TrialData> others, mine;
+  for (const auto& t : load_trials(dir.str(), {})) (t.subject == "S1" ? others : mine).push_back(t);
+  FitOptions o;
+  o.points = 8;
+  const auto population = fit_natural(others, {}, {}, o, {});
+  for (const auto& m : population.motions) EXPECT_FALSE(m.map.has_squares()) << m.name;
+  const auto personal = fit_natural(others, mine, {}, o, {});
+  for (const auto& m : personal.motions) EXPECT_TRUE(m.map.has_squares()) << m.name;
+  EXPECT_EQ(personal.mix.sigma_deg, NaturalOptions{}.personal_mix.sigma_deg);
+  EXPECT_EQ(population.mix.sigma_deg, NaturalOptions{}.mix.sigma_deg);
+  NaturalOptions affine;
+  affine.squares = false;
+  for (const auto& m : fit_natural(others, mine, {}, o, affine).motions)
+    EXPECT_FALSE(m.map.has_squares()) << m.name;
+}
+
 }  // namespace
 }  // namespace glovebridge::fitting

@@ -43,7 +43,7 @@ void Estimator::run_natural(Output& out) {
   for (int p = 0; p < m.motion_count; ++p)
     out.distance[p] = distance_to_motion(m.motion[p], out.s, m.distance);
   if (m.mix.sigma.raw > 0)
-    filter_mix(m.mix, out.distance, m.motion_count, state_, out.ratio);
+    filter_mix(m.mix, out.distance, out.s, m.motion_count, state_, out.ratio);
   else
     mix_ratios(out.distance, m.motion_count, out.ratio);
   if (map_joints(m, out.ratio, out.s, out.angle)) out.flags |= kFlagRangeClamped;

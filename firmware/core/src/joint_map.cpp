@@ -2,24 +2,57 @@
 
 namespace glovebridge::core {
 
+// One motion's map at one joint, in Q16 degrees: bias Q16 << 16 and w Q16 *
+// S Q16 are Q32; |w| <= 64 and |S| <= 512 keep each product below 2^47,
+// |w2| <= 1024 keeps w2 * sq below 2^47, and the sum of eleven stays below
+// 2^51. The sums run in the same order in both builds below, so they agree
+// bit for bit (firmware/mcu's check).
 bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) {
   bool held = false;
-  for (int j = 0; j < kJoints; ++j) {
-    std::int64_t acc = 0;  // sum of ratio Q16 * angle Q16: Q32
-    for (int p = 0; p < m.motion_count; ++p) {
-      if (r[p].raw == 0) continue;
-      const JointMap& map = m.map[p];
-      // bias Q16 << 16 and w Q16 * S Q16 are Q32; |w| <= 64 and |S| <= 512 keep
-      // each product below 2^47 and the sum of six below 2^50.
-      std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
-      for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * s[f].raw;
-      acc += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
-    }
-    // The ratios sum to 1, so acc / 2^16 lies between the motions' angles.
+  auto finish = [&](int j, std::int64_t acc) {
+    // acc: ratio Q16 * angle Q16 summed over the motions, Q32. The ratios sum
+    // to 1, so acc / 2^16 lies between the motions' angles.
     const Q16 v = Q16::from_raw(saturate32(round_shift(acc, 16)));
     const Q16 c = clamp(v, m.angle_min[j], m.angle_max[j]);
     held |= c != v;
     out[j] = c;
+  };
+  if constexpr (kMapSquares) {
+    // Motion by motion, so each map is read once and in order, with S and
+    // (S / 100)^2 (Q16, below 2^21 for |S| <= 512) in registers: 5 motions
+    // with square terms fit the 10,000-instruction budget.
+    std::array<std::int32_t, kFingers> x{}, sq{};
+    for (int f = 0; f < kFingers; ++f) {
+      x[f] = s[f].raw;
+      const std::int64_t h = x[f] / 100;
+      sq[f] = static_cast<std::int32_t>(round_shift(h * h, 16));
+    }
+    std::array<std::int64_t, kJoints> acc{};
+    for (int p = 0; p < m.motion_count; ++p) {
+      if (r[p].raw == 0) continue;
+      const JointMap& map = m.map[p];
+      for (int j = 0; j < kJoints; ++j) {
+        std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
+        for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * x[f];
+        for (int f = 0; f < kFingers; ++f) a += std::int64_t{m.square[p][j][f].raw} * sq[f];
+        acc[j] += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
+      }
+    }
+    for (int j = 0; j < kJoints; ++j) finish(j, acc[j]);
+  } else {
+    // Affine maps only (the microcontroller's build): joint by joint, the
+    // smaller code and stack.
+    for (int j = 0; j < kJoints; ++j) {
+      std::int64_t acc = 0;
+      for (int p = 0; p < m.motion_count; ++p) {
+        if (r[p].raw == 0) continue;
+        const JointMap& map = m.map[p];
+        std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
+        for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * s[f].raw;
+        acc += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
+      }
+      finish(j, acc);
+    }
   }
   return held;
 }

@@ -3,11 +3,25 @@
 
 namespace glovebridge::core {
 
-void filter_mix(const MixFilter& p, const Distances& l, int count, NaturalState& st, Ratios& r) {
+bool hand_open(const MixFilter& p, const Sensors& s) {
+  if (p.reset_d2 <= 0) return false;
+  // S is clamped to the sensor limit (512 deg) and model::compile holds the
+  // open hand inside it: each difference is below 2^26 in Q16, five squares
+  // below 2^55.
+  std::int64_t d2 = 0;
+  for (int f = 0; f < kFingers; ++f) {
+    const std::int64_t d = std::int64_t{s[f].raw} - p.open[f].raw;
+    d2 += d * d;
+  }
+  return d2 < p.reset_d2;
+}
+
+void filter_mix(const MixFilter& p, const Distances& l, const Sensors& s, int count,
+                NaturalState& st, Ratios& r) {
   r = Ratios{};
   if (count <= 0) return;
   constexpr std::int64_t kOne30 = std::int64_t{1} << 30;
-  if (!st.primed) {
+  if (!st.primed || hand_open(p, s)) {
     st.belief = {};
     for (int q = 0; q < count; ++q) st.belief[q] = static_cast<std::int32_t>(kOne30 / count);
   }
@@ -27,7 +41,10 @@ void filter_mix(const MixFilter& p, const Distances& l, int count, NaturalState&
   std::uint64_t sum = 0;
   for (int q = 0; q < count; ++q) {
     // x = (l2 - l2_min) / (2 sigma^2) in Q16; the likelihood e^-x in Q30.
-    const std::int64_t x = (l2[q] - l2_min) / two_var;
+    // Rounded, not truncated: with stay near 1 the belief remembers about
+    // 1 / (1 - stay) frames, and a bias of one LSB on every frame would add up
+    // over that memory; rounding errors of either sign do not.
+    const std::int64_t x = (l2[q] - l2_min + two_var / 2) / two_var;
     const std::uint32_t like =
         exp_neg_q30(x > UINT32_MAX ? UINT32_MAX : static_cast<std::uint32_t>(x));
     const std::int64_t b = st.belief[q];

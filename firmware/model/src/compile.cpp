@@ -96,7 +96,14 @@ CompileResult compile(const ModelSpec& spec) {
       m.map[p].bias[j] = qz.q16(src.map.bias[j], 4096.0, what + " bias");
       for (int f = 0; f < kFingers; ++f)
         m.map[p].w[j][f] = qz.q16(src.map.w[j][f], 64.0, what + " w " + kFingerNames[f]);
+      if constexpr (core::kMapSquares)
+        for (int f = 0; f < kFingers; ++f)
+          m.square[p][j][f] = qz.q16(src.map.w2[j][f], 1024.0, what + " q " + kFingerNames[f]);
     }
+    if (!core::kMapSquares && src.map.has_squares())
+      res.errors.push_back("motion " + src.name +
+                           ": its map has square terms, which this build of the core leaves out "
+                           "(GLOVEBRIDGE_MAP_SQUARES=0)");
   }
   for (int j = 0; j < kJoints; ++j) {
     m.angle_min[j] = qz.q16(spec.angle_min[j], 4096.0, std::string("range min ") + kJointNames[j]);
@@ -109,6 +116,15 @@ CompileResult compile(const ModelSpec& spec) {
                            " is outside 0.01..512 degrees");
     m.mix.sigma = qz.q16(spec.mix.sigma_deg, 512.0, "mix sigma");
     m.mix.stay = core::Fixed<30>::from_raw(qz.q(spec.mix.stay, 30, 1.0, "mix stay"));
+    if (spec.mix.reset > 0) {
+      const OpenHand open = open_hand(spec.motions);
+      for (int f = 0; f < kFingers; ++f)
+        m.mix.open[f] = qz.q16(open.pose[f], core::kSensorLimitDeg,
+                               std::string("open hand ") + kFingerNames[f]);
+      // Q32 deg^2, as the core's (S - open)^2 sums; radius <= 4096 deg.
+      const double radius = std::fmin(spec.mix.reset * open.extent, 4096.0);
+      m.mix.reset_d2 = static_cast<std::int64_t>(std::llround(std::ldexp(radius * radius, 32)));
+    }
   }
   if (spec.smooth.enabled) {
     const Smoothing& sm = spec.smooth;

@@ -149,13 +149,15 @@ ModelSpec Parser::parse(const std::string& text) {
       if (!(spec.angle_min[j] < spec.angle_max[j])) fail("MIN must be below MAX");
       have_range[j] = true;
     } else if (kw == "mix") {
-      expect_count(t, 4, "mix filter SIGMA STAY");
+      if (t.size() != 5) expect_count(t, 4, "mix filter SIGMA STAY [RESET]");
       if (have_mix) fail("mix given twice");
       if (t[1] != "filter") fail("mix kind must be filter");
       spec.mix.sigma_deg = number(t[2]);
       spec.mix.stay = number(t[3]);
       if (!(spec.mix.sigma_deg > 0)) fail("SIGMA must be above 0 degrees");
       if (!(spec.mix.stay >= 0 && spec.mix.stay <= 1)) fail("STAY must be 0..1");
+      spec.mix.reset = t.size() == 5 ? number(t[4]) : 0.0;
+      if (!(spec.mix.reset >= 0 && spec.mix.reset < 1)) fail("RESET must be 0..1 (below 1)");
       have_mix = true;
     } else if (kw == "smooth") {
       expect_count(t, 5, "smooth RATE_HZ MIN_CUTOFF_HZ BETA D_CUTOFF_HZ");
@@ -222,11 +224,16 @@ ModelSpec Parser::parse(const std::string& text) {
       have_map = {};
     } else if (kw == "map") {
       if (motion == nullptr) fail("'map' outside a motion");
-      expect_count(t, 3 + kFingers, "map JOINT BIAS W_THUMB W_INDEX W_MIDDLE W_RING W_LITTLE");
+      if (t.size() != 3 + 2 * kFingers)
+        expect_count(
+            t, 3 + kFingers,
+            "map JOINT BIAS W_THUMB W_INDEX W_MIDDLE W_RING W_LITTLE [Q_THUMB .. Q_LITTLE]");
       int j = joint(t[1]);
       if (have_map[j]) fail("map for " + t[1] + " given twice");
       motion->map.bias[j] = number(t[2]);
       for (int f = 0; f < kFingers; ++f) motion->map.w[j][f] = number(t[3 + f]);
+      if (t.size() == 3 + 2 * kFingers)
+        for (int f = 0; f < kFingers; ++f) motion->map.w2[j][f] = number(t[3 + kFingers + f]);
       have_map[j] = true;
     } else if (kw == "point") {
       if (motion == nullptr) fail("'point' outside a motion");
@@ -354,8 +361,11 @@ std::string format_model(const ModelSpec& spec) {
     for (int j = 0; j < kJoints; ++j)
       o << "range " << kJointNames[j] << " " << num(spec.angle_min[j]) << " "
         << num(spec.angle_max[j]) << "\n";
-    if (spec.mix.sigma_deg > 0)
-      o << "mix filter " << num(spec.mix.sigma_deg) << " " << num(spec.mix.stay) << "\n";
+    if (spec.mix.sigma_deg > 0) {
+      o << "mix filter " << num(spec.mix.sigma_deg) << " " << num(spec.mix.stay);
+      if (spec.mix.reset > 0) o << " " << num(spec.mix.reset);
+      o << "\n";
+    }
     if (spec.smooth.enabled)
       o << "smooth " << num(spec.smooth.rate_hz) << " " << num(spec.smooth.min_cutoff_hz) << " "
         << num(spec.smooth.beta) << " " << num(spec.smooth.d_cutoff_hz) << "\n";
@@ -378,6 +388,8 @@ std::string format_model(const ModelSpec& spec) {
       for (int j = 0; j < kJoints; ++j) {
         o << "map " << kJointNames[j] << " " << num(m.map.bias[j]);
         for (double w : m.map.w[j]) o << " " << num(w);
+        if (m.map.has_squares())
+          for (double w : m.map.w2[j]) o << " " << num(w);
         o << "\n";
       }
     o << "end\n";

@@ -152,7 +152,8 @@ Angles map_joints(const model::ModelSpec& spec, const std::array<double, kMaxMot
     for (std::size_t p = 0; p < spec.motions.size(); ++p) {
       const model::JointMap& m = spec.motions[p].map;
       double v = m.bias[j];
-      for (int f = 0; f < model::kFingers; ++f) v += m.w[j][f] * s[f];
+      for (int f = 0; f < model::kFingers; ++f)
+        v += m.w[j][f] * s[f] + m.w2[j][f] * (s[f] / 100) * (s[f] / 100);
       sum += r[p] * v;
     }
     a[j] = std::clamp(sum, spec.angle_min[j], spec.angle_max[j]);
@@ -197,7 +198,10 @@ Output Tracker::step_sensors(const Sensors& s_in) {
   const std::array<double, kMaxMotions> l = motion_distances(spec_, out.s);
   out.motion_count = n;
   if (spec_.mix.sigma_deg > 0) {
-    if (!primed_) {
+    double open_d2 = 0;  // the open-hand reset (core/src/mix_filter.cpp)
+    for (int f = 0; f < model::kFingers; ++f) open_d2 += std::pow(out.s[f] - open_.pose[f], 2);
+    const double radius = spec_.mix.reset * open_.extent;
+    if (!primed_ || (spec_.mix.reset > 0 && open_d2 < radius * radius)) {
       belief_ = {};
       for (int p = 0; p < n; ++p) belief_[p] = 1.0 / n;
     }

@@ -3,7 +3,7 @@
 # new user (leave-one-subject-out with a user calibration from trial 1, scored
 # on trials 2-4), personal models (leave-one-trial-out within each subject),
 # ablations, and the still-hand / movement response. One JSON per run in OUT,
-# Markdown tables on stdout. About 5 minutes on this 2-core machine.
+# Markdown tables on stdout. About 25 minutes on this 2-core machine.
 #
 #   host_tools/evaluation/scripts/natural_table.sh [GLOVECTL] [DATA] [OUT]
 set -euo pipefail
@@ -23,32 +23,62 @@ run() {  # name, then glovectl eval arguments
   fi
 }
 
-new_user=(--cross-validate subject --calibration-trial 1)
+# Issue 8's protocols. Motions come from the `motion` column with each object
+# as a variant of its motion (--label-source variant: the harness tied and
+# untied are two trajectories of `harness`), and every score is by motion.
+new_user=(--cross-validate subject --calibration-trial 1 --label-source variant)
+personal=(--cross-validate trial --label-source variant)
+jobs=()
+batch() {  # runs its jobs two at a time (the machine has two cores)
+  local n=0
+  for job in "${jobs[@]}"; do
+    eval "run $job" &
+    n=$((n + 1))
+    if [ $((n % 2)) -eq 0 ]; then wait; fi
+  done
+  wait
+  jobs=()
+}
 for noise in 0 2; do
   for method in baseline linear paper default; do
-    run "user-$method-noise$noise" --method "$method" --noise "$noise" "${new_user[@]}"
+    jobs+=("user-$method-noise$noise --method $method --noise $noise ${new_user[*]}")
   done
   for method in linear paper default; do
-    run "personal-$method-noise$noise" --method "$method" --noise "$noise" --cross-validate trial
+    jobs+=("personal-$method-noise$noise --method $method --noise $noise ${personal[*]}")
   done
 done
-# Nested cross-validation of the mix and map settings (about 10 minutes).
-run user-default-tuned --method default --tune "${new_user[@]}"
-run personal-default-tuned --method default --tune --cross-validate trial
+# Nested cross-validation (the grid of default_tune_grid), by the inner RMS
+# and by the inner share of late frames naming the wrong motion.
+jobs+=("user-default-tuned --method default --tune ${new_user[*]}")
+jobs+=("personal-default-tuned --method default --tune ${personal[*]}")
+jobs+=("user-default-tuned-dominant --method default --tune --tune-by dominant ${new_user[*]}")
+jobs+=("personal-default-tuned-dominant --method default --tune --tune-by dominant ${personal[*]}")
+# A session: each subject's trials back to back without a reset.
+jobs+=("user-default-continuous --method default --continuous ${new_user[*]}")
+jobs+=("personal-default-continuous --method default --continuous ${personal[*]}")
+jobs+=("user-default-tuned-dominant-continuous --method default --tune --tune-by dominant --continuous ${new_user[*]}")
 # Without the user calibration (the population's trajectories), every trial scored.
-run user-default-nocal --method default --cross-validate subject
-run user-linear-nocal --method linear --cross-validate subject
+jobs+=("user-default-nocal --method default --cross-validate subject --label-source variant")
+jobs+=("user-linear-nocal --method linear --cross-validate subject")
 # Ablations: what each part adds (no noise; smoothing also with 2 degrees).
 for p in user personal; do
-  if [ "$p" = user ]; then cv=("${new_user[@]}"); else cv=(--cross-validate trial); fi
-  run "$p-no-smooth" --method default --no-smooth "${cv[@]}"
-  run "$p-no-smooth-noise2" --method default --no-smooth --noise 2 "${cv[@]}"
-  run "$p-no-mix-filter" --method default --no-mix-filter "${cv[@]}"
-  run "$p-no-range" --method default --no-range "${cv[@]}"
-  run "$p-one-map" --method default --lambda-motion 1e6 "${cv[@]}"
-  run "$p-file-labels" --method default --label-source file "${cv[@]}"
-  run "$p-reference" --method default --reference "${cv[@]}"
+  if [ "$p" = user ]; then cv="${new_user[*]}"; else cv="${personal[*]}"; fi
+  jobs+=("$p-no-smooth --method default --no-smooth $cv")
+  jobs+=("$p-no-smooth-noise2 --method default --no-smooth --noise 2 $cv")
+  jobs+=("$p-no-mix-filter --method default --no-mix-filter $cv")
+  jobs+=("$p-no-range --method default --no-range $cv")
+  jobs+=("$p-one-map --method default --lambda-motion 1e6 $cv")
+  jobs+=("$p-no-reset --method default --mix-reset 0 $cv")
+  jobs+=("$p-no-reset-continuous --method default --mix-reset 0 --continuous $cv")
+  jobs+=("$p-fast-filter --method default --mix-sigma 50 --mix-stay 0.99 --mix-reset 0 $cv")
+  jobs+=("$p-fast-filter-continuous --method default --mix-sigma 50 --mix-stay 0.99 --mix-reset 0 --continuous $cv")
+  jobs+=("$p-no-squares --method default --no-squares $cv")
+  jobs+=("$p-variant-maps --method default --variant-maps $cv")
+  jobs+=("$p-reference --method default --reference $cv")
 done
+jobs+=("user-default-column --method default --cross-validate subject --calibration-trial 1")
+jobs+=("personal-default-column --method default --cross-validate trial")
+batch
 if [ ! -s "$out/response.json" ]; then
   "$glovectl" response --data "$data" --json > "$out/response.json"
 fi
@@ -79,16 +109,20 @@ for noise in (0, 2):
         print(row(f"`{m}`", load(f"user-{m}-noise{noise}")))
     if noise == 0:
         print(row("`default --tune`", load("user-default-tuned")))
+        print(row("`default --tune --tune-by dominant`", load("user-default-tuned-dominant")))
+        print(row("`default --continuous`", load("user-default-continuous")))
+        print(row("`default --tune --tune-by dominant --continuous`", load("user-default-tuned-dominant-continuous")))
+        print(row("`default`, motions without variants", load("user-default-column")))
     print(f"\n#### Personal model (leave-one-trial-out within each subject), noise {noise} deg\n")
     print(head)
     for m in ("linear", "paper", "default"):
         print(row(f"`{m}`", load(f"personal-{m}-noise{noise}")))
     if noise == 0:
         print(row("`default --tune`", load("personal-default-tuned")))
-print("\n#### Nested cross-validation of the mix and map settings (about 10 minutes).
-run user-default-tuned --method default --tune "${new_user[@]}"
-run personal-default-tuned --method default --tune --cross-validate trial
-# Without the user calibration (leave-one-subject-out, every trial scored), noise 0\n")
+        print(row("`default --tune --tune-by dominant`", load("personal-default-tuned-dominant")))
+        print(row("`default --continuous`", load("personal-default-continuous")))
+        print(row("`default`, motions without variants", load("personal-default-column")))
+print("\n#### Without the user calibration (leave-one-subject-out, every trial scored), noise 0\n")
 print(head)
 print(row("`linear`", load("user-linear-nocal")))
 print(row("`default`", load("user-default-nocal")))
@@ -99,12 +133,22 @@ for name, label in [("noise0", "the method as shipped"), ("no-smooth", "no smoot
                     ("no-mix-filter", "inverse-distance mix (eq. 5), no filter"),
                     ("no-range", "no fitted ranges (anatomical limits only)"),
                     ("one-map", "one map for every motion (lambda-motion 1e6)"),
-                    ("file-labels", "5 motions (one per object)"),
+                    ("no-reset", "no open-hand reset"),
+                    ("no-reset-continuous", "no open-hand reset, in a session (--continuous)"),
+                    ("fast-filter", "the filter before (sigma 50, stay 0.99, no reset)"),
+                    ("fast-filter-continuous", "the filter before, in a session"),
+                    ("no-squares", "affine maps (--no-squares)"),
+                    ("variant-maps", "a map per variant (--variant-maps)"),
                     ("reference", "the double reference instead of the core")]:
     u = load("user-default-noise0" if name == "noise0" else f"user-{name}")
     p = load("personal-default-noise0" if name == "noise0" else f"personal-{name}")
     print(f"| {label} | {num(u['overall_rms_deg'])} ({num(u.get('dominant_motion_accuracy'), True)}) "
           f"| {num(p['overall_rms_deg'])} ({num(p.get('dominant_motion_accuracy'), True)}) |")
+for name in ("user-default-tuned", "personal-default-tuned", "user-default-tuned-dominant",
+             "personal-default-tuned-dominant"):
+    from collections import Counter
+    c = Counter(f["tuned"].split(" (")[0] for f in load(name)["folds"])
+    print(f"\n{name}: " + "; ".join(f"{k} x{v}" for k, v in c.most_common()))
 r = load("response")
 print("\n#### Natural output (the shipped model, 75 Hz, 2 deg noise on a still hand)\n")
 print("| figure | value |\n|---|---|")

@@ -22,10 +22,21 @@ std::uint64_t trial_seed(std::uint64_t seed, const fitting::TrialData& t) {
   return h;
 }
 
-int argmax(const Prediction& p) {
-  int best = 0;
-  for (int i = 1; i < p.motion_count && i < kMaxRatios; ++i)
-    if (p.ratio[static_cast<std::size_t>(i)] > p.ratio[static_cast<std::size_t>(best)]) best = i;
+// The key motion with the largest share of the mix: each key motion's share
+// is the sum of its variants' ratios (model::key_motion); "" without slots.
+std::string dominant_key(const Prediction& p, const std::vector<std::string>& keys) {
+  std::map<std::string, double> share;
+  for (int i = 0; i < p.motion_count && i < kMaxRatios; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (k < keys.size()) share[keys[k]] += p.ratio[k];
+  }
+  std::string best;
+  double most = -1;
+  for (const auto& [key, r] : share)
+    if (r > most) {
+      most = r;
+      best = key;
+    }
   return best;
 }
 
@@ -35,7 +46,19 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
                  const model::Calibration& cal, const std::vector<std::string>& motion_names,
                  const EvalOptions& options) {
   Metrics m;
-  for (const fitting::TrialData& raw : trials) {
+  std::vector<std::string> keys;
+  for (const std::string& name : motion_names) keys.push_back(model::key_motion(name));
+  std::vector<const fitting::TrialData*> order;
+  for (const fitting::TrialData& t : trials) order.push_back(&t);
+  if (options.continuous)
+    std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
+      return std::tie(a->subject, a->number, a->origin) <
+             std::tie(b->subject, b->number, b->origin);
+    });
+  const std::string* session = nullptr;  // the subject whose session is playing
+  for (const fitting::TrialData* raw_ptr : order) {
+    const fitting::TrialData& raw = *raw_ptr;
+    const std::string label = model::key_motion(raw.motion);
     const fitting::TrialData trial = fitting::resample_uniform(raw, options.rate_hz);
     std::mt19937_64 rng(trial_seed(options.seed, raw));
     sim::SensorNoise noise;
@@ -45,7 +68,8 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
       noise.gain_error[static_cast<std::size_t>(f)] = options.gain_error * unit(rng);
       noise.offset_error[static_cast<std::size_t>(f)] = options.offset_error_deg * unit(rng);
     }
-    estimator.reset();
+    if (!options.continuous || session == nullptr || *session != raw.subject) estimator.reset();
+    session = &raw.subject;
     const double t0 = trial.t.front();
     const double duration = trial.t.back() - t0;
     const std::size_t n = trial.t.size();
@@ -55,19 +79,17 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
       if (options.noise_deg > 0 || options.gain_error > 0 || options.offset_error_deg > 0)
         s = sim::apply_noise(s, noise, rng);
       estimator.step(sim::counts_from_sensors(cal, s), p);
-      m.add_frame(trial.joints[k], p.angle, trial.motion);
+      m.add_frame(trial.joints[k], p.angle, label);
       if (p.motion_count > 0) m.has_ratios = true;
       // Second half by normalised time (by row when the trial has no duration).
       const double u = duration > 0 ? (trial.t[k] - t0) / duration
                                     : static_cast<double>(k) /
                                           static_cast<double>(std::max<std::size_t>(n - 1, 1));
-      if (p.motion_count > 0 && !trial.motion.empty() && u >= 0.5) {
-        const int best = argmax(p);
-        const bool hit = static_cast<std::size_t>(best) < motion_names.size() &&
-                         motion_names[static_cast<std::size_t>(best)] == trial.motion;
+      if (p.motion_count > 0 && !label.empty() && u >= 0.5) {
+        const bool hit = dominant_key(p, keys) == label;
         m.dominant.frames += 1;
         m.dominant.hits += hit ? 1 : 0;
-        HitCount& h = m.dominant_by_motion[trial.motion];
+        HitCount& h = m.dominant_by_motion[label];
         h.frames += 1;
         h.hits += hit ? 1 : 0;
       }
@@ -82,8 +104,8 @@ std::vector<fitting::NaturalOptions> default_tune_grid(const fitting::NaturalOpt
     for (double stay : {0.99, 0.999, 0.9999})
       for (double lambda : {0.01, 0.1}) {
         fitting::NaturalOptions o = base;
-        o.mix.sigma_deg = sigma;
-        o.mix.stay = stay;
+        o.mix.sigma_deg = o.personal_mix.sigma_deg = sigma;
+        o.mix.stay = o.personal_mix.stay = stay;
         o.lambda_motion = lambda;
         grid.push_back(o);
       }
@@ -164,6 +186,7 @@ std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& tra
   const auto grid =
       options.tune_grid.empty() ? default_tune_grid(options.natural_options) : options.tune_grid;
   std::vector<double> sum(grid.size(), 0.0);
+  std::vector<double> missed(grid.size(), 0.0);  // 1 - dominant share
   for (const auto& [in_train, in_test] : folds) {
     std::map<double, model::ModelSpec> by_pull;
     for (std::size_t g = 0; g < grid.size(); ++g) {
@@ -176,25 +199,35 @@ std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& tra
                                                options.fit, grid[g]))
                  .first;
       model::ModelSpec spec = it->second;
-      spec.mix = grid[g].mix;
+      spec.mix = grid[g].mix_for(!in_train.personal.empty());
       spec.smooth = grid[g].smooth;
       auto est = make_core_estimator(spec);
-      sum[g] +=
-          evaluate(in_test, *est, spec.calibration, motion_names(spec), options.eval).overall.rms();
+      const Metrics m = evaluate(in_test, *est, spec.calibration, motion_names(spec), options.eval);
+      sum[g] += m.overall.rms();
+      missed[g] += m.dominant.frames > 0 ? 1.0 - m.dominant.share() : 0.0;
     }
   }
+  const double n = std::max<double>(1.0, static_cast<double>(folds.size()));
+  const bool by_rms = options.tune_by == RunOptions::TuneBy::rms;
   fitting::NaturalOptions chosen = options.natural_options;
-  double best = std::numeric_limits<double>::infinity();
+  std::pair<double, double> best{std::numeric_limits<double>::infinity(), 0.0};
+  double best_rms = 0, best_missed = 0;
   for (std::size_t g = 0; g < grid.size(); ++g) {
-    const double score = folds.empty() ? 0 : sum[g] / static_cast<double>(folds.size());
+    const double rms = sum[g] / n, miss = missed[g] / n;
+    const std::pair<double, double> score = by_rms ? std::pair{rms, 0.0} : std::pair{miss, rms};
     if (score < best) {
       best = score;
+      best_rms = rms;
+      best_missed = miss;
       chosen = grid[g];
     }
   }
-  char note[160];
-  std::snprintf(note, sizeof note, "mix-sigma %g mix-stay %g lambda-motion %g (inner RMS %.3f)",
-                chosen.mix.sigma_deg, chosen.mix.stay, chosen.lambda_motion, best);
+  char note[200];
+  std::snprintf(note, sizeof note,
+                "mix-sigma %g mix-stay %g lambda-motion %g (inner RMS %.3f, dominant %.1f %%)",
+                chosen.mix_for(!train.personal.empty()).sigma_deg,
+                chosen.mix_for(!train.personal.empty()).stay, chosen.lambda_motion, best_rms,
+                100.0 * (1.0 - best_missed));
   return {chosen, note};
 }
 

@@ -61,6 +61,8 @@ std::vector<TrialData> load_trials(const std::string& path, const LabelOptions& 
         if (it == labels.map.end()) continue;  // not chosen
         label = it->second;
       }
+      if (labels.source == LabelSource::variant && !label.empty())
+        label += "/" + label_from_file(rec.path, rec.subject);
       TrialData d;
       d.subject = rec.subject;
       d.motion = label;

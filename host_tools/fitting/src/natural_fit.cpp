@@ -20,7 +20,11 @@ const std::array<double, model::kJoints> kAnatomicalMax = {90, 90,  100, 110, 12
 
 namespace {
 
-constexpr int kF = model::kFingers + 1;  // features: S / 100 per finger, then 1
+// Features: S / 100 per finger, (S / 100)^2 per finger, then 1. The squares'
+// columns stay zero (and are pinned to their prior) in an affine fit.
+constexpr int kSq = model::kFingers;        // first square column
+constexpr int kBias = 2 * model::kFingers;  // the bias column
+constexpr int kF = kBias + 1;
 using Normal = Eigen::Matrix<double, kF, kF>;
 using Rhs = Eigen::Matrix<double, kF, model::kJoints>;
 using Weights = Eigen::Matrix<double, kF, model::kJoints>;
@@ -28,6 +32,7 @@ using Weights = Eigen::Matrix<double, kF, model::kJoints>;
 // The normal equations of the samples, accumulated so the samples never sit
 // in one large matrix.
 struct Gram {
+  bool squares = false;  // fill the square columns
   Normal a = Normal::Zero();
   Rhs b = Rhs::Zero();
   double n = 0;
@@ -36,8 +41,11 @@ struct Gram {
     for (const Joints& row : t.joints) {
       const Sensors s = sensors_of(row);
       Eigen::Matrix<double, kF, 1> x;
-      for (int f = 0; f < model::kFingers; ++f) x(f) = s[static_cast<std::size_t>(f)] / 100.0;
-      x(model::kFingers) = 1.0;
+      for (int f = 0; f < model::kFingers; ++f) {
+        x(f) = s[static_cast<std::size_t>(f)] / 100.0;
+        x(kSq + f) = squares ? x(f) * x(f) : 0.0;
+      }
+      x(kBias) = 1.0;
       Eigen::Matrix<double, 1, model::kJoints> y;
       for (int j = 0; j < model::kJoints; ++j) y(j) = row[static_cast<std::size_t>(j)];
       a.noalias() += x * x.transpose();
@@ -48,13 +56,16 @@ struct Gram {
 };
 
 // argmin |X W - Y|^2 + lambda n |D (W - prior)|^2, D masking out the bias row.
+// Without squares in the samples their rows have no data and stay at the
+// prior (the penalty alone holds them).
 Weights ridge(const Gram& g, double lambda, const Weights& prior) {
   if (g.n == 0) throw std::invalid_argument("natural fit: no samples");
   Normal a = g.a;
   Rhs b = g.b;
-  for (int f = 0; f < model::kFingers; ++f) {
-    a(f, f) += lambda * g.n;
-    b.row(f) += lambda * g.n * prior.row(f);
+  for (int f = 0; f < kBias; ++f) {
+    const double pull = (f >= kSq && !g.squares) ? 1.0 : lambda * g.n;
+    a(f, f) += pull;
+    b.row(f) += pull * prior.row(f);
   }
   return a.ldlt().solve(b);
 }
@@ -62,9 +73,11 @@ Weights ridge(const Gram& g, double lambda, const Weights& prior) {
 model::JointMap to_map(const Weights& w) {
   model::JointMap m;
   for (int j = 0; j < model::kJoints; ++j) {
-    for (int f = 0; f < model::kFingers; ++f)
+    for (int f = 0; f < model::kFingers; ++f) {
       m.w[static_cast<std::size_t>(j)][static_cast<std::size_t>(f)] = w(f, j) / 100.0;
-    m.bias[static_cast<std::size_t>(j)] = w(model::kFingers, j);
+      m.w2[static_cast<std::size_t>(j)][static_cast<std::size_t>(f)] = w(kSq + f, j);
+    }
+    m.bias[static_cast<std::size_t>(j)] = w(kBias, j);
   }
   return m;
 }
@@ -114,19 +127,28 @@ model::ModelSpec fit_natural(const std::vector<TrialData>& population,
   const std::vector<TrialData> pop = uniform(population, fit.rate_hz);
   const std::vector<TrialData> mine =
       personal.empty() ? std::vector<TrialData>{} : uniform(personal, fit.rate_hz);
+  // Square terms only in a personal model: across people they do not help
+  // (docs/ACCURACY.md), and the population's map is then affine, as the
+  // microcontroller build needs for the shipped model.
+  const bool squares = options.squares && !mine.empty();
   Gram all;
+  all.squares = squares;
   for (const TrialData& t : pop) all.add(t);
   Weights base = ridge(all, options.lambda_pool, Weights::Zero());
   if (!mine.empty()) {
     Gram g;
+    g.squares = squares;
     for (const TrialData& t : mine) g.add(t);
     base = ridge(g, options.lambda_personal, base);
   }
   const std::vector<TrialData>& samples = mine.empty() ? pop : mine;
   for (model::Motion& m : spec.motions) {
     Gram g;
+    g.squares = squares;
     for (const TrialData& t : samples)
-      if (t.motion == m.name) g.add(t);
+      if (options.variant_maps ? t.motion == m.name
+                               : model::key_motion(t.motion) == model::key_motion(m.name))
+        g.add(t);
     m.map = to_map(g.n > 0 ? ridge(g, options.lambda_motion, base) : base);
   }
 
@@ -146,7 +168,7 @@ model::ModelSpec fit_natural(const std::vector<TrialData>& population,
     spec.angle_min[ji] = std::clamp(lo, kAnatomicalMin[ji], kAnatomicalMax[ji] - 1);
     spec.angle_max[ji] = std::clamp(hi, spec.angle_min[ji] + 1, kAnatomicalMax[ji]);
   }
-  spec.mix = options.mix;
+  spec.mix = options.mix_for(!mine.empty());
   spec.smooth = options.smooth;
   const std::string problem = model::validate(spec);
   if (!problem.empty()) throw std::invalid_argument("fitted model is not valid: " + problem);

@@ -7,6 +7,12 @@
 #ifndef GLOVEBRIDGE_MAX_POINTS
 #define GLOVEBRIDGE_MAX_POINTS 64
 #endif
+// Square terms in the natural method's joint maps (personal models fit them).
+// A microcontroller build without the flash for them sets 0; a model that has
+// them is then refused by model::compile.
+#ifndef GLOVEBRIDGE_MAP_SQUARES
+#define GLOVEBRIDGE_MAP_SQUARES 1
+#endif
 
 namespace glovebridge::core {
 
@@ -17,6 +23,7 @@ inline constexpr int kCubicSlots = 2;  // cubics drive slots 0 (joint 3) and 1 (
 inline constexpr int kMaxMotions = GLOVEBRIDGE_MAX_MOTIONS;
 inline constexpr int kMaxPoints = GLOVEBRIDGE_MAX_POINTS;
 inline constexpr int kMaxCount = 4095;  // raw sensor values are 12-bit
+inline constexpr bool kMapSquares = GLOVEBRIDGE_MAP_SQUARES != 0;
 
 static_assert(kMaxMotions >= 1 && kMaxMotions <= 16, "motions: 1..16");
 static_assert(kMaxPoints >= 2 && kMaxPoints <= 256, "trajectory points: 2..256");

@@ -85,12 +85,15 @@ struct Motion {
   std::array<std::array<Cubic, kCubicSlots>, kFingers> cubic{};
 };
 
-// The natural method's joint map of one motion: angle_j = bias_j + sum_f w_jf S_f.
-// w in Q16 (degrees per degree of S; the compiler keeps |w| <= 64), bias Q16 deg.
+// The natural method's joint map of one motion:
+//   angle_j = bias_j + sum_f w_jf S_f + sum_f w2_jf (S_f / 100)^2.
+// w in Q16 (degrees per degree of S; the compiler keeps |w| <= 64), bias Q16
+// deg; w2 (Model::square) Q16 degrees per (100 degrees of S)^2, |w2| <= 1024.
 struct JointMap {
   std::array<std::array<Q16, kFingers>, kJoints> w{};
   std::array<Q16, kJoints> bias{};
 };
+using SquareTerms = std::array<std::array<Q16, kFingers>, kJoints>;
 
 // The natural method's motion mix: a forward (hidden Markov) filter over the
 // motions. Each frame, motion p's likelihood is exp(-(l_p^2 - l_min^2) / (2
@@ -100,6 +103,12 @@ struct JointMap {
 struct MixFilter {
   Q16 sigma{};       // degrees, > 0
   Fixed<30> stay{};  // 0..1, Q30: 1 - stay is small and must stay exact
+  // Open-hand reset: while |S - open|^2 < reset_d2 the belief restarts from
+  // even each frame (every grasp starts from an open hand, so a filter sticky
+  // enough to hold a grasp still lets go of it when the hand opens).
+  // reset_d2 in Q32 deg^2 (0: never); open in Q16 degrees.
+  std::array<Q16, kFingers> open{};
+  std::int64_t reset_d2 = 0;
 };
 
 // A 1-euro filter (Casiez, Roussel, Vogel, CHI 2012) on each S: an exponential
@@ -128,6 +137,10 @@ struct Model {
   std::array<Q16, kFingers> base_a{}, base_b{}, base_c{}, base_d{};
   // The natural method (Method::natural); the mix and smoothing apply to it only.
   std::array<JointMap, kMaxMotions> map{};
+  // Each motion's square terms; none in a build without kMapSquares (the
+  // microcontroller's, short of flash), where model::compile refuses a model
+  // that has them.
+  std::array<SquareTerms, kMapSquares ? kMaxMotions : 0> square{};
   std::array<Q16, kJoints> angle_min{};  // anatomical range, degrees
   std::array<Q16, kJoints> angle_max{};
   MixFilter mix{};

@@ -25,8 +25,13 @@ void smooth_sensors(const Smoothing& p, NaturalState& st, Sensors& s);
 
 // The filtered motion mix from this frame's distances: belief' is the prior
 // (stay, or move evenly to another motion) times each motion's likelihood,
-// normalised to sum to exactly 1.0. Starts from an even belief.
-void filter_mix(const MixFilter& p, const Distances& l, int count, NaturalState& st, Ratios& r);
+// normalised to sum to exactly 1.0. Starts from an even belief, and starts
+// again from it on every frame whose (smoothed) S is the open hand.
+void filter_mix(const MixFilter& p, const Distances& l, const Sensors& s, int count,
+                NaturalState& st, Ratios& r);
+
+// Whether s is within the reset radius of the open hand (MixFilter).
+bool hand_open(const MixFilter& p, const Sensors& s);
 
 // Ratio-weighted sum of the motions' joint maps, each joint held inside
 // [angle_min, angle_max]. Returns true when a joint was held.

@@ -52,7 +52,22 @@ struct Cubic {
 struct JointMap {
   std::array<std::array<double, kFingers>, kJoints> w{};
   std::array<double, kJoints> bias{};
+  // Degrees per (100 degrees of S)^2: angle += w2 (S / 100)^2. All zero in
+  // an affine map (every population model; personal models fit them).
+  std::array<std::array<double, kFingers>, kJoints> w2{};
+  bool has_squares() const {
+    for (const auto& row : w2)
+      for (double v : row)
+        if (v != 0) return true;
+    return false;
+  }
 };
+
+// A motion may have variants, one reference trajectory each: "harness/tied"
+// is variant "tied" of the key motion "harness". The key motion is the name
+// up to the first '/'; a motion's share of the mix is the sum of its variants'
+// ratios (the core sees variants as motions and knows nothing of this).
+inline std::string key_motion(const std::string& name) { return name.substr(0, name.find('/')); }
 
 struct Motion {
   std::string name;
@@ -63,11 +78,25 @@ struct Motion {
   JointMap map;  // used by Method::natural only
 };
 
+// The open hand of a motion set: the mean of the motions' first trajectory
+// points. The grasp's extent: the mean distance from it to each motion's
+// last point. Both in degrees of S; zero without motions.
+struct OpenHand {
+  std::array<double, kFingers> pose{};
+  double extent = 0.0;
+};
+OpenHand open_hand(const std::vector<Motion>& motions);
+
 // The natural method's motion mix (core/model.hpp explains it): sigma 0 means
 // the paper's inverse-distance ratios without a filter.
 struct MixFilter {
   double sigma_deg = 0.0;
   double stay = 0.99;
+  // The open-hand reset: while S is within reset x (the grasp's extent) of the
+  // open hand, the belief restarts from even, so a sticky filter still
+  // follows the next grasp (every grasp starts from an open hand). 0: never.
+  // open_hand() gives the pose and the radius.
+  double reset = 0.0;
 };
 
 // The natural method's 1-euro filter on S.

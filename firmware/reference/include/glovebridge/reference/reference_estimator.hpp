@@ -51,7 +51,8 @@ Angles map_joints(const model::ModelSpec& spec, const std::array<double, kMaxMot
 // to estimate().
 class Tracker {
  public:
-  explicit Tracker(model::ModelSpec spec) : spec_(std::move(spec)) {}
+  explicit Tracker(model::ModelSpec spec)
+      : spec_(std::move(spec)), open_(model::open_hand(spec_.motions)) {}
   Output step(const Counts& counts);
   Output step_sensors(const Sensors& s);
   void reset() { primed_ = false; }
@@ -59,6 +60,7 @@ class Tracker {
 
  private:
   model::ModelSpec spec_;
+  model::OpenHand open_;  // the open-hand reset's pose (spec_.mix.reset)
   bool primed_ = false;
   Sensors s_hat_{}, speed_hat_{};
   std::array<double, kMaxMotions> belief_{};

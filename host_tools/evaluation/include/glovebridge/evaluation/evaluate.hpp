@@ -19,6 +19,13 @@ struct EvalOptions {
   double gain_error = 0.0;        // SD of a per-trial, per-finger relative gain error
   double offset_error_deg = 0.0;  // SD of a per-trial, per-finger offset error
   std::uint64_t seed = 1;         // noise is a function of (seed, trial), the same for every method
+  // false: the estimator starts afresh on every trial (each recording starts
+  // from an open hand). true: a session, as a board worn for an hour sees it:
+  // one subject's trials play back to back without a reset, ordered by trial
+  // number and then by file, so the grasps alternate; the estimator is reset
+  // only when the subject changes. This is what a motion filter that is too
+  // sticky to switch between grasps fails.
+  bool continuous = false;
 };
 
 // The trials through sensors_from_joints -> noise -> counts_from_sensors(cal) ->
@@ -47,6 +54,11 @@ struct RunOptions {
   // level down), never on its test trials.
   bool tune = false;
   std::vector<fitting::NaturalOptions> tune_grid;
+  // What the inner cross-validation minimises: the mean inner RMS, or (for
+  // the mix, whose job is naming the motion) the share of late frames whose
+  // largest ratio is not the labelled motion, ties broken by the RMS. The
+  // inner folds play back as `eval.continuous` says.
+  enum class TuneBy { rms, dominant } tune_by = TuneBy::rms;
   EvalOptions eval;
 };
 

@@ -25,14 +25,16 @@ struct TrialData {
 };
 
 enum class LabelSource {
-  column,  // the `motion` column
-  file,    // the file name without its `S<k>_` subject prefix and extension
+  column,   // the `motion` column
+  file,     // the file name without its `S<k>_` subject prefix and extension
+  variant,  // "column/file": the motion, with the object as its variant
 };
 
 struct LabelOptions {
   LabelSource source = LabelSource::column;
   // label -> motion. Empty keeps every label. When not empty it also chooses:
-  // a trial whose label is not a key is left out.
+  // a trial whose label is not a key is left out. With `variant` the map
+  // applies to the column's label; the variant is appended after it.
   std::map<std::string, std::string> map;
 };
 

@@ -20,7 +20,21 @@ struct NaturalOptions {
   double lambda_personal = 0.1;   // a personal pooled map, toward the population's
   double lambda_motion = 0.1;     // each motion's map, toward the pooled one
   double range_margin_deg = 5.0;  // beyond the 0.5 / 99.5 percentiles of the fitted angles
-  model::MixFilter mix{50.0, 0.99};
+  // With motion variants ("harness/tied", model::key_motion): false fits one
+  // map per key motion (every variant of it shares the map), true one per
+  // variant. Without variants the two are the same.
+  bool variant_maps = false;
+  // Square terms (S / 100)^2 in the joint maps of a personal model (one fitted
+  // on the user's own recordings with joints); a population model stays affine.
+  bool squares = true;
+  // The motion filter of a model from other people's recordings (a new user)
+  // and of a personal model: sigma 400 and 100 degrees, stay 0.9999, the
+  // open-hand reset at 0.15 of the grasp's extent. What nested cross-validation
+  // chose most often (docs/ACCURACY.md, "Naming the motion"): a personal
+  // model's own maps are better, so its blend is softer.
+  model::MixFilter mix{400.0, 0.9999, 0.15};
+  model::MixFilter personal_mix{100.0, 0.9999, 0.15};
+  const model::MixFilter& mix_for(bool personal) const { return personal ? personal_mix : mix; }
   model::Smoothing smooth{true, 75.0, 1.0, 0.2, 1.0};
 };
 
