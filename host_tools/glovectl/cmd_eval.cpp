@@ -22,7 +22,7 @@ struct EvalArgs {
   std::string cross_validate;
   int calibration_trial = 0;
   bool tune = false;
-  std::string tune_by = "rms";
+  std::string tune_by;  // "" = rms
   bool reference = false;
   bool json = false;
   evaluation::EvalOptions eval;
@@ -46,6 +46,8 @@ void run(const EvalArgs& a) {
   run.tune = a.tune;
   run.tune_by = a.tune_by == "dominant" ? evaluation::RunOptions::TuneBy::dominant
                                         : evaluation::RunOptions::TuneBy::rms;
+  if (!a.tune_by.empty() && !a.tune)
+    throw std::invalid_argument("--tune-by needs --tune (it says what the tuning minimises)");
   if (a.tune && a.cross_validate.empty())
     throw std::invalid_argument("--tune needs --cross-validate (it tunes inside each fold)");
   if (a.calibration_trial > 0 && a.cross_validate != "subject")
@@ -63,7 +65,7 @@ void run(const EvalArgs& a) {
     }
     report["calibration_trial"] = a.calibration_trial;
     report["tuned"] = a.tune;
-    if (a.tune) report["tune_by"] = a.tune_by;
+    if (a.tune) report["tune_by"] = a.tune_by.empty() ? "rms" : a.tune_by;
     report["continuous"] = a.eval.continuous;
   } else {
     if (a.model.empty() && evaluation::needs_model(*method))
@@ -132,9 +134,8 @@ void add_eval_command(CLI::App& app) {
                 "per-motion pull inside each fold, from its training data only");
   cmd->add_option("--tune-by", args->tune_by,
                   "what --tune minimises: rms (the inner RMS) or dominant (the inner share of "
-                  "late frames naming the wrong motion, ties by RMS)")
-      ->check(CLI::IsMember({"rms", "dominant"}))
-      ->capture_default_str();
+                  "late frames naming the wrong motion, ties by RMS); default rms")
+      ->check(CLI::IsMember({"rms", "dominant"}));
   cmd->add_flag("--continuous", args->eval.continuous,
                 "play each subject's trials back to back without resetting the estimator "
                 "(ordered by trial number, then file: the grasps alternate), as in a session");

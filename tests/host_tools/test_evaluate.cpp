@@ -153,26 +153,32 @@ class FixedMix : public FrameEstimator {
  public:
   explicit FixedMix(std::vector<double> ratio) : ratio_(std::move(ratio)) {}
   void reset() override { ++resets; }
-  void step(const sim::CountVector&, Prediction& out) override {
+  void step(const sim::CountVector& c, Prediction& out) override {
+    if (poses.empty() || poses.back() != c[1]) poses.push_back(c[1]);
     out = {};
     out.motion_count = static_cast<int>(ratio_.size());
     for (std::size_t i = 0; i < ratio_.size(); ++i) out.ratio[i] = ratio_[i];
   }
   int resets = 0;
+  std::vector<int> poses;  // the index finger's counts, each time they change
 
  private:
   std::vector<double> ratio_;
 };
 
-fitting::TrialData still_trial(const std::string& subject, const std::string& motion, int number) {
+// A still hand held for 20 frames, every joint at `pose` degrees.
+fitting::TrialData still_trial(const std::string& subject, const std::string& motion, int number,
+                               double pose = 0, const std::string& file = "") {
   fitting::TrialData t;
   t.subject = subject;
   t.motion = motion;
   t.number = number;
-  t.origin = subject + "_" + motion + ":" + std::to_string(number);
+  t.origin = subject + "_" + (file.empty() ? motion : file) + ":" + std::to_string(number);
   for (int k = 0; k < 20; ++k) {
     t.t.push_back(0.01 * k);
-    t.joints.push_back(fitting::Joints{});
+    fitting::Joints j;
+    j.fill(pose);
+    t.joints.push_back(j);
   }
   return t;
 }
@@ -205,6 +211,25 @@ TEST(Evaluate, ContinuousPlaybackResetsOnlyBetweenSubjects) {
   const Metrics m = evaluate(trials, together, cal, {"a"}, session);
   EXPECT_EQ(together.resets, 2);  // S1's two trials back to back, then S2
   EXPECT_EQ(m.frames, 60);        // every frame still scored once
+}
+
+TEST(Evaluate, ASessionAlternatesMotionsWherePossible) {
+  // By file the two harness objects come first; the session puts the grip
+  // between them, so no two consecutive grasps are the same motion.
+  const std::vector<fitting::TrialData> trials = {
+      still_trial("S1", "harness/untied", 1, 20, "b_untied"),
+      still_trial("S1", "grip/box", 1, 30, "c_box"),
+      still_trial("S1", "harness/tied", 1, 10, "a_tied")};
+  const auto cal = fitting::FitOptions::default_calibration();
+  EvalOptions session;
+  session.continuous = true;
+  FixedMix est({1.0});
+  evaluate(trials, est, cal, {"grip/box"}, session);
+  FixedMix apart({1.0});
+  evaluate({trials[2], trials[1], trials[0]}, apart, cal, {"grip/box"}, {});
+  ASSERT_EQ(apart.poses.size(), 3u);
+  // The order played: tied (10 deg), box (30), untied (20).
+  EXPECT_EQ(est.poses, apart.poses);
 }
 
 TEST(Methods, NamesRoundTripAndSpecsFollowThePaper) {

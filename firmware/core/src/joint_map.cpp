@@ -20,12 +20,13 @@ bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) 
   if constexpr (kMapSquares) {
     // Motion by motion, so each map is read once and in order, with S and
     // (S / 100)^2 (Q16, below 2^21 for |S| <= 512) in registers: 5 motions
-    // with square terms fit the 10,000-instruction budget.
+    // with square terms fit the 10,000-instruction budget. The square is
+    // x^2 / (100^2 2^16) from S in Q16 (x^2 < 2^50), rounded to nearest once.
+    constexpr std::int64_t kDiv = 10000LL << 16;
     std::array<std::int32_t, kFingers> x{}, sq{};
     for (int f = 0; f < kFingers; ++f) {
       x[f] = s[f].raw;
-      const std::int64_t h = x[f] / 100;
-      sq[f] = static_cast<std::int32_t>(round_shift(h * h, 16));
+      sq[f] = static_cast<std::int32_t>((std::int64_t{x[f]} * x[f] + kDiv / 2) / kDiv);
     }
     std::array<std::int64_t, kJoints> acc{};
     for (int p = 0; p < m.motion_count; ++p) {

@@ -3,7 +3,7 @@
 # new user (leave-one-subject-out with a user calibration from trial 1, scored
 # on trials 2-4), personal models (leave-one-trial-out within each subject),
 # ablations, and the still-hand / movement response. One JSON per run in OUT,
-# Markdown tables on stdout. About 25 minutes on this 2-core machine.
+# Markdown tables on stdout. About 12 minutes on this 2-core machine.
 #
 #   host_tools/evaluation/scripts/natural_table.sh [GLOVECTL] [DATA] [OUT]
 set -euo pipefail
@@ -29,14 +29,17 @@ run() {  # name, then glovectl eval arguments
 new_user=(--cross-validate subject --calibration-trial 1 --label-source variant)
 personal=(--cross-validate trial --label-source variant)
 jobs=()
-batch() {  # runs its jobs two at a time (the machine has two cores)
-  local n=0
+batch() {  # runs its jobs two at a time (the machine has two cores); any failure stops it
+  local pids=() job pid
   for job in "${jobs[@]}"; do
     eval "run $job" &
-    n=$((n + 1))
-    if [ $((n % 2)) -eq 0 ]; then wait; fi
+    pids+=($!)
+    if [ ${#pids[@]} -eq 2 ]; then
+      for pid in "${pids[@]}"; do wait "$pid"; done
+      pids=()
+    fi
   done
-  wait
+  for pid in "${pids[@]}"; do wait "$pid"; done
   jobs=()
 }
 for noise in 0 2; do

@@ -40,6 +40,33 @@ std::string dominant_key(const Prediction& p, const std::vector<std::string>& ke
   return best;
 }
 
+// A session's order: by subject, then trial number, then file; within that,
+// each next trial is the first one left whose key motion differs from the one
+// just played (the two harness objects of one number are not played back to
+// back), so consecutive grasps differ wherever they can.
+std::vector<const fitting::TrialData*> session_order(std::vector<const fitting::TrialData*> left) {
+  std::stable_sort(left.begin(), left.end(), [](const auto* a, const auto* b) {
+    return std::tie(a->subject, a->number, a->origin) < std::tie(b->subject, b->number, b->origin);
+  });
+  std::vector<const fitting::TrialData*> out;
+  while (!left.empty()) {
+    auto next = left.begin();
+    if (!out.empty()) {
+      const fitting::TrialData& last = *out.back();
+      for (auto it = left.begin(); it != left.end(); ++it) {
+        if ((*it)->subject != left.front()->subject || (*it)->number != left.front()->number) break;
+        if (model::key_motion((*it)->motion) != model::key_motion(last.motion)) {
+          next = it;
+          break;
+        }
+      }
+    }
+    out.push_back(*next);
+    left.erase(next);
+  }
+  return out;
+}
+
 }  // namespace
 
 Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& estimator,
@@ -50,11 +77,7 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
   for (const std::string& name : motion_names) keys.push_back(model::key_motion(name));
   std::vector<const fitting::TrialData*> order;
   for (const fitting::TrialData& t : trials) order.push_back(&t);
-  if (options.continuous)
-    std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
-      return std::tie(a->subject, a->number, a->origin) <
-             std::tie(b->subject, b->number, b->origin);
-    });
+  if (options.continuous) order = session_order(order);
   const std::string* session = nullptr;  // the subject whose session is playing
   for (const fitting::TrialData* raw_ptr : order) {
     const fitting::TrialData& raw = *raw_ptr;
@@ -183,6 +206,7 @@ std::vector<std::string> motion_names(const model::ModelSpec& spec) {
 std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& train,
                                                              const RunOptions& options) {
   const auto folds = inner_folds(train, options.calibration_trial);
+  if (folds.empty()) return {options.natural_options, "not tuned: no inner folds (defaults kept)"};
   const auto grid =
       options.tune_grid.empty() ? default_tune_grid(options.natural_options) : options.tune_grid;
   std::vector<double> sum(grid.size(), 0.0);
@@ -207,7 +231,7 @@ std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& tra
       missed[g] += m.dominant.frames > 0 ? 1.0 - m.dominant.share() : 0.0;
     }
   }
-  const double n = std::max<double>(1.0, static_cast<double>(folds.size()));
+  const double n = static_cast<double>(folds.size());
   const bool by_rms = options.tune_by == RunOptions::TuneBy::rms;
   fitting::NaturalOptions chosen = options.natural_options;
   std::pair<double, double> best{std::numeric_limits<double>::infinity(), 0.0};
