@@ -1,6 +1,7 @@
 #include "glovebridge/evaluation/evaluate.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -22,23 +23,46 @@ std::uint64_t trial_seed(std::uint64_t seed, const fitting::TrialData& t) {
   return h;
 }
 
-// The key motion with the largest share of the mix: each key motion's share
-// is the sum of its variants' ratios (model::key_motion); "" without slots.
-std::string dominant_key(const Prediction& p, const std::vector<std::string>& keys) {
-  std::map<std::string, double> share;
-  for (int i = 0; i < p.motion_count && i < kMaxRatios; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (k < keys.size()) share[keys[k]] += p.ratio[k];
+// The estimator's ratio slots grouped by key motion (model::key_motion): the
+// key motions sorted by name, and each slot's index among them. Built once per
+// evaluation, so the per-frame vote below allocates nothing.
+struct KeyMotions {
+  std::vector<std::string> names;
+  std::vector<std::size_t> of_slot;
+
+  explicit KeyMotions(const std::vector<std::string>& motion_names) {
+    // Only the first kMaxRatios slots can carry a ratio (so at most that many keys).
+    const std::size_t slots = std::min(motion_names.size(), static_cast<std::size_t>(kMaxRatios));
+    for (std::size_t k = 0; k < slots; ++k) names.push_back(model::key_motion(motion_names[k]));
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    for (std::size_t k = 0; k < slots; ++k)
+      of_slot.push_back(static_cast<std::size_t>(
+          std::lower_bound(names.begin(), names.end(), model::key_motion(motion_names[k])) -
+          names.begin()));
   }
-  std::string best;
-  double most = -1;
-  for (const auto& [key, r] : share)
-    if (r > most) {
-      most = r;
-      best = key;
+
+  // The key motion with the largest share of the mix, a share being the sum
+  // of its variants' ratios (the first by name on a tie); "" without slots.
+  std::string dominant(const Prediction& p) const {
+    std::array<double, kMaxRatios> share{};
+    std::array<bool, kMaxRatios> seen{};  // keys with a slot this frame
+    for (int i = 0; i < p.motion_count && i < kMaxRatios; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (k >= of_slot.size()) continue;
+      share[of_slot[k]] += p.ratio[k];
+      seen[of_slot[k]] = true;
     }
-  return best;
-}
+    const std::string* best = nullptr;
+    double most = -1;
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (seen[k] && share[k] > most) {
+        most = share[k];
+        best = &names[k];
+      }
+    return best ? *best : std::string();
+  }
+};
 
 // A session's order: by subject, then trial number, then file; within that,
 // each next trial is the first one left whose key motion differs from the one
@@ -73,8 +97,7 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
                  const model::Calibration& cal, const std::vector<std::string>& motion_names,
                  const EvalOptions& options) {
   Metrics m;
-  std::vector<std::string> keys;
-  for (const std::string& name : motion_names) keys.push_back(model::key_motion(name));
+  const KeyMotions keys(motion_names);
   std::vector<const fitting::TrialData*> order;
   for (const fitting::TrialData& t : trials) order.push_back(&t);
   if (options.continuous) order = session_order(order);
@@ -109,7 +132,7 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
                                     : static_cast<double>(k) /
                                           static_cast<double>(std::max<std::size_t>(n - 1, 1));
       if (p.motion_count > 0 && !label.empty() && u >= 0.5) {
-        const bool hit = dominant_key(p, keys) == label;
+        const bool hit = keys.dominant(p) == label;
         m.dominant.frames += 1;
         m.dominant.hits += hit ? 1 : 0;
         HitCount& h = m.dominant_by_motion[label];
@@ -199,10 +222,11 @@ std::vector<std::string> motion_names(const model::ModelSpec& spec) {
   return names;
 }
 
-// Nested cross-validation: every candidate of the grid scored by the mean RMS
-// of the inner folds of `train`; returns the best and a note of the choice.
-// Candidates differ in the per-motion pull (a refit) and the mix (the same
-// fitted maps), so each inner fold is fitted once per pull.
+// Nested cross-validation: every candidate of the grid scored on the inner
+// folds of `train` (mean RMS, or mean share of wrong-motion frames then RMS:
+// RunOptions::tune_by); returns the best and a note of the choice. Candidates
+// differ in the per-motion pull (a refit) and the mix (the same fitted maps),
+// so each inner fold is fitted once per pull.
 std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& train,
                                                              const RunOptions& options) {
   const auto folds = inner_folds(train, options.calibration_trial);
@@ -212,14 +236,14 @@ std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& tra
   std::vector<double> sum(grid.size(), 0.0);
   std::vector<double> missed(grid.size(), 0.0);  // 1 - dominant share
   for (const auto& [in_train, in_test] : folds) {
+    const auto calibration = fitting::sensor_recordings(in_train.calibration);
     std::map<double, model::ModelSpec> by_pull;
     for (std::size_t g = 0; g < grid.size(); ++g) {
       auto it = by_pull.find(grid[g].lambda_motion);
       if (it == by_pull.end())
         it = by_pull
                  .emplace(grid[g].lambda_motion,
-                          fitting::fit_natural(in_train.population, in_train.personal,
-                                               fitting::sensor_recordings(in_train.calibration),
+                          fitting::fit_natural(in_train.population, in_train.personal, calibration,
                                                options.fit, grid[g]))
                  .first;
       model::ModelSpec spec = it->second;
@@ -246,11 +270,11 @@ std::pair<fitting::NaturalOptions, std::string> tune_natural(const Training& tra
       chosen = grid[g];
     }
   }
+  const model::MixFilter& mix = chosen.mix_for(!train.personal.empty());
   char note[200];
   std::snprintf(note, sizeof note,
                 "mix-sigma %g mix-stay %g lambda-motion %g (inner RMS %.3f, dominant %.1f %%)",
-                chosen.mix_for(!train.personal.empty()).sigma_deg,
-                chosen.mix_for(!train.personal.empty()).stay, chosen.lambda_motion, best_rms,
+                mix.sigma_deg, mix.stay, chosen.lambda_motion, best_rms,
                 100.0 * (1.0 - best_missed));
   return {chosen, note};
 }
