@@ -14,6 +14,7 @@ add_library(glovebridge_model STATIC
   src/compile.cpp
   src/default_model.cpp
   src/model_file.cpp
+  src/method_override.cpp
   src/model_spec.cpp
   ${default_cpp})
 target_include_directories(glovebridge_model PUBLIC include)

@@ -1,6 +1,6 @@
-add_executable(bridge_tests test_pipeline.cpp test_views.cpp)
-target_link_libraries(bridge_tests PRIVATE glovebridge_bridge nlohmann_json::nlohmann_json
-                      GTest::gtest_main)
+add_executable(bridge_tests test_pipeline.cpp test_views.cpp test_method_override.cpp)
+target_link_libraries(bridge_tests PRIVATE glovebridge_bridge glovebridge_evaluation
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
 find_package(nlohmann_json REQUIRED)
 gtest_discover_tests(bridge_tests DISCOVERY_TIMEOUT 60)
 

@@ -4,6 +4,7 @@
 
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/model/compile.hpp"
+#include "glovebridge/model/method_override.hpp"
 #include "glovebridge/reference/reference_estimator.hpp"
 
 namespace glovebridge::evaluation {
@@ -94,31 +95,20 @@ std::vector<std::string> method_names() {
 bool needs_model(EvalMethod m) { return m != EvalMethod::equal_split && m != EvalMethod::linear; }
 
 model::ModelSpec spec_for(EvalMethod m, const model::ModelSpec& fitted) {
-  model::ModelSpec spec = fitted;
   switch (m) {
     case EvalMethod::equal_split:
-      spec.method = model::Method::baseline;
-      spec.baseline.a.fill(0.5);
-      spec.baseline.b.fill(0.0);
-      spec.baseline.c.fill(2.0 / 3.0);
-      spec.baseline.d.fill(0.0);
-      break;
+      return model::apply_method_override(model::MethodOverride::equal_split, fitted);
     case EvalMethod::baseline:
-      spec.method = model::Method::baseline;
-      break;
+      return model::apply_method_override(model::MethodOverride::baseline, fitted);
     case EvalMethod::paper:
+      return model::apply_method_override(model::MethodOverride::paper, fitted);
     case EvalMethod::paper_points:
-      spec.method = model::Method::mixed;
-      spec.distance =
-          m == EvalMethod::paper ? model::MixDistance::polyline : model::MixDistance::points;
-      spec.clamp_cubics = false;
-      spec.dip = model::DipCoupling{};  // 2/3, 0
-      break;
-    case EvalMethod::linear:
+      return model::apply_method_override(model::MethodOverride::paper_points, fitted);
+    case EvalMethod::linear:  // no core model: the spec only carries eq. 4's line
     case EvalMethod::default_model:
       break;
   }
-  return spec;
+  return model::apply_method_override(model::MethodOverride::as_file, fitted);
 }
 
 std::unique_ptr<FrameEstimator> make_core_estimator(const model::ModelSpec& spec) {
