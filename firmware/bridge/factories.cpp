@@ -28,7 +28,7 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
   }
   // --fast and --noise concern the simulated glove only; a real glove keeps its options.
   if (entry.type.rfind("sim-", 0) == 0) {
-    if (opt.fast) entry.options["realtime"] = "0";
+    if (opt.fast) entry.options["realtime"] = "no";
     if (opt.noise_deg >= 0) entry.options["noise_deg"] = std::to_string(opt.noise_deg);
   }
   if (auto s = sim::make_sim_source(entry, model.calibration, clock, opt.play_file)) return s;
@@ -40,7 +40,8 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
 }
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
-                                                       const model::ModelSpec& model, View view) {
+                                                       const model::ModelSpec& model, View view,
+                                                       const hal::Clock& clock) {
   std::vector<std::string> names;
   for (const auto& m : model.motions) names.push_back(m.name);
   std::vector<std::unique_ptr<hal::PoseSink>> sinks;
@@ -56,7 +57,7 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
       continue;
     }
 #ifdef GLOVEBRIDGE_HAVE_OUTPUTS
-    if (auto s = hal::make_output_sink(*e)) {
+    if (auto s = hal::make_output_sink(*e, clock)) {
       sinks.push_back(std::move(s));
       continue;
     }

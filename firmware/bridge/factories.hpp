@@ -28,6 +28,7 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
 enum class View { automatic, json, live, none };
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
-                                                       const model::ModelSpec& model, View view);
+                                                       const model::ModelSpec& model, View view,
+                                                       const hal::Clock& clock);
 
 }  // namespace glovebridge::bridge

@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
                               : view_name == "live" ? bridge::View::live
                               : view_name == "none" ? bridge::View::none
                                                     : bridge::View::automatic;
-    for (auto& s : bridge::make_sinks(board, spec, view)) pipe.add_sink(std::move(s));
+    for (auto& s : bridge::make_sinks(board, spec, view, clock)) pipe.add_sink(std::move(s));
     bridge::BoardIo io(board);
     std::cerr << "glovebridge: board " << board.name << ", source: " << pipe.source().describe()
               << ", model: " << (use_default ? "compiled-in " + spec.name : model_path)

@@ -40,7 +40,7 @@ tail -1 "$tmp/idle.json" | grep -q '"reason":"idle"' || fail "idle end line"
 
 # 4. A report recording with bad reports: frames and the malformed count.
 "$sim_reports" --out "$tmp/r.reports" --count 50 --bad-every 10
-"$probe" capture --source "5dt-usb-replay file=$tmp/r.reports realtime=0" --count 0 --stats-only > "$tmp/rep.json" \
+"$probe" capture --source "5dt-usb-replay file=$tmp/r.reports realtime=no" --count 0 --stats-only > "$tmp/rep.json" \
   || fail "replay exit $?"
 tail -1 "$tmp/rep.json" | grep -q '"reason":"ended","frames":45,"malformed":5,' || fail "replay stats: $(tail -1 "$tmp/rep.json")"
 

@@ -73,10 +73,11 @@ TEST(Boards, BadEntriesNameTheLineAndTheReason) {
       {"source 5dt-usb-hidraw produkt=0x10\n",
        "bad.board:3: source 5dt-usb-hidraw: unknown option produkt="},
       {"source 5dt-usb-hidraw product=0x10000\n",
-       "bad.board:3: source 5dt-usb-hidraw: product= must be 0..0xffff"},
-      {"source 5dt-usb-libusb vendor=five\n", "bad.board:3: vendor=five is not an integer"},
+       "bad.board:3: source 5dt-usb-hidraw: product=0x10000 is out of range 0..65535"},
+      {"source 5dt-usb-libusb vendor=five\n",
+       "bad.board:3: source 5dt-usb-libusb: vendor=five is not an integer"},
       {"source 5dt-usb-hidraw silence_ms=0\n",
-       "bad.board:3: source 5dt-usb-hidraw: silence_ms= must be 1..600000"},
+       "bad.board:3: source 5dt-usb-hidraw: silence_ms=0 is out of range 1..600000"},
       {"source 5dt-serial device=/dev/ttyUSB0\n", "bad.board:3: source 5dt-serial: missing model="},
       {"source 5dt-serial model=dg7 device=/dev/ttyUSB0\n",
        "bad.board:3: source 5dt-serial: model=dg7 is not one of dg5 dg5-wireless dg16 dg5-ultra"},
@@ -101,7 +102,29 @@ TEST(Boards, BadEntriesNameTheLineAndTheReason) {
       {"source iio-adc channels=0,1,2,3,4\n",
        "bad.board:3: source iio-adc: give exactly one of device= or name="},
       {"source iio-adc name=a bits=40 channels=0,1,2,3,4\n",
-       "bad.board:3: source iio-adc: bits= must be 1..24"},
+       "bad.board:3: source iio-adc: bits=40 is out of range 1..24"},
+      // Issue 18: values that used to wrap, truncate or slip through a range check.
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 baud=4294977296\n",  // was read as 10000
+       "bad.board:3: source 5dt-serial: baud=4294977296 is out of range 50..4000000"},
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 baud=99999999999999999999\n",
+       "bad.board:3: source 5dt-serial: baud=99999999999999999999 is out of range 50..4000000"},
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 width=4294967297\n",  // was read as 1
+       "bad.board:3: source 5dt-serial: width=4294967297 is out of range 1..2"},
+      {"source 5dt-serial model=dg5 device=/dev/ttyS0 length=-1\n",
+       "bad.board:3: source 5dt-serial: length=-1 is out of range 1..255"},
+      {"source iio-adc name=a rate_hz=1e-7 channels=0,1,2,3,4\n",
+       "bad.board:3: source iio-adc: rate_hz=1e-7 is out of range 1..10000"},
+      {"source iio-adc name=a rate_hz=nan channels=0,1,2,3,4\n",
+       "bad.board:3: source iio-adc: rate_hz=nan is not a finite number"},
+      {"source iio-adc name=a rate_hz=inf channels=0,1,2,3,4\n",
+       "bad.board:3: source iio-adc: rate_hz=inf is not a finite number"},
+      // One true/false spelling: yes or no.
+      {"source 5dt-usb-replay file=x.reports realtime=1\n",
+       "bad.board:3: source 5dt-usb-replay: realtime=1 is not yes or no"},
+      {"source 5dt-usb-hidraw\ngpio button chip=gpiochip0 line=3 active_low=true\n",
+       "bad.board:4: gpio button: active_low=true is not yes or no"},
+      {"source 5dt-usb-hidraw\ngpio button chip=gpiochip0 line=3 debounce_ms=5000\n",
+       "bad.board:4: gpio button: debounce_ms=5000 is out of range 0..1000"},
       {"source iio-adc name=a\nadc thumb channel=0\nadc index channel=1\nadc middle channel=2\nadc "
        "ring channel=3\n",
        "bad.board:3: source iio-adc: no 'adc little' line in the board"},
@@ -118,7 +141,7 @@ TEST(Boards, BadEntriesNameTheLineAndTheReason) {
        "adc ring channel=3\nadc little channel=4\n",
        "bad.board:4: adc thumb: unknown option gain="},
       {"source 5dt-usb-hidraw\nadc thumb channel=0\n",
-       "bad.board:4: adc lines need an iio-adc source"},
+       "bad.board:4: adc thumb: adc lines need an iio-adc source"},
       {"source 5dt-usb-hidraw\ngpio button chip=gpiochip0\n",
        "bad.board:4: gpio button: missing line="},
       {"source 5dt-usb-replay file=does-not-exist.reports\n",
@@ -151,7 +174,7 @@ TEST(Boards, ReplayFileIsRelativeToTheBoard) {
   glovebridge::sim::write_report_file(dir / "boards/rec/a.reports",
                                       glovebridge::sim::generate_reports(o));
   std::ofstream(dir / "boards/r.board")
-      << "board r\nsource 5dt-usb-replay file=rec/a.reports realtime=0\n";
+      << "board r\nsource 5dt-usb-replay file=rec/a.reports realtime=no\n";
   auto s = make_input_source(load_board(dir / "boards/r.board"));
   ASSERT_TRUE(s);
   RawFrame f;
@@ -159,7 +182,7 @@ TEST(Boards, ReplayFileIsRelativeToTheBoard) {
 }
 
 TEST(Boards, BridgeFastFlagIsAcceptedByLiveSources) {
-  // The bridge adds realtime=0 to any source under --fast.
-  Board b = parse_board("board f\nsource 5dt-usb-hidraw product=0x10 realtime=0\n", "f.board");
+  // The bridge adds realtime=no to any source under --fast.
+  Board b = parse_board("board f\nsource 5dt-usb-hidraw product=0x10 realtime=no\n", "f.board");
   EXPECT_TRUE(make_input_source(b));
 }

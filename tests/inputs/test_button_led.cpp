@@ -114,7 +114,7 @@ TEST(GpioLine, MissingChipIsAClearError) {
 
 TEST(GpioLine, EntryParsing) {
   auto b = parse_board(
-      "board t\nsource x\ngpio button chip=gpiochip1 line=BUTTON active_low=1 bias=pull-up "
+      "board t\nsource x\ngpio button chip=gpiochip1 line=BUTTON active_low=yes bias=pull-up "
       "debounce_ms=40\n"
       "gpio led line=27\ngpio button line=1 bias=sideways\ngpio led line=1 debounce_ms=3\n"
       "gpio button chip=gpiochip0\n",
@@ -134,7 +134,8 @@ TEST(GpioLine, EntryParsing) {
     }
     return std::string();
   };
-  EXPECT_EQ(msg(3), "t.board:5: bias=sideways is not one of as-is disable pull-up pull-down");
+  EXPECT_EQ(msg(3),
+            "t.board:5: gpio button: bias=sideways is not one of as-is disable pull-up pull-down");
   EXPECT_EQ(msg(4), "t.board:6: gpio led: unknown option debounce_ms=");
   EXPECT_EQ(msg(5), "t.board:7: gpio button: missing line=");
 }

@@ -165,6 +165,12 @@ TEST(CanSink, OtherErrorsLoseThePoseAndCount) {
   EXPECT_EQ(sink.stats().dropped, 0u);
 }
 
+// The clock the factory's sinks keep (the bridge passes its own).
+const Clock& factory_clock() {
+  static const MonotonicClock clock;
+  return clock;
+}
+
 BoardEntry sink_line(const std::string& line) {
   return parse_board("board t\nsource x\n\nsink " + line + "\n", "test.board").entries.back();
 }
@@ -173,7 +179,8 @@ TEST(CanLogStandIn, LogReadsBackThroughTheRealParserAndDecoder) {
   const std::string path = ::testing::TempDir() + "/can-" + std::to_string(::getpid()) + ".log";
   std::remove(path.c_str());
   {
-    auto sink = make_output_sink(sink_line("can-log path=" + path + " iface=vcan0 base=0x120"));
+    auto sink = make_output_sink(sink_line("can-log path=" + path + " iface=vcan0 base=0x120"),
+                                 factory_clock());
     ASSERT_NE(sink, nullptr);
     for (std::uint32_t n = 0; n < 40; ++n) sink->publish(testing::make_pose(n, 6));
   }
@@ -207,7 +214,7 @@ TEST(CanFactory, ThisKernelsSocketCanAnswerIsReportedHonestly) {
   }
   ASSERT_EQ(errno, EAFNOSUPPORT);
   try {
-    make_output_sink(sink_line("can iface=vcan0"));
+    make_output_sink(sink_line("can iface=vcan0"), factory_clock());
     FAIL() << "expected a BoardError";
   } catch (const BoardError& e) {
     EXPECT_EQ(
@@ -215,7 +222,7 @@ TEST(CanFactory, ThisKernelsSocketCanAnswerIsReportedHonestly) {
         << e.what();
   }
   const std::string path = ::testing::TempDir() + "/can-fb-" + std::to_string(::getpid()) + ".log";
-  auto sink = make_output_sink(sink_line("can iface=vcan0 fallback-log=" + path));
+  auto sink = make_output_sink(sink_line("can iface=vcan0 fallback-log=" + path), factory_clock());
   ASSERT_NE(sink, nullptr);
   EXPECT_NE(sink->describe().find("candump log"), std::string::npos) << sink->describe();
   sink->publish(testing::make_pose(0));

@@ -146,6 +146,12 @@ std::string temp_path(const std::string& stem) {
   return ::testing::TempDir() + "/" + stem + "-" + std::to_string(::getpid());
 }
 
+// The clock the factory's sinks keep (the bridge passes its own).
+const Clock& factory_clock() {
+  static const MonotonicClock clock;
+  return clock;
+}
+
 BoardEntry sink_line(const std::string& line) {
   return parse_board("board t\nsource x\nsink " + line + "\n", "test.board").entries.back();
 }
@@ -154,7 +160,7 @@ TEST(HidFileStandIn, FileHoldsReportsBackToBackForTheRealDecoder) {
   const std::string path = temp_path("hid-reports.bin");
   std::remove(path.c_str());
   {
-    auto sink = make_output_sink(sink_line("hid-file path=" + path));
+    auto sink = make_output_sink(sink_line("hid-file path=" + path), factory_clock());
     ASSERT_NE(sink, nullptr);
     for (std::uint32_t n = 0; n < 50; ++n) sink->publish(testing::make_pose(n));
     EXPECT_EQ(sink->stats().sent, 50u);
@@ -191,7 +197,7 @@ TEST(HidFileStandIn, DatagramSocketFillsUpLikeABusyEndpoint) {
   addr.sun_family = AF_UNIX;
   std::snprintf(addr.sun_path, sizeof addr.sun_path, "%s", path.c_str());
   ASSERT_EQ(::bind(rx, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-  auto sink = make_output_sink(sink_line("hid-file socket=" + path));
+  auto sink = make_output_sink(sink_line("hid-file socket=" + path), factory_clock());
   ASSERT_NE(sink, nullptr);
   const std::uint32_t total = 3000;  // more than a datagram queue holds
   for (std::uint32_t n = 0; n < total; ++n) sink->publish(testing::make_pose(n));

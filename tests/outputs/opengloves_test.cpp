@@ -78,13 +78,20 @@ std::string read_line(int fd) {
   return s;
 }
 
+// The clock the factory's sinks keep (the bridge passes its own).
+const Clock& factory_clock() {
+  static const MonotonicClock clock;
+  return clock;
+}
+
 BoardEntry sink_line(const std::string& line) {
   return parse_board("board t\nsource x\nsink " + line + "\n", "test.board").entries.back();
 }
 
 TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
   const std::string link = ::testing::TempDir() + "/og-" + std::to_string(::getpid());
-  auto sink = make_output_sink(sink_line("opengloves pty=yes hand=left link=" + link));
+  auto sink =
+      make_output_sink(sink_line("opengloves pty=yes hand=left link=" + link), factory_clock());
   ASSERT_NE(sink, nullptr);
   const int fd = ::open(link.c_str(), O_RDWR | O_NOCTTY);
   ASSERT_GE(fd, 0) << "cannot open the pty through " << link;
@@ -180,10 +187,10 @@ TEST(OpenGlovesSink, SlowReaderNeverStallsNorTearsALine) {
 }
 
 TEST(OutputFactory, UnknownTypesAndBadOptions) {
-  EXPECT_EQ(make_output_sink(sink_line("json")), nullptr);
+  EXPECT_EQ(make_output_sink(sink_line("json"), factory_clock()), nullptr);
   auto msg = [](const std::string& line) {
     try {
-      make_output_sink(sink_line(line));
+      make_output_sink(sink_line(line), factory_clock());
     } catch (const BoardError& e) {
       return std::string(e.what());
     }
@@ -200,6 +207,11 @@ TEST(OutputFactory, UnknownTypesAndBadOptions) {
       "test.board:3: sink can-log: CAN base id 0x7FC leaves no room for its 9 ids in 11 bits");
   EXPECT_EQ(msg("can-log path=/tmp/x fd=maybe"),
             "test.board:3: sink can-log: fd=maybe is not yes or no");
+  EXPECT_EQ(msg("can-log path=/tmp/x fd=1"), "test.board:3: sink can-log: fd=1 is not yes or no");
+  EXPECT_EQ(msg("can-log path=/tmp/x base=4294967297"),  // was cast to 32 bits
+            "test.board:3: sink can-log: base=4294967297 is out of range 0..536870911");
+  EXPECT_EQ(msg("hid-gadget manage=yes vid=0x10000"),
+            "test.board:3: sink hid-gadget: vid=0x10000 is out of range 0..65535");
   EXPECT_EQ(msg("can-log path=/tmp/x colour=red"),
             "test.board:3: sink can-log: unknown option colour=");
   EXPECT_EQ(msg("hid-gadget manage=yes configfs=/nonexistent")

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "glovebridge/hal/board.hpp"
 
+using glovebridge::hal::BoardEntry;
 using glovebridge::hal::BoardError;
 using glovebridge::hal::parse_board;
 
@@ -25,7 +28,7 @@ TEST(Board, ParsesEntriesOptionsAndQuotes) {
   EXPECT_EQ(b.name, "rpi4");
   EXPECT_EQ(b.description, "A board");
   EXPECT_EQ(b.source().type, "5dt-usb-hidraw");
-  EXPECT_EQ(b.source().get_int("vendor", 0), 0x5d70);
+  EXPECT_EQ(b.source().get_int("vendor", 0, 0, 0xFFFF), 0x5d70);
   EXPECT_EQ(b.source().line, 4);
   EXPECT_EQ(b.all("sink").size(), 1u);
   EXPECT_EQ(b.setting("model").value(), "/etc/glovebridge/my model.gbm");
@@ -46,11 +49,49 @@ TEST(Board, BadFilesAreRefusedWithLineAndReason) {
 
 TEST(Board, TypedOptionsNameTheLine) {
   const auto b = parse_board("board x\n\nsource sim rate_hz=fast\n", "b.board");
-  EXPECT_THROW(b.source().get_double("rate_hz", 1), BoardError);
+  EXPECT_THROW(b.source().get_double("rate_hz", 1, 1, 100), BoardError);
   try {
     b.source().check_keys({"noise_deg"});
     FAIL();
   } catch (const BoardError& e) {
     EXPECT_EQ(std::string(e.what()), "b.board:3: source sim: unknown option rate_hz=");
   }
+}
+
+TEST(Board, TypedGettersReadOneDialectAndRefuseOutOfRange) {
+  const auto b = parse_board(
+      "board x\nsource sim on=yes off=no one=1 n=-7 hex=0x1f big=4294967297 half=0.5 "
+      "nan=nan u=18446744073709551615\n",
+      "b.board");
+  const BoardEntry& e = b.source();
+  auto refusal = [](auto&& get) {
+    try {
+      get();
+    } catch (const BoardError& ex) {
+      return std::string(ex.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_TRUE(e.get_bool("on", false));
+  EXPECT_FALSE(e.get_bool("off", true));
+  EXPECT_TRUE(e.get_bool("absent", true));
+  EXPECT_EQ(refusal([&] { return e.get_bool("one", false); }),
+            "b.board:2: source sim: one=1 is not yes or no");
+  EXPECT_EQ(e.get_int("n", 0, -10, 10), -7);
+  EXPECT_EQ(e.get_int("hex", 0, 0, 31), 31);
+  EXPECT_EQ(e.get_int("absent", 1234, 0, 1), 1234);  // the code's own default is not checked
+  EXPECT_EQ(refusal([&] { return e.get_int("hex", 0, 0, 30); }),
+            "b.board:2: source sim: hex=0x1f is out of range 0..30");
+  EXPECT_EQ(refusal([&] { return e.get_int("big", 0, 0, 1L << 31); }),
+            "b.board:2: source sim: big=4294967297 is out of range 0..2147483648");
+  EXPECT_EQ(refusal([&] { return e.get_int("half", 0, 0, 1); }),
+            "b.board:2: source sim: half=0.5 is not an integer");
+  EXPECT_EQ(e.get_unsigned("u", 0, UINT64_MAX), UINT64_MAX);
+  EXPECT_EQ(refusal([&] { return e.get_unsigned("n", 0, 10); }),
+            "b.board:2: source sim: n=-7 is not a non-negative integer");
+  EXPECT_DOUBLE_EQ(e.get_double("half", 0, 0, 1), 0.5);
+  EXPECT_EQ(refusal([&] { return e.get_double("half", 0, 1, 2); }),
+            "b.board:2: source sim: half=0.5 is out of range 1..2");
+  EXPECT_EQ(refusal([&] { return e.get_double("nan", 0, -1e9, 1e9); }),
+            "b.board:2: source sim: nan=nan is not a finite number");
 }

@@ -53,7 +53,7 @@ TEST(SimGlove, PlaysARecordingThenEnds) {
     }
   }
   const auto board =
-      hal::parse_board("board t\nsource sim-play realtime=0 file=" + path + "\n", "t");
+      hal::parse_board("board t\nsource sim-play realtime=no file=" + path + "\n", "t");
   hal::ManualClock clock;
   auto src = sim::make_sim_source(board.source(), model::default_model().calibration, clock);
   ASSERT_TRUE(src);
@@ -74,6 +74,43 @@ TEST(SimGlove, FactoryRefusesBadOptionsWithTheLine) {
   EXPECT_THROW(sim::make_sim_source(b.source(), cal, clock), hal::BoardError);
   b = hal::parse_board("board t\nsource 5dt-usb-hidraw\n", "t.board");
   EXPECT_EQ(sim::make_sim_source(b.source(), cal, clock), nullptr);
+}
+
+TEST(SimGlove, FactoryRefusesOutOfRangeValuesNamingTheLine) {
+  // Issue 18: each used to be accepted (period_s=0 silently became 0.1 s, nan
+  // noise passed `< 0`, 1e-7 Hz passed `> 0`, seed=-1 became 2^64 - 1).
+  hal::ManualClock clock;
+  const auto cal = model::default_model().calibration;
+  auto refusal = [&](const std::string& options) {
+    const auto b = hal::parse_board("board t\nsource sim-synthetic " + options + "\n", "t.board");
+    try {
+      sim::make_sim_source(b.source(), cal, clock);
+    } catch (const hal::BoardError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal("period_s=0"),
+            "t.board:2: source sim-synthetic: period_s=0 is out of range 0.1..3600");
+  EXPECT_EQ(refusal("period_s=nan"),
+            "t.board:2: source sim-synthetic: period_s=nan is not a finite number");
+  EXPECT_EQ(refusal("noise_deg=nan"),
+            "t.board:2: source sim-synthetic: noise_deg=nan is not a finite number");
+  EXPECT_EQ(refusal("noise_deg=-1"),
+            "t.board:2: source sim-synthetic: noise_deg=-1 is out of range 0..90");
+  EXPECT_EQ(refusal("rate_hz=1e-7"),
+            "t.board:2: source sim-synthetic: rate_hz=1e-7 is out of range 1..10000");
+  EXPECT_EQ(refusal("rate_hz=1e999"),
+            "t.board:2: source sim-synthetic: rate_hz=1e999 is not a finite number");
+  EXPECT_EQ(refusal("seed=-1"),
+            "t.board:2: source sim-synthetic: seed=-1 is not a non-negative integer");
+  EXPECT_EQ(refusal("seed=18446744073709551616"),
+            "t.board:2: source sim-synthetic: seed=18446744073709551616 is out of range "
+            "0..18446744073709551615");
+  EXPECT_EQ(refusal("realtime=0"), "t.board:2: source sim-synthetic: realtime=0 is not yes or no");
+  EXPECT_EQ(
+      refusal("period_s=0.1 noise_deg=90 rate_hz=10000 seed=18446744073709551615 realtime=no"),
+      "accepted");  // the bounds themselves are in range
 }
 
 TEST(Boards, SimBoardLoads) {

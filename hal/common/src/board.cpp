@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -75,38 +77,73 @@ std::string BoardEntry::get_or(const std::string& key, const std::string& fallba
   return get(key).value_or(fallback);
 }
 
+void BoardEntry::refuse(const std::string& why) const {
+  throw BoardError(where() + ": " + keyword + (type.empty() ? "" : " " + type) + ": " + why);
+}
+
 std::string BoardEntry::require(const std::string& key) const {
   auto v = get(key);
-  if (!v) fail(file, line, keyword + " " + type + ": missing " + key + "=");
+  if (!v) refuse("missing " + key + "=");
   return *v;
 }
 
-long BoardEntry::get_int(const std::string& key, long fallback) const {
+bool BoardEntry::get_bool(const std::string& key, bool fallback) const {
+  auto v = get(key);
+  if (!v) return fallback;
+  if (*v == "yes") return true;
+  if (*v == "no") return false;
+  refuse(key + "=" + *v + " is not yes or no");
+}
+
+long BoardEntry::get_int(const std::string& key, long fallback, long min, long max) const {
   auto v = get(key);
   if (!v) return fallback;
   errno = 0;
   char* end = nullptr;
-  long x = std::strtol(v->c_str(), &end, 0);  // accepts 0x.. hex
-  if (v->empty() || *end != '\0' || errno != 0)
-    fail(file, line, key + "=" + *v + " is not an integer");
+  const long x = std::strtol(v->c_str(), &end, 0);  // accepts 0x.. hex
+  if (v->empty() || *end != '\0') refuse(key + "=" + *v + " is not an integer");
+  if (errno == ERANGE || x < min || x > max)
+    refuse(key + "=" + *v + " is out of range " + std::to_string(min) + ".." + std::to_string(max));
   return x;
 }
 
-double BoardEntry::get_double(const std::string& key, double fallback) const {
+std::uint64_t BoardEntry::get_unsigned(const std::string& key, std::uint64_t fallback,
+                                       std::uint64_t max) const {
+  auto v = get(key);
+  if (!v) return fallback;
+  // strtoull would read "-1" as 2^64 - 1: a sign is refused before it runs.
+  if (v->empty() || (*v)[0] < '0' || (*v)[0] > '9')
+    refuse(key + "=" + *v + " is not a non-negative integer");
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long x = std::strtoull(v->c_str(), &end, 0);
+  if (*end != '\0') refuse(key + "=" + *v + " is not a non-negative integer");
+  if (errno == ERANGE || x > max)
+    refuse(key + "=" + *v + " is out of range 0.." + std::to_string(max));
+  return x;
+}
+
+double BoardEntry::get_double(const std::string& key, double fallback, double min,
+                              double max) const {
   auto v = get(key);
   if (!v) return fallback;
   errno = 0;
   char* end = nullptr;
-  double x = std::strtod(v->c_str(), &end);
-  if (v->empty() || *end != '\0' || errno != 0)
-    fail(file, line, key + "=" + *v + " is not a number");
+  const double x = std::strtod(v->c_str(), &end);
+  if (v->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
+    refuse(key + "=" + *v + " is not a finite number");
+  if (x < min || x > max) {
+    char range[64];
+    std::snprintf(range, sizeof range, "%g..%g", min, max);
+    refuse(key + "=" + *v + " is out of range " + range);
+  }
   return x;
 }
 
 void BoardEntry::check_keys(const std::vector<std::string>& allowed) const {
   for (const auto& [k, v] : options) {
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-      fail(file, line, keyword + " " + type + ": unknown option " + k + "=");
+      refuse("unknown option " + k + "=");
   }
 }
 

@@ -38,16 +38,11 @@ GpioLineConfig parse_gpio_entry(const BoardEntry& e) {
   c.where = e.where();
   c.chip = e.get_or("chip", c.chip);
   c.line = e.require("line");
-  const long al = e.get_int("active_low", 0);
-  if (al != 0 && al != 1) throw BoardError(e.where() + ": active_low= must be 0 or 1");
-  c.active_low = al == 1;
+  c.active_low = e.get_bool("active_low", false);
   c.bias = e.get_or("bias", c.bias);
   if (c.bias != "as-is" && c.bias != "disable" && c.bias != "pull-up" && c.bias != "pull-down")
-    throw BoardError(e.where() + ": bias=" + c.bias +
-                     " is not one of as-is disable pull-up pull-down");
-  const long db = e.get_int("debounce_ms", c.debounce_ms);
-  if (db < 0 || db > 1000) throw BoardError(e.where() + ": debounce_ms= must be 0..1000");
-  c.debounce_ms = static_cast<int>(db);
+    e.refuse("bias=" + c.bias + " is not one of as-is disable pull-up pull-down");
+  c.debounce_ms = static_cast<int>(e.get_int("debounce_ms", c.debounce_ms, 0, 1000));
   c.consumer = e.get_or("consumer", c.consumer);
   return c;
 }

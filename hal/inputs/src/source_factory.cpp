@@ -15,10 +15,6 @@ using namespace inputs;
 
 namespace {
 
-[[noreturn]] void bad(const BoardEntry& e, const std::string& why) {
-  throw BoardError(e.where() + ": " + e.keyword + " " + e.type + ": " + why);
-}
-
 std::vector<long> int_list(const BoardEntry& e, const std::string& key) {
   std::vector<long> out;
   std::stringstream ss(e.require(key));
@@ -26,7 +22,7 @@ std::vector<long> int_list(const BoardEntry& e, const std::string& key) {
   while (std::getline(ss, item, ',')) {
     char* end = nullptr;
     long v = std::strtol(item.c_str(), &end, 0);
-    if (item.empty() || *end != '\0') bad(e, key + "=: '" + item + "' is not an integer");
+    if (item.empty() || *end != '\0') e.refuse(key + "=: '" + item + "' is not an integer");
     out.push_back(v);
   }
   return out;
@@ -34,21 +30,11 @@ std::vector<long> int_list(const BoardEntry& e, const std::string& key) {
 
 std::optional<std::uint16_t> usb_id(const BoardEntry& e, const std::string& key) {
   if (!e.get(key)) return std::nullopt;
-  long v = e.get_int(key, 0);
-  if (v < 0 || v > 0xFFFF) bad(e, key + "= must be 0..0xffff");
-  return static_cast<std::uint16_t>(v);
+  return static_cast<std::uint16_t>(e.get_int(key, 0, 0, 0xFFFF));
 }
 
 int positive_ms(const BoardEntry& e, const std::string& key, int fallback) {
-  long v = e.get_int(key, fallback);
-  if (v < 1 || v > 600000) bad(e, key + "= must be 1..600000");
-  return static_cast<int>(v);
-}
-
-bool flag(const BoardEntry& e, const std::string& key, bool fallback) {
-  long v = e.get_int(key, fallback ? 1 : 0);
-  if (v != 0 && v != 1) bad(e, key + "= must be 0 or 1");
-  return v == 1;
+  return static_cast<int>(e.get_int(key, fallback, 1, 600000));
 }
 
 // A path in a board file is relative to the board file's folder.
@@ -86,15 +72,15 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
 std::unique_ptr<GloveSource> make_replay(const BoardEntry& e) {
   e.check_keys({"file", "realtime", "loop", "silence_ms"});
   ReplayOptions o;
-  o.realtime = flag(e, "realtime", true);
-  o.loop = flag(e, "loop", false);
+  o.realtime = e.get_bool("realtime", true);
+  o.loop = e.get_bool("loop", false);
   o.silence_ms = positive_ms(e, "silence_ms", o.silence_ms);
   const std::string file = board_path(e, e.require("file"));
   std::vector<RecordedReport> reports;
   try {
     reports = read_report_file(file);
   } catch (const std::exception& ex) {
-    bad(e, ex.what());
+    e.refuse(ex.what());
   }
   return std::make_unique<UsbReplaySource>(std::move(reports), file, o);
 }
@@ -107,12 +93,14 @@ std::unique_ptr<GloveSource> make_serial(const BoardEntry& e) {
   PacketLayout layout = serial_layout_for(e);
   SerialSourceOptions o;
   o.device = board_path(e, e.require("device"));
-  o.baud = static_cast<int>(e.get_int("baud", layout.baud));
-  if (!baud_supported(o.baud)) bad(e, "baud=" + std::to_string(o.baud) + " is not a standard rate");
+  // The range keeps the value an int; baud_supported() then names the standard rates.
+  o.baud = static_cast<int>(e.get_int("baud", layout.baud, 50, 4'000'000));
+  if (!baud_supported(o.baud))
+    e.refuse("baud=" + std::to_string(o.baud) + " is not a standard rate");
   const std::string mode = e.get_or("mode", "stream");
-  if (mode != "stream" && mode != "poll") bad(e, "mode=" + mode + " is not stream or poll");
+  if (mode != "stream" && mode != "poll") e.refuse("mode=" + mode + " is not stream or poll");
   if (mode == "poll" && !layout.command_protocol)
-    bad(e, "mode=poll needs a glove that takes commands (model=dg5)");
+    e.refuse("mode=poll needs a glove that takes commands (model=dg5)");
   o.poll_mode = mode == "poll";
   o.silence_ms = positive_ms(e, "silence_ms", o.silence_ms);
   o.retry_ms = positive_ms(e, "retry_ms", o.retry_ms);
@@ -124,7 +112,7 @@ std::unique_ptr<GloveSource> make_iio(const Board* board, const BoardEntry& e) {
   try {
     return std::make_unique<IioAdcSource>(o);
   } catch (const std::invalid_argument& ex) {
-    bad(e, ex.what());
+    e.refuse(ex.what());
   }
 }
 
@@ -138,24 +126,24 @@ PacketLayout serial_layout_for(const BoardEntry& e) {
   if (!row) {
     std::string known;
     for (const auto& l : builtin_layouts()) known += " " + l.model;
-    bad(e, "model=" + model + " is not one of" + known);
+    e.refuse("model=" + model + " is not one of" + known);
   }
   PacketLayout l = *row;
   if (auto h = e.get("header")) {
     l.header.clear();
     for (long v : int_list(e, "header")) {
-      if (v < 0 || v > 255) bad(e, "header= bytes must be 0..255");
+      if (v < 0 || v > 255) e.refuse("header= bytes must be 0..255");
       l.header.push_back(static_cast<std::uint8_t>(v));
     }
   }
-  if (e.get("length")) l.length = static_cast<std::size_t>(e.get_int("length", 0));
-  if (e.get("width")) l.value_width = static_cast<int>(e.get_int("width", 1));
-  if (e.get("bits")) l.value_bits = static_cast<int>(e.get_int("bits", 8));
+  l.length = static_cast<std::size_t>(e.get_int("length", static_cast<long>(l.length), 1, 255));
+  l.value_width = static_cast<int>(e.get_int("width", l.value_width, 1, 2));
+  l.value_bits = static_cast<int>(e.get_int("bits", l.value_bits, 1, 16));
   if (e.get("fields")) {
     auto f = int_list(e, "fields");
-    if (f.size() != kFingers) bad(e, "fields= needs 5 byte offsets, thumb to little");
+    if (f.size() != kFingers) e.refuse("fields= needs 5 byte offsets, thumb to little");
     for (std::size_t i = 0; i < f.size(); ++i) {
-      if (f[i] < 0) bad(e, "fields= offsets must be >= 0");
+      if (f[i] < 0) e.refuse("fields= offsets must be >= 0");
       l.finger_offset[i] = static_cast<std::size_t>(f[i]);
     }
   }
@@ -167,21 +155,22 @@ PacketLayout serial_layout_for(const BoardEntry& e) {
     else if (*c == "sum")
       l.checksum = Checksum::sum8;
     else
-      bad(e, "checksum=" + *c + " is not none, xor or sum");
+      e.refuse("checksum=" + *c + " is not none, xor or sum");
   }
-  if (e.get("checksum_at")) l.checksum_at = static_cast<std::size_t>(e.get_int("checksum_at", 0));
+  l.checksum_at =
+      static_cast<std::size_t>(e.get_int("checksum_at", static_cast<long>(l.checksum_at), 0, 254));
   if (auto r = e.get("checksum_range")) {
     auto dash = r->find('-');
     char* end = nullptr;
-    if (dash == std::string::npos) bad(e, "checksum_range= is FROM-TO (bytes FROM..TO-1)");
+    if (dash == std::string::npos) e.refuse("checksum_range= is FROM-TO (bytes FROM..TO-1)");
     long from = std::strtol(r->substr(0, dash).c_str(), &end, 0);
     long to = std::strtol(r->substr(dash + 1).c_str(), &end, 0);
-    if (from < 0 || to <= from) bad(e, "checksum_range= FROM-TO needs 0 <= FROM < TO");
+    if (from < 0 || to <= from) e.refuse("checksum_range= FROM-TO needs 0 <= FROM < TO");
     l.checksum_from = static_cast<std::size_t>(from);
     l.checksum_to = static_cast<std::size_t>(to);
   }
-  if (!l.complete()) bad(e, "model=" + model + ": " + l.note);
-  if (auto why = validate_layout(l); !why.empty()) bad(e, "packet layout: " + why);
+  if (!l.complete()) e.refuse("model=" + model + ": " + l.note);
+  if (auto why = validate_layout(l); !why.empty()) e.refuse("packet layout: " + why);
   return l;
 }
 
@@ -192,22 +181,21 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
   o.device = e.get_or("device", "");
   if (o.device.find('/') != std::string::npos) o.device = board_path(e, o.device);
   o.name = e.get_or("name", "");
-  if (o.device.empty() == o.name.empty()) bad(e, "give exactly one of device= or name=");
+  if (o.device.empty() == o.name.empty()) e.refuse("give exactly one of device= or name=");
   o.sysfs_root = board_path(e, e.get_or("sysfs", o.sysfs_root));
-  o.bits = static_cast<int>(e.get_int("bits", 12));
-  if (o.bits < 1 || o.bits > 24) bad(e, "bits= must be 1..24");
-  o.rate_hz = e.get_double("rate_hz", 100.0);
-  if (!(o.rate_hz > 0 && o.rate_hz <= 10000)) bad(e, "rate_hz= must be in (0, 10000]");
+  o.bits = static_cast<int>(e.get_int("bits", 12, 1, 24));
+  o.rate_hz = e.get_double("rate_hz", 100.0, 1.0, 10000.0);
   o.retry_ms = positive_ms(e, "retry_ms", o.retry_ms);
 
   const bool from_board = board && !board->all("adc").empty();
-  if (from_board && e.get("channels")) bad(e, "channels= and adc lines both given; use one");
+  if (from_board && e.get("channels")) e.refuse("channels= and adc lines both given; use one");
   if (!from_board) {
-    if (!e.get("channels")) bad(e, "no adc lines in the board and no channels= on the source line");
+    if (!e.get("channels"))
+      e.refuse("no adc lines in the board and no channels= on the source line");
     auto c = int_list(e, "channels");
-    if (c.size() != kFingers) bad(e, "channels= needs 5 channel numbers, thumb to little");
+    if (c.size() != kFingers) e.refuse("channels= needs 5 channel numbers, thumb to little");
     for (std::size_t i = 0; i < c.size(); ++i) {
-      if (c[i] < 0 || c[i] > 255) bad(e, "channels= numbers must be 0..255");
+      if (c[i] < 0 || c[i] > 255) e.refuse("channels= numbers must be 0..255");
       o.channel[i] = static_cast<int>(c[i]);
     }
     return o;
@@ -218,34 +206,28 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
   for (int f = 0; f < kFingers; ++f) {
     const auto i = static_cast<std::size_t>(f);
     const BoardEntry* a = board->find("adc", names[f]);
-    if (!a) bad(e, std::string("no 'adc ") + names[f] + "' line in the board");
+    if (!a) e.refuse(std::string("no 'adc ") + names[f] + "' line in the board");
     a->check_keys({"channel", "open", "fist"});
     a->require("channel");
-    const long ch = a->get_int("channel", 0);
-    if (ch < 0 || ch > 255)
-      throw BoardError(a->where() + ": adc " + a->type + ": channel= must be 0..255");
-    o.channel[i] = static_cast<int>(ch);
+    o.channel[i] = static_cast<int>(a->get_int("channel", 0, 0, 255));
     const bool has_open = a->get("open").has_value(), has_fist = a->get("fist").has_value();
-    if (has_open != has_fist)
-      throw BoardError(a->where() + ": adc " + a->type + ": give both open= and fist= or neither");
+    if (has_open != has_fist) a->refuse("give both open= and fist= or neither");
     if (has_open) {
-      long op = a->get_int("open", 0), fi = a->get_int("fist", 0);
-      if (op < 0 || op > 4095 || fi < 0 || fi > 4095)
-        throw BoardError(a->where() + ": adc " + a->type +
-                         ": open=/fist= are 12-bit counts 0..4095");
-      range.open[i] = static_cast<std::uint16_t>(op);
-      range.fist[i] = static_cast<std::uint16_t>(fi);
+      // 12-bit counts.
+      range.open[i] = static_cast<std::uint16_t>(a->get_int("open", 0, 0, 4095));
+      range.fist[i] = static_cast<std::uint16_t>(a->get_int("fist", 0, 0, 4095));
       ++with_range;
     }
   }
   for (std::size_t i = 0; i < kFingers; ++i)
     for (std::size_t j = i + 1; j < kFingers; ++j)
       if (o.channel[i] == o.channel[j])
-        bad(e, std::string(names[i]) + " and " + names[j] + " share channel " +
-                   std::to_string(o.channel[i]));
-  if (with_range != 0 && with_range != kFingers) bad(e, "open=/fist= given for some fingers only");
+        e.refuse(std::string(names[i]) + " and " + names[j] + " share channel " +
+                 std::to_string(o.channel[i]));
+  if (with_range != 0 && with_range != kFingers)
+    e.refuse("open=/fist= given for some fingers only");
   if (with_range == kFingers) {
-    if (auto why = validate(range); !why.empty()) bad(e, why);
+    if (auto why = validate(range); !why.empty()) e.refuse(why);
     o.range = range;
   }
   return o;
@@ -305,8 +287,7 @@ bool check_input_entry(const Board& board, const BoardEntry& e) {
     // Consumed by an iio-adc source, which checks them when it is built.
     const BoardEntry* src = nullptr;
     for (const auto* s : board.all("source")) src = s;
-    if (!src || src->type != "iio-adc")
-      throw BoardError(e.where() + ": adc lines need an iio-adc source");
+    if (!src || src->type != "iio-adc") e.refuse("adc lines need an iio-adc source");
     inputs::iio_options_for(&board, *src);
     return true;
   }

@@ -80,11 +80,12 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print each pose as a JSON line");
   CLI11_PARSE(app, argc, argv);
 
+  const glovebridge::hal::MonotonicClock sink_clock;  // outlives the sink
   std::unique_ptr<glovebridge::hal::PoseSink> sink;
   try {
     const auto board = glovebridge::hal::parse_board(
         "board emit\nsource synthetic\nsink " + spec + "\n", "--sink");
-    sink = glovebridge::hal::make_output_sink(board.entries.back());
+    sink = glovebridge::hal::make_output_sink(board.entries.back(), sink_clock);
   } catch (const glovebridge::hal::BoardError& e) {
     std::fprintf(stderr, "glovebridge-emit: %s\n", e.what());
     return 1;

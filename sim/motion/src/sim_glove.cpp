@@ -64,19 +64,16 @@ std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& e,
     e.check_keys({"rate_hz", "noise_deg", "period_s", "realtime", "seed", "file"});
   SimGloveConfig cfg;
   cfg.calibration = cal;
-  cfg.rate_hz = e.get_double("rate_hz", 75.0);
-  if (!(cfg.rate_hz > 0 && cfg.rate_hz <= 10000))
-    throw hal::BoardError(e.where() + ": rate_hz must be in (0, 10000]");
-  cfg.noise.sigma_deg = e.get_double("noise_deg", 0.0);
-  if (cfg.noise.sigma_deg < 0) throw hal::BoardError(e.where() + ": noise_deg must be >= 0");
-  cfg.realtime = e.get_int("realtime", 1) != 0;
-  cfg.seed = static_cast<std::uint64_t>(e.get_int("seed", 1));
+  cfg.rate_hz = e.get_double("rate_hz", 75.0, 1.0, 10000.0);
+  cfg.noise.sigma_deg = e.get_double("noise_deg", 0.0, 0.0, 90.0);
+  cfg.realtime = e.get_bool("realtime", true);
+  cfg.seed = e.get_unsigned("seed", 1, UINT64_MAX);
   std::unique_ptr<HandMotion> motion;
   if (play) {
     const std::string file = play_override.empty() ? e.require("file") : play_override;
     motion = make_recording_player(read_joint_csv(file));
   } else {
-    motion = make_synthetic_cycle(e.get_double("period_s", 2.0));
+    motion = make_synthetic_cycle(e.get_double("period_s", 2.0, 0.1, 3600.0));
   }
   return std::make_unique<SimGlove>(std::move(motion), cfg, clock);
 }

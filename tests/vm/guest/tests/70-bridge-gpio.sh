@@ -24,7 +24,7 @@ bridge_start bgpio "board vm-gpio
 description qemu guest: synthetic hand, button and LED on gpio-sim
 source sim-synthetic rate_hz=75 noise_deg=0.5 period_s=2.0
 sink json
-gpio button chip=$SIM_CHIP line=button active_low=1 bias=pull-up debounce_ms=20
+gpio button chip=$SIM_CHIP line=button active_low=yes bias=pull-up debounce_ms=20
 gpio led chip=$SIM_CHIP line=led"
 
 held() { gpioinfo "$SIM_CHIP" | grep -q "line   $1:.*\"glovebridge\""; }

@@ -21,7 +21,7 @@ sim_chip vmt-p button led || { fail "gpio-input: gpio-sim chip did not come up";
 sim_pull 0 pull-up
 held() { gpioinfo "$SIM_CHIP" | grep -q "line   $1:.*\"glovebridge\""; }
 
-glovebridge-probe button --gpio "button chip=$SIM_CHIP line=button active_low=1 bias=pull-up debounce_ms=30" \
+glovebridge-probe button --gpio "button chip=$SIM_CHIP line=button active_low=yes bias=pull-up debounce_ms=30" \
   --presses 2 --timeout-ms 15000 >/tmp/pbtn.jsonl 2>/tmp/pbtn.err &
 probe=$!
 bg_track $probe

@@ -12,6 +12,7 @@
 //
 // The parser checks the shape of every line; each factory then checks the keys
 // of the entries it consumes and names the entry's line when it refuses one.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -34,12 +35,24 @@ struct BoardEntry {
 
   // "boards/rpi4.board:7" for messages.
   std::string where() const;
-  // Option accessors; the typed ones throw BoardError naming the line on a bad value.
+  // The one refusal: throws BoardError "FILE:LINE: KEYWORD TYPE: why".
+  [[noreturn]] void refuse(const std::string& why) const;
+
+  // Option accessors. A missing key gives `fallback` (not range checked: it is
+  // the code's own default); a present one that does not parse or lies outside
+  // its range is refused (refuse() above), never clipped or wrapped.
   std::optional<std::string> get(const std::string& key) const;
   std::string get_or(const std::string& key, const std::string& fallback) const;
-  long get_int(const std::string& key, long fallback) const;
-  double get_double(const std::string& key, double fallback) const;
   std::string require(const std::string& key) const;
+  // `yes` or `no`: the one true/false spelling of board files.
+  bool get_bool(const std::string& key, bool fallback) const;
+  // A decimal or 0x-hex integer in [min, max].
+  long get_int(const std::string& key, long fallback, long min, long max) const;
+  // A decimal or 0x-hex integer in [0, max] (seeds and the like, up to 2^64 - 1).
+  std::uint64_t get_unsigned(const std::string& key, std::uint64_t fallback,
+                             std::uint64_t max) const;
+  // A finite number in [min, max] (nan and inf are refused).
+  double get_double(const std::string& key, double fallback, double min, double max) const;
   // Throws naming the first key not in `allowed`.
   void check_keys(const std::vector<std::string>& allowed) const;
 };

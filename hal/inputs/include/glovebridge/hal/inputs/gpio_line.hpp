@@ -1,8 +1,8 @@
 #pragma once
 // The button and the LED on GPIO lines through libgpiod 1.6 (the v1 API Debian 12
 // ships; the character device /dev/gpiochipN, not the old sysfs interface).
-//   gpio button chip=gpiochip0 line=17 active_low=1 bias=pull-up debounce_ms=30
-//   gpio led    chip=gpiochip0 line=27 active_low=0
+//   gpio button chip=gpiochip0 line=17 active_low=yes bias=pull-up debounce_ms=30
+//   gpio led    chip=gpiochip0 line=27 active_low=no
 // chip= is anything gpiod_chip_open_lookup() takes (name, number, path, label);
 // line= is an offset or a line name.
 #include <memory>

@@ -6,7 +6,7 @@
 // a board file can be checked on a machine without the hardware.
 //
 // Types and keys are listed in docs/BOARD_FILES.md. Every source type also
-// accepts realtime=0|1, which only the replay honours: the bridge sets it on
+// accepts realtime=yes|no, which only the replay honours: the bridge sets it on
 // whatever source the board names when run with --fast.
 #include <memory>
 #include <string>
@@ -29,7 +29,7 @@ const std::vector<std::string>& input_source_types();
 std::unique_ptr<GloveSource> make_input_source(const BoardEntry& entry);
 std::unique_ptr<GloveSource> make_input_source(const Board& board);
 // `entry` may be a modified copy of the board's source entry (the bridge adds
-// realtime=0 for --fast); `board` supplies the adc lines.
+// realtime=no for --fast); `board` supplies the adc lines.
 std::unique_ptr<GloveSource> make_input_source(const Board& board, const BoardEntry& entry);
 
 // `gpio button` / `gpio led`: check the entry (throws BoardError) and open the

@@ -9,13 +9,15 @@
 #include <memory>
 
 #include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/pose_sink.hpp"
 
 namespace glovebridge::hal {
 
 // nullptr for a type this factory does not know (the bridge asks several
 // factories); throws BoardError naming entry.where() for a bad option or a
-// device that cannot be set up.
-std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry);
+// device that cannot be set up. The sink keeps `clock` (its rate limits and
+// timestamps), which must outlive it.
+std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry, const Clock& clock);
 
 }  // namespace glovebridge::hal
