@@ -1,5 +1,6 @@
 add_subdirectory(core)
 if(NOT GLOVEBRIDGE_CORE_ONLY)
+  add_subdirectory(files)
   add_subdirectory(model)
   add_subdirectory(reference)
 endif()

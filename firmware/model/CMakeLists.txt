@@ -14,10 +14,11 @@ add_library(glovebridge_model STATIC
   src/compile.cpp
   src/default_model.cpp
   src/model_file.cpp
+  src/eq4_fit.cpp
   src/method_override.cpp
   src/model_spec.cpp
   ${default_cpp})
 target_include_directories(glovebridge_model PUBLIC include)
-target_link_libraries(glovebridge_model PUBLIC glovebridge_core PRIVATE ZLIB::ZLIB)
+target_link_libraries(glovebridge_model PUBLIC glovebridge_core PRIVATE glovebridge_files ZLIB::ZLIB)
 # Other targets may name the spec alone.
 add_library(glovebridge_model_spec ALIAS glovebridge_model)

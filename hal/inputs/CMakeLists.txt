@@ -21,7 +21,6 @@ add_library(glovebridge_hal_inputs STATIC
   src/iio_adc_source.cpp
   src/button_led.cpp
   src/gpio_line.cpp
-  src/atomic_file.cpp
   src/calibration_fit.cpp
   src/calibration_flow.cpp
   src/capture.cpp
@@ -31,7 +30,7 @@ target_include_directories(glovebridge_hal_inputs PUBLIC include
   ${CMAKE_CURRENT_SOURCE_DIR}/../../firmware/model/include)
 target_link_libraries(glovebridge_hal_inputs
   PUBLIC glovebridge_hal_common
-  PRIVATE PkgConfig::LIBUSB PkgConfig::LIBGPIOD nlohmann_json::nlohmann_json)
+  PRIVATE glovebridge_files glovebridge_model PkgConfig::LIBUSB PkgConfig::LIBGPIOD nlohmann_json::nlohmann_json)
 
 # A small shell-friendly program for the qemu tests (and for people at a board):
 # capture frames from a board's source, wait on the button, drive the LED,

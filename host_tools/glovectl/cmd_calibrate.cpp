@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "glovebridge/fitting/calibration.hpp"
 #include "glovebridge/model/default_model.hpp"
+#include "glovebridge/model/eq4_fit.hpp"
 #include "glovebridge/model/model_file.hpp"
 
 namespace glovebridge::glovectl {
@@ -19,7 +20,7 @@ struct CalibrateArgs {
   std::string model;
   std::string out;
   bool json = false;
-  double warn_residual_deg = 3.0;
+  double warn_residual_deg = model::kWarnResidualDeg;
 };
 
 void run(const CalibrateArgs& a) {

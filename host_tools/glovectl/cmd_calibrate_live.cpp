@@ -12,6 +12,7 @@
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/inputs/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
+#include "glovebridge/model/eq4_fit.hpp"
 #include "inputs_commands.hpp"
 
 namespace glovebridge::glovectl {
@@ -73,11 +74,11 @@ void add_calibrate_live_command(CLI::App& app) {
       hal::inputs::save_calibration_readings(r, args->readings_out);
       if (!args->result_out.empty()) hal::inputs::save_calibration(r, args->result_out);
       std::cout << "finger   gain_deg_per_count  offset_deg  rms_deg\n";
-      static const char* const names[5] = {"thumb", "index", "middle", "ring", "little"};
-      for (std::size_t f = 0; f < 5; ++f)
+      const auto& names = model::kFingerNames;
+      for (std::size_t f = 0; f < names.size(); ++f)
         std::printf("%-8s %18.6f %11.3f %8.3f\n", names[f], r.gain[f], r.offset[f], r.rms_deg[f]);
-      for (std::size_t f = 0; f < 5; ++f)
-        if (r.rms_deg[f] > 5.0)
+      for (std::size_t f = 0; f < names.size(); ++f)
+        if (r.rms_deg[f] > model::kWarnResidualDeg)
           std::cerr << "warning: " << names[f] << " is " << r.rms_deg[f]
                     << " deg off its line on average; were the poses held still? Consider "
                        "calibrating again.\n";

@@ -182,6 +182,16 @@ TEST(ModelFile, AtomicWriteLeavesOldFileOnFailureAndNewFileOnSuccess) {
   EXPECT_THROW(model::write_model_file(path, bad), model::ModelFileError);
   EXPECT_EQ(model::format_model(model::read_model_file(path)), model::format_model(good));
   EXPECT_FALSE(fs::exists(path + ".tmp"));
+  // The shared atomic write (files::write_file_atomically) leaves no temporary
+  // behind, and a folder that does not exist is a ModelFileError naming it.
+  model::write_model_file(path, good);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+  try {
+    model::write_model_file((dir / "nowhere" / "m.gbm").string(), good);
+    ADD_FAILURE() << "wrote into a folder that does not exist";
+  } catch (const model::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("nowhere"), std::string::npos) << e.what();
+  }
   // A model read that fails leaves the caller's model as it was.
   model::ModelSpec in_use = good;
   std::ofstream(dir / "broken.gbm") << "glovebridge-model 1\nname x\n";

@@ -86,6 +86,19 @@ TEST(Calibration, RefusesWhatCannotDetermineALine) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("index"), std::string::npos) << e.what();
   }
+  // The board's calibration rule, now shared (model::fit_eq4): a sensor that
+  // moved under 20 counts is refused, not fitted with a gain of degrees per noise.
+  r2.counts = {900, 219, 1300, 1400, 1500};
+  try {
+    fit_calibration({r, r2});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "index: the sensor moved only 19 counts over the poses; is it connected and on "
+              "the finger?");
+  }
+  r2.counts[1] = 220;
+  EXPECT_NO_THROW(fit_calibration({r, r2}));
 }
 
 }  // namespace

@@ -1,7 +1,5 @@
 #include "glovebridge/model/model_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <cerrno>
@@ -12,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include "glovebridge/files/atomic_file.hpp"
 
 namespace glovebridge::model {
 namespace {
@@ -416,30 +416,10 @@ void write_model_file(const std::string& path, const ModelSpec& spec) {
   if (std::string why = validate(spec); !why.empty())
     throw ModelFileError(path + ": refusing to write an invalid model: " + why);
   const std::string text = format_model(spec);
-  const std::string tmp = path + ".tmp";
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw ModelFileError(tmp + ": cannot create: " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      int e = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw ModelFileError(tmp + ": write failed: " + std::strerror(e));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    int e = errno;
-    ::unlink(tmp.c_str());
-    throw ModelFileError(tmp + ": flush failed: " + std::strerror(e));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    int e = errno;
-    ::unlink(tmp.c_str());
-    throw ModelFileError(path + ": rename failed: " + std::strerror(e));
+  try {
+    files::write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw ModelFileError(e.what());
   }
 }
 

@@ -8,7 +8,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "glovebridge/hal/inputs/atomic_file.hpp"
+#include "glovebridge/files/atomic_file.hpp"
+#include "glovebridge/model/eq4_fit.hpp"
 
 namespace glovebridge::hal::inputs {
 namespace {
@@ -18,43 +19,14 @@ const char* const kNames[kFingers] = {"thumb", "index", "middle", "ring", "littl
 }  // namespace
 
 CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points, double min_span) {
-  std::set<double> angles;
-  for (const auto& p : points) angles.insert(p.angle_deg);
-  if (angles.size() < 2)
-    throw std::invalid_argument("calibration needs readings at two or more different angles");
+  std::vector<model::Eq4Point> eq4;
+  for (const auto& p : points) eq4.push_back({p.angle_deg, p.counts});
+  const model::Eq4Fit fit = model::fit_eq4(eq4, min_span);
   CalibrationResult r;
   r.points = points;
-  const double n = static_cast<double>(points.size());
-  for (int f = 0; f < kFingers; ++f) {
-    const auto i = static_cast<std::size_t>(f);
-    double mc = 0, ma = 0, lo = 1e300, hi = -1e300;
-    for (const auto& p : points) {
-      mc += p.counts[i];
-      ma += p.angle_deg;
-      lo = std::min(lo, p.counts[i]);
-      hi = std::max(hi, p.counts[i]);
-    }
-    mc /= n;
-    ma /= n;
-    if (hi - lo < min_span)
-      throw std::invalid_argument(std::string(kNames[f]) + ": the sensor moved only " +
-                                  std::to_string(static_cast<int>(hi - lo)) +
-                                  " counts over the poses; is it connected and on the finger?");
-    // Least squares of angle on counts (the angle is what we set, the count what we read).
-    double sxy = 0, sxx = 0;
-    for (const auto& p : points) {
-      sxy += (p.counts[i] - mc) * (p.angle_deg - ma);
-      sxx += (p.counts[i] - mc) * (p.counts[i] - mc);
-    }
-    r.gain[i] = sxy / sxx;
-    r.offset[i] = ma - r.gain[i] * mc;
-    double ss = 0;
-    for (const auto& p : points) {
-      const double e = r.gain[i] * p.counts[i] + r.offset[i] - p.angle_deg;
-      ss += e * e;
-    }
-    r.rms_deg[i] = std::sqrt(ss / n);
-  }
+  r.gain = fit.calibration.gain;
+  r.offset = fit.calibration.offset;
+  r.rms_deg = fit.residual_rms_deg;
   return r;
 }
 
@@ -70,7 +42,7 @@ void save_calibration(const CalibrationResult& r, const std::string& path) {
   for (const auto& p : r.points)
     j["points"].push_back({{"angle_deg", p.angle_deg}, {"counts", p.counts}});
   if (r.has_grip) j["grip_counts"] = r.grip;
-  write_file_atomically(path, j.dump(2) + "\n");
+  files::write_file_atomically(path, j.dump(2) + "\n");
 }
 
 void save_calibration_readings(const CalibrationResult& r, const std::string& path) {
@@ -86,7 +58,7 @@ void save_calibration_readings(const CalibrationResult& r, const std::string& pa
     }
     csv += "\n";
   }
-  write_file_atomically(path, csv);
+  files::write_file_atomically(path, csv);
 }
 
 CalibrationResult load_calibration(const std::string& path) {

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "glovebridge/fitting/least_squares.hpp"
+#include "glovebridge/model/eq4_fit.hpp"
 
 namespace glovebridge::fitting {
 namespace {
@@ -109,36 +109,13 @@ std::vector<CalibrationReading> read_calibration_readings(const std::string& pat
 }
 
 CalibrationFit fit_calibration(const std::vector<CalibrationReading>& readings) {
-  std::set<double> angles;
-  for (const auto& r : readings) angles.insert(r.mcp_deg);
-  if (angles.size() < 2)
-    throw std::invalid_argument(
-        "calibration needs readings at two or more MCP angles (0, 30, 60, 90)");
-  static const char* const kNames[model::kFingers] = {"thumb", "index", "middle", "ring", "little"};
+  std::vector<model::Eq4Point> points;
+  for (const auto& r : readings) points.push_back({r.mcp_deg, r.counts});
+  const model::Eq4Fit eq4 = model::fit_eq4(points);
   CalibrationFit fit;
-  fit.angles.assign(angles.begin(), angles.end());
-  for (int f = 0; f < model::kFingers; ++f) {
-    const auto fi = static_cast<std::size_t>(f);
-    std::vector<double> x, y;
-    for (const auto& r : readings) {
-      x.push_back(r.counts[fi]);
-      y.push_back(r.mcp_deg);
-    }
-    const std::set<double> distinct(x.begin(), x.end());
-    if (distinct.size() < 2)
-      throw std::invalid_argument(
-          std::string("finger ") + kNames[f] +
-          ": the reading does not change with the angle (sensor unplugged?)");
-    const auto line = fit_line(x, y);  // eq. 4: S = N1 s + N2
-    fit.calibration.gain[fi] = line[1];
-    fit.calibration.offset[fi] = line[0];
-    double sq = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double e = line[0] + line[1] * x[i] - y[i];
-      sq += e * e;
-    }
-    fit.residual_rms_deg[fi] = std::sqrt(sq / static_cast<double>(x.size()));
-  }
+  fit.calibration = eq4.calibration;
+  fit.residual_rms_deg = eq4.residual_rms_deg;
+  fit.angles = eq4.angles;
   return fit;
 }
 

@@ -27,9 +27,9 @@ struct CalibrationFit {
   std::vector<double> angles;                              // distinct angles seen
 };
 
-// Least-squares straight line S = gain * counts + offset per finger. Throws
-// std::invalid_argument when fewer than two distinct angles were recorded or a
-// finger's counts do not change (its sensor is dead or unplugged).
+// model::fit_eq4 (the one eq. 4 fit, shared with the board's calibration):
+// throws std::invalid_argument when fewer than two distinct angles were
+// recorded or a finger's sensor moved less than model::kMinSensorSpanCounts.
 CalibrationFit fit_calibration(const std::vector<CalibrationReading>& readings);
 
 }  // namespace glovebridge::fitting

@@ -26,9 +26,10 @@ struct CalibrationResult {
   bool has_grip = false;
 };
 
-// Throws std::invalid_argument naming the finger when the fit is impossible: fewer
-// than two distinct angles, or a sensor that did not move (< `min_span` counts
-// between its lowest and highest reading).
+// model::fit_eq4 (the one eq. 4 fit): throws std::invalid_argument naming the
+// finger when the fit is impossible: fewer than two distinct angles, or a
+// sensor that did not move (< `min_span` counts between its lowest and highest
+// reading).
 CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points,
                                   double min_span = 20.0);
 

@@ -1,4 +1,4 @@
-#include "glovebridge/hal/inputs/atomic_file.hpp"
+#include "glovebridge/files/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <stdlib.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace glovebridge::hal::inputs {
+namespace glovebridge::files {
 namespace {
 
 [[noreturn]] void sys_fail(const std::string& what) {
@@ -62,4 +62,4 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace glovebridge::hal::inputs
+}  // namespace glovebridge::files

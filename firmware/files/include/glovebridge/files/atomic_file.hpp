@@ -1,0 +1,13 @@
+#pragma once
+// Replaces a file so that a crash or power cut leaves the old contents or the
+// new, never a mix: write a temporary file in the same folder, fsync it, rename
+// it over the target, fsync the folder. The temporary name is unique (mkstemp),
+// so two writers never share one; it is removed on any failure. Throws
+// std::runtime_error naming the path. Used for model files and calibrations alike.
+#include <string>
+
+namespace glovebridge::files {
+
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+}  // namespace glovebridge::files
