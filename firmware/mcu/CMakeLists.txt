@@ -1,5 +1,5 @@
-# The estimator core alone with microcontroller capacities (4 motions x 32
-# points) and a model in flash. A project of its own, so that it configures with
+# The estimator core alone with microcontroller capacities (mcu_capacity.hpp:
+# 4 motions x 32 points) and a model in flash. A project of its own, so that it configures with
 # a bare-metal toolchain where nothing else of the tree could:
 #   cmake -S firmware/mcu -B build/mcu-cortex-m4 \
 #         --toolchain cmake/toolchains/arm-none-eabi-cortex-m4f.cmake \
@@ -18,7 +18,17 @@ if(NOT EXISTS "${GLOVEBRIDGE_MCU_MODEL}")
 endif()
 
 # The capacities reach every translation unit: the core's and ours must agree.
-add_compile_definitions(GLOVEBRIDGE_MAX_MOTIONS=4 GLOVEBRIDGE_MAX_POINTS=32 GLOVEBRIDGE_MAP_SQUARES=0)
+# They are written once, in mcu_capacity.hpp (model_gen reads the same file).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/mcu_capacity.hpp mcu_capacity
+     REGEX "^#define GLOVEBRIDGE_MCU_[A-Z_]+ [0-9]+$")
+foreach(line IN LISTS mcu_capacity)
+  string(REGEX REPLACE "^#define GLOVEBRIDGE_MCU_([A-Z_]+) ([0-9]+)$" "GLOVEBRIDGE_\\1=\\2" def "${line}")
+  add_compile_definitions(${def})
+endforeach()
+list(LENGTH mcu_capacity n)
+if(NOT n EQUAL 3)
+  message(FATAL_ERROR "mcu_capacity.hpp: expected 3 capacities, read ${n}")
+endif()
 # Per-function stack use (.su files beside the objects) for docs/PERFORMANCE.md.
 add_compile_options(-fstack-usage)
 set(top ${CMAKE_CURRENT_SOURCE_DIR}/../..)

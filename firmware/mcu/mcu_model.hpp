@@ -6,6 +6,12 @@
 #include <initializer_list>
 
 #include "glovebridge/core/estimator.hpp"
+#include "mcu_capacity.hpp"
+
+// The core was compiled with the capacities written in mcu_capacity.hpp.
+static_assert(glovebridge::core::kMaxMotions == GLOVEBRIDGE_MCU_MAX_MOTIONS);
+static_assert(glovebridge::core::kMaxPoints == GLOVEBRIDGE_MCU_MAX_POINTS);
+static_assert(glovebridge::core::kMapSquares == (GLOVEBRIDGE_MCU_MAP_SQUARES != 0));
 
 namespace glovebridge::mcu {
 

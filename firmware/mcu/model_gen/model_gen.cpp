@@ -13,14 +13,15 @@
 #include "glovebridge/model/compile.hpp"
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
+#include "mcu_capacity.hpp"
 
 namespace {
 
 using namespace glovebridge;
 
-// The capacities the MCU build is compiled with (firmware/mcu/CMakeLists.txt).
-constexpr int kMcuMotions = 4;  // the shipped default model has four (PROVENANCE.md)
-constexpr int kMcuPoints = 32;
+// The capacities the MCU build is compiled with (firmware/mcu/mcu_capacity.hpp).
+constexpr int kMcuMotions = GLOVEBRIDGE_MCU_MAX_MOTIONS;
+constexpr int kMcuPoints = GLOVEBRIDGE_MCU_MAX_POINTS;
 constexpr int kCaseCount = 40;  // must match mcu_model.hpp
 
 // Prints "  set(lhs, {r0, r1, ...});" for an array of Fixed or of raw integers.
@@ -66,7 +67,7 @@ core::Counts case_counts(int i, const core::Model& m) {
   for (int f = 0; f < core::kFingers; ++f) {
     const double s = (0.6 * mo.point[a][f].raw + 0.4 * mo.point[b][f].raw) / 65536.0;
     const double gain = m.calibration.gain[f].raw / 16777216.0;
-    const double offset = m.calibration.offset[f].raw / 65536.0;
+    const double offset = core::to_double(m.calibration.offset[f]);
     double v = gain != 0 ? (s - offset) / gain : 0;
     v = v < 0 ? 0 : (v > 4095 ? 4095 : v);
     c[f] = static_cast<std::uint16_t>(v + 0.5);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "glovebridge/core/capacity.hpp"
 #include "glovebridge/files/atomic_file.hpp"
 
 namespace glovebridge::model {
@@ -215,7 +216,9 @@ ModelSpec Parser::parse(const std::string& text) {
       for (const auto& m : spec.motions)
         if (m.name == t[1]) fail("motion " + t[1] + " given twice");
       const double n = number(t[2]);
-      if (n < 2 || n > 256 || n != std::floor(n)) fail("POINTS must be a whole number 2..256");
+      if (n < 2 || n > core::kMaxPoints || n != std::floor(n))
+        fail("POINTS must be a whole number 2.." + std::to_string(core::kMaxPoints) +
+             " (the core's capacity)");
       spec.motions.push_back(Motion{});
       motion = &spec.motions.back();
       motion->name = t[1];
@@ -308,15 +311,17 @@ ModelSpec Parser::parse(const std::string& text) {
 }  // namespace
 
 std::string validate(const ModelSpec& spec) {
-  if (spec.motions.size() > 8) return "at most 8 motions (the core's capacity)";
+  if (spec.motions.size() > static_cast<std::size_t>(core::kMaxMotions))
+    return "at most " + std::to_string(core::kMaxMotions) + " motions (the core's capacity)";
   if (spec.method != Method::baseline && spec.motions.empty())
     return "methods mixed and natural need at least one motion";
   for (int j = 0; j < kJoints; ++j)
     if (!(spec.angle_min[j] < spec.angle_max[j]))
       return std::string("range of ") + kJointNames[j] + ": MIN must be below MAX";
   for (const auto& m : spec.motions) {
-    if (m.trajectory.size() < 2 || m.trajectory.size() > 64)
-      return "motion " + m.name + ": 2..64 trajectory points (the core's capacity)";
+    if (m.trajectory.size() < 2 || m.trajectory.size() > static_cast<std::size_t>(core::kMaxPoints))
+      return "motion " + m.name + ": 2.." + std::to_string(core::kMaxPoints) +
+             " trajectory points (the core's capacity)";
     if (m.name.empty() || m.name.find_first_of(" \t#") != std::string::npos)
       return "motion names must be one word";
   }

@@ -30,10 +30,10 @@ class CoreEstimator final : public FrameEstimator {
   void step(const sim::CountVector& counts, Prediction& out) override {
     core::Output o;
     estimator_.step(counts, o);
-    for (std::size_t j = 0; j < out.angle.size(); ++j) out.angle[j] = o.angle[j].raw / 65536.0;
+    for (std::size_t j = 0; j < out.angle.size(); ++j) out.angle[j] = core::to_double(o.angle[j]);
     out.motion_count = o.motion_count;
     for (std::size_t p = 0; p < out.ratio.size(); ++p)
-      out.ratio[p] = p < o.ratio.size() ? o.ratio[p].raw / 65536.0 : 0.0;
+      out.ratio[p] = p < o.ratio.size() ? core::to_double(o.ratio[p]) : 0.0;
   }
 
  private:

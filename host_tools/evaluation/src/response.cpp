@@ -25,7 +25,7 @@ Angles step(core::Estimator& est, const model::Calibration& cal, const sim::Sens
   core::Output o;
   est.step(sim::counts_from_sensors(cal, s), o);
   Angles a{};
-  for (int j = 0; j < model::kJoints; ++j) a[j] = o.angle[j].raw / 65536.0;
+  for (int j = 0; j < model::kJoints; ++j) a[j] = core::to_double(o.angle[j]);
   return a;
 }
 

@@ -36,6 +36,14 @@ struct Fixed {
   friend constexpr auto operator<=>(Fixed a, Fixed b) { return a.raw <=> b.raw; }
 };
 
+// The value as a double, for the layers above the core (the step never uses
+// it): exact, a 32-bit raw value fits a double's 53-bit mantissa. The one
+// spelling of `raw / 65536.0` for Q16.
+template <int F>
+constexpr double to_double(Fixed<F> v) {
+  return v.raw / static_cast<double>(std::int64_t{1} << F);
+}
+
 template <int F>
 constexpr Fixed<F> sat_add(Fixed<F> a, Fixed<F> b) {
   return Fixed<F>::from_raw(saturate32(std::int64_t{a.raw} + b.raw));

@@ -11,12 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "glovebridge/core/capacity.hpp"
+
 namespace glovebridge::model {
 
-inline constexpr int kFingers = 5;
-inline constexpr int kSlots = 3;
-inline constexpr int kJoints = kFingers * kSlots;
-inline constexpr int kCubicSlots = 2;  // cubics drive slots 0 and 1; slot 2 follows eq. 3
+// The hand's vocabulary is the core's (core/capacity.hpp), named here for the
+// layers that speak in model terms.
+inline constexpr int kFingers = core::kFingers;
+inline constexpr int kSlots = core::kSlots;
+inline constexpr int kJoints = core::kJoints;
+inline constexpr int kCubicSlots = core::kCubicSlots;  // slots 0 and 1; slot 2 follows eq. 3
 
 // Names of the 15 joints, in flat order (the joint CSV column names).
 extern const std::array<const char*, kJoints> kJointNames;

@@ -5,11 +5,13 @@
 #include <cstdint>
 #include <utility>
 
+#include "glovebridge/core/capacity.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
 namespace glovebridge::reference {
 
-inline constexpr int kMaxMotions = 8;
+// The core's capacity (core/capacity.hpp): the reference mixes as many motions.
+inline constexpr int kMaxMotions = core::kMaxMotions;
 
 using Sensors = std::array<double, model::kFingers>;
 using Counts = std::array<std::uint16_t, model::kFingers>;

@@ -5,10 +5,15 @@
 #include <array>
 #include <cstdint>
 
+#include "glovebridge/core/capacity.hpp"
+
 namespace glovebridge::hal {
 
-inline constexpr int kJoints = 15;
+inline constexpr int kJoints = core::kJoints;  // the core's hand (core/capacity.hpp)
+// The sinks' wire formats carry this many ratios, whatever the core was built
+// with; the core must not mix more.
 inline constexpr int kMaxMotionsOut = 8;
+static_assert(core::kMaxMotions <= kMaxMotionsOut, "the sinks carry 8 motion ratios at most");
 
 // Bits of Pose::status.
 enum StatusBits : std::uint8_t {

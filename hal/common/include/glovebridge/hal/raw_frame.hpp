@@ -6,10 +6,13 @@
 #include <array>
 #include <cstdint>
 
+#include "glovebridge/core/capacity.hpp"
+
 namespace glovebridge::hal {
 
-inline constexpr int kFingers = 5;
-inline constexpr std::uint16_t kMaxCount = 4095;
+// The hand's vocabulary is the core's (core/capacity.hpp).
+inline constexpr int kFingers = core::kFingers;
+inline constexpr std::uint16_t kMaxCount = core::kMaxCount;
 
 struct RawFrame {
   std::uint64_t t_us = 0;                        // monotonic time of the reading

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "glovebridge/core/capacity.hpp"
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
 #include "glovebridge/model/model_spec.hpp"
@@ -30,7 +31,8 @@ std::vector<std::string> method_names();
 // Whether the method needs a fitted mixed model (and so motion labels).
 bool needs_model(EvalMethod m);
 
-inline constexpr int kMaxRatios = 8;
+// One ratio per motion the core can mix (core/capacity.hpp).
+inline constexpr int kMaxRatios = core::kMaxMotions;
 
 struct Prediction {
   fitting::Joints angle{};

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "glovebridge/core/capacity.hpp"
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
@@ -24,7 +25,7 @@ enum class DipFit {
 };
 
 struct FitOptions {
-  int points = 32;  // K, trajectory points per motion (core: at most 64)
+  int points = 32;  // K, trajectory points per motion (at most core::kMaxPoints)
   Pairing pairing = Pairing::pooled;
   DipFit dip = DipFit::paper;
   double rate_hz = 100.0;  // resampling of the samples behind pooled fits; 0 = raw rows
@@ -40,8 +41,8 @@ struct FitOptions {
   static model::Calibration default_calibration();
 };
 
-inline constexpr int kMaxMotions = 8;  // the core's capacities
-inline constexpr int kMaxPoints = 64;
+inline constexpr int kMaxMotions = core::kMaxMotions;  // the core's capacities
+inline constexpr int kMaxPoints = core::kMaxPoints;
 
 // Motions are the trials' labels, in sorted order. Throws std::invalid_argument
 // on unusable input (no labelled trials, too many motions, K out of range).
