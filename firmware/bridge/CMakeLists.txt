@@ -19,6 +19,25 @@ if(TARGET glovebridge_hal_outputs)
   target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_OUTPUTS)
 endif()
 
+# The web view (sink web, --view web): cpp-httplib from Debian, when present.
+# Cross builds without it simply have no web view.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CPP_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+endif()
+if(CPP_HTTPLIB_FOUND)
+  target_sources(glovebridge_bridge PRIVATE web_codec.cpp web_server.cpp web_sink.cpp)
+  target_link_libraries(glovebridge_bridge PUBLIC PkgConfig::CPP_HTTPLIB)
+  target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_WEB)
+  set(GLOVEBRIDGE_HAVE_WEB ON CACHE INTERNAL "the bridge has the web view")
+  # Where the page's assets are found (web_server.cpp, find_web_assets).
+  target_compile_definitions(glovebridge_bridge PRIVATE
+    GLOVEBRIDGE_WEB_SOURCE_DIR="${PROJECT_SOURCE_DIR}/web"
+    GLOVEBRIDGE_WEB_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/share/glovebridge/web")
+else()
+  set(GLOVEBRIDGE_HAVE_WEB OFF CACHE INTERNAL "the bridge has the web view")
+endif()
+
 add_executable(glovebridge main.cpp)
 target_link_libraries(glovebridge PRIVATE glovebridge_bridge CLI11::CLI11)
 install(TARGETS glovebridge RUNTIME DESTINATION bin)

@@ -3,10 +3,14 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "glovebridge/sim/sim_glove.hpp"
 #include "json_sink.hpp"
 #include "live_view.hpp"
+#ifdef GLOVEBRIDGE_HAVE_WEB
+#include "web_sink.hpp"
+#endif
 
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
 #include "glovebridge/hal/inputs/source_factory.hpp"
@@ -16,6 +20,18 @@
 #endif
 
 namespace glovebridge::bridge {
+
+#ifdef GLOVEBRIDGE_HAVE_WEB
+namespace {
+std::unique_ptr<hal::PoseSink> web_sink(const hal::Board& board,
+                                        const std::vector<std::string>& names, WebServerOptions opt,
+                                        const WebViewOptions& web) {
+  if (!web.listen.empty()) parse_listen(web.listen, opt.host, opt.port);
+  if (!web.assets.empty() || opt.assets_dir.empty()) opt.assets_dir = find_web_assets(web.assets);
+  return std::make_unique<WebSink>(std::move(opt), names, "glovebridge " + board.name);
+}
+}  // namespace
+#endif
 
 std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
                                               const model::ModelSpec& model,
@@ -40,14 +56,27 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
 }
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
-                                                       const model::ModelSpec& model, View view) {
+                                                       const model::ModelSpec& model, View view,
+                                                       const WebViewOptions& web) {
   std::vector<std::string> names;
   for (const auto& m : model.motions) names.push_back(m.name);
   std::vector<std::unique_ptr<hal::PoseSink>> sinks;
+  bool have_web = false;
   for (const hal::BoardEntry* e : board.all("sink")) {
+    if (e->type == "web") {
+#ifdef GLOVEBRIDGE_HAVE_WEB
+      have_web = true;
+      sinks.push_back(web_sink(board, names, web_options(*e), web));
+      continue;
+#else
+      throw hal::BoardError(e->where() +
+                            ": sink web: this build has no web view (it needs "
+                            "libcpp-httplib-dev at build time)");
+#endif
+    }
     if (e->type == "json") {
       e->check_keys({});
-      if (view == View::none) continue;
+      if (view == View::none || view == View::web) continue;
       const bool live = view == View::live || (view == View::automatic && isatty(STDOUT_FILENO));
       if (live)
         sinks.push_back(std::make_unique<LiveView>(stdout, names, "glovebridge " + board.name));
@@ -62,6 +91,16 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
     }
 #endif
     throw hal::BoardError(e->where() + ": sink type '" + e->type + "' is not known to this build");
+  }
+  if (view == View::web && !have_web) {
+#ifdef GLOVEBRIDGE_HAVE_WEB
+    sinks.push_back(web_sink(board, names, WebServerOptions{}, web));
+#else
+    (void)have_web;
+    throw std::runtime_error(
+        "--view web: this build has no web view (it needs libcpp-httplib-dev "
+        "at build time)");
+#endif
   }
   return sinks;
 }

@@ -25,9 +25,17 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
                                               const model::ModelSpec& model,
                                               const hal::Clock& clock, const SourceOptions& opt);
 
-enum class View { automatic, json, live, none };
+enum class View { automatic, json, live, none, web };
+
+// --view web: the board's `json` sink gives way to a web sink (docs/WEB_VIEW.md);
+// `listen` (HOST:PORT) and `assets` override the defaults or a board's `sink web`.
+struct WebViewOptions {
+  std::string listen;
+  std::string assets;
+};
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
-                                                       const model::ModelSpec& model, View view);
+                                                       const model::ModelSpec& model, View view,
+                                                       const WebViewOptions& web = {});
 
 }  // namespace glovebridge::bridge

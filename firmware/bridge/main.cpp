@@ -60,8 +60,15 @@ int main(int argc, char** argv) {
   app.add_option("--noise", noise, "Simulated glove: sensor noise in degrees (overrides board)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--view", view_name,
-                 "auto (live view on a terminal, else JSON) | json | live | none")
-      ->check(CLI::IsMember({"auto", "json", "live", "none"}));
+                 "auto (live view on a terminal, else JSON) | json | live | none | web (a 3-D "
+                 "hand in the browser, docs/WEB_VIEW.md)")
+      ->check(CLI::IsMember({"auto", "json", "live", "none", "web"}));
+  bridge::WebViewOptions web;
+  app.add_option("--listen", web.listen,
+                 "Web view address HOST:PORT (default 127.0.0.1:8075: this machine only; "
+                 "0.0.0.0:PORT shows the hand to the whole network)");
+  app.add_option("--web-assets", web.assets,
+                 "Web view: folder with page/ and node_modules/three (default: found by itself)");
   app.add_flag("--stats", stats, "Print source, sink and pipeline counters to stderr at exit");
   CLI11_PARSE(app, argc, argv);
 
@@ -81,8 +88,9 @@ int main(int argc, char** argv) {
     const bridge::View view = view_name == "json"   ? bridge::View::json
                               : view_name == "live" ? bridge::View::live
                               : view_name == "none" ? bridge::View::none
+                              : view_name == "web"  ? bridge::View::web
                                                     : bridge::View::automatic;
-    for (auto& s : bridge::make_sinks(board, spec, view)) pipe.add_sink(std::move(s));
+    for (auto& s : bridge::make_sinks(board, spec, view, web)) pipe.add_sink(std::move(s));
     bridge::BoardIo io(board);
     std::cerr << "glovebridge: board " << board.name << ", source: " << pipe.source().describe()
               << ", model: " << (use_default ? "compiled-in " + spec.name : model_path)

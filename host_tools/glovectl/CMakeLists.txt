@@ -15,7 +15,7 @@ set(GLOVECTL_LIBRARIES glovebridge_fitting glovebridge_evaluation glovebridge_mo
 
 # Other parts append their cmd_<name>.cpp to GLOVECTL_SOURCES (and libraries to
 # GLOVECTL_LIBRARIES) in a .cmake file they own.
-foreach(part inputs outputs)
+foreach(part inputs outputs view)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()
@@ -24,4 +24,7 @@ endforeach()
 add_executable(glovectl ${GLOVECTL_SOURCES})
 target_include_directories(glovectl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glovectl PRIVATE ${GLOVECTL_LIBRARIES})
+if(GLOVECTL_HAVE_VIEW)
+  target_compile_definitions(glovectl PRIVATE GLOVECTL_HAVE_VIEW)
+endif()
 install(TARGETS glovectl RUNTIME DESTINATION bin)

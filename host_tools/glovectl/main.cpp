@@ -10,6 +10,7 @@
 namespace glovebridge::glovectl {
 void add_hid_command(CLI::App& app);
 void add_can_command(CLI::App& app);
+void add_view_command(CLI::App& app);  // view (the web view)
 }  // namespace glovebridge::glovectl
 
 int main(int argc, char** argv) {
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
   g::add_calibrate_live_command(app);
   g::add_hid_command(app);
   g::add_can_command(app);
+#ifdef GLOVECTL_HAVE_VIEW
+  g::add_view_command(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,35 @@
+#pragma once
+// `sink web` (or --view web): the poses go to the browser page served by
+// WebServer. publish() formats one frame and hands it over; it never waits for
+// a browser (see web_server.hpp for the hand-off and the per-client drops).
+//
+//   sink web listen=127.0.0.1:8075 assets=DIR queue=256 clients=4
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/pose_sink.hpp"
+#include "web_server.hpp"
+
+namespace glovebridge::bridge {
+
+class WebSink final : public hal::PoseSink {
+ public:
+  WebSink(WebServerOptions opt, const std::vector<std::string>& motion_names,
+          const std::string& title);
+  void publish(const hal::Pose& pose) override;
+  // sent: frames handed to the server; dropped: frames slow viewers skipped.
+  hal::SinkStats stats() const override;
+  std::string describe() const override { return "web view on " + server_.url(); }
+  const WebServer& server() const { return server_; }
+
+ private:
+  WebServer server_;
+  std::uint64_t published_ = 0;
+};
+
+// Options of a board's `sink web` line; keys are checked (FILE:LINE on error).
+WebServerOptions web_options(const hal::BoardEntry& entry);
+
+}  // namespace glovebridge::bridge

@@ -1,0 +1,88 @@
+// glovectl view: the web view (a 3-D hand in the browser, docs/WEB_VIEW.md)
+// fed from a recording or from another program's JSON lines, without a glove:
+//
+//   glovectl view --from play rec.csv            a joint CSV through the estimator
+//   glovectl view --from json poses.jsonl        glovebridge's JSON lines, at their pace
+//   glovectl hid --json | glovectl view --from json -      a live HID device
+//   glovectl can --iface can0 --json | glovectl view --from json -
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "glovebridge/model/default_model.hpp"
+#include "glovebridge/model/model_file.hpp"
+#include "pose_stream.hpp"
+#include "web_server.hpp"
+#include "web_sink.hpp"
+
+namespace glovebridge::glovectl {
+namespace {
+
+struct ViewArgs {
+  std::string from = "json", file = "-", listen = "127.0.0.1:8075", assets, model;
+  bool fast = false, hold = false;
+};
+
+int run_view(const ViewArgs& a) {
+  const model::ModelSpec spec =
+      a.model.empty() ? model::default_model() : model::read_model_file(a.model);
+  bridge::WebServerOptions opt;
+  bridge::parse_listen(a.listen, opt.host, opt.port);
+  opt.assets_dir = bridge::find_web_assets(a.assets);
+  std::vector<std::string> names;
+  for (const auto& m : spec.motions) names.push_back(m.name);
+  // The server is up before the first pose so a browser can be waiting for it.
+  bridge::WebSink sink(opt, names, "glovectl view " + (a.file == "-" ? "stdin" : a.file));
+  PoseStreamOptions so{a.from, a.file, !a.fast};
+  const auto stream = open_pose_stream(so, spec);
+  std::uint64_t n = 0;
+  while (const auto p = stream->next()) {
+    sink.publish(*p);
+    ++n;
+  }
+  const auto st = sink.stats();
+  std::cerr << "glovectl view: " << n << " poses, " << stream->malformed()
+            << " malformed lines skipped, viewers dropped " << st.dropped << "\n";
+  if (a.hold) {
+    std::cerr << "glovectl view: the end; still serving the last pose (Ctrl-C stops)\n";
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    int sig = 0;
+    sigwait(&set, &sig);
+  }
+  return stream->malformed() > 0 && n == 0 ? kExitBadInput : kExitOk;
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app) {
+  auto a = std::make_shared<ViewArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "view",
+      "Show poses as a 3-D hand in the browser (the web view) from a recording or JSON lines");
+  cmd->add_option("--from", a->from,
+                  "json: JSON lines (glovebridge's, or glovectl hid/can --json); "
+                  "play: a joint CSV through the simulated glove and the estimator")
+      ->check(CLI::IsMember({"json", "play"}));
+  cmd->add_option("file", a->file, "the file to read; '-' = stdin (json)");
+  cmd->add_option("--listen", a->listen,
+                  "HOST:PORT (default 127.0.0.1:8075, this machine only; 0.0.0.0:PORT opens it "
+                  "to the network)");
+  cmd->add_option("--web-assets", a->assets, "folder with page/ and node_modules/three");
+  cmd->add_option("--model", a->model, "model file (motion names, the estimator for --from play)")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--fast", a->fast, "do not pace a file by its time stamps");
+  cmd->add_flag("--hold", a->hold, "keep serving the last pose after the end (until Ctrl-C)");
+  cmd->callback([a] {
+    const int rc = run_view(*a);
+    if (rc != kExitOk) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace glovebridge::glovectl

@@ -1,0 +1,169 @@
+#include "pose_stream.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+
+#include "factories.hpp"
+#include "glovebridge/hal/board.hpp"
+#include "pipeline.hpp"
+
+namespace glovebridge::glovectl {
+namespace {
+
+using nlohmann::json;
+
+class JsonStream final : public PoseStream {
+ public:
+  JsonStream(const PoseStreamOptions& opt, std::vector<std::string> motions)
+      : name_(opt.file == "-" ? "stdin" : opt.file),
+        motions_(std::move(motions)),
+        realtime_(opt.realtime && opt.file != "-") {
+    if (opt.file != "-") {
+      file_.open(opt.file);
+      if (!file_) throw std::runtime_error(opt.file + ": cannot open");
+      in_ = &file_;
+    }
+  }
+  std::optional<hal::Pose> next() override {
+    std::string line;
+    while (std::getline(*in_, line)) {
+      ++line_no_;
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      try {
+        hal::Pose p = parse_pose_line(line, motions_);
+        pace(p);
+        return p;
+      } catch (const std::exception& e) {
+        ++malformed_;
+        std::cerr << "glovectl: " << name_ << ":" << line_no_ << ": " << e.what() << " (skipped)\n";
+      }
+    }
+    return std::nullopt;
+  }
+  std::uint64_t malformed() const override { return malformed_; }
+
+ private:
+  // A file is shown at the pace it was recorded (its "t"); a pipe as it comes.
+  void pace(const hal::Pose& p) {
+    if (!realtime_ || p.t_us == 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!started_) {
+      started_ = true;
+      t0_us_ = p.t_us;
+      wall0_ = now;
+      return;
+    }
+    const auto due = wall0_ + std::chrono::microseconds(p.t_us - t0_us_);
+    if (p.t_us > t0_us_ && due > now) std::this_thread::sleep_until(due);
+  }
+  std::string name_;
+  std::vector<std::string> motions_;
+  bool realtime_;
+  std::ifstream file_;
+  std::istream* in_ = &std::cin;
+  std::uint64_t line_no_ = 0, malformed_ = 0;
+  bool started_ = false;
+  std::uint64_t t0_us_ = 0;
+  std::chrono::steady_clock::time_point wall0_;
+};
+
+class PlayStream final : public PoseStream {
+ public:
+  PlayStream(const PoseStreamOptions& opt, const model::ModelSpec& model)
+      : board_(hal::parse_board("board view\nsource sim-play\n", "(glovectl view)")) {
+    bridge::SourceOptions sopt;
+    sopt.play_file = opt.file;
+    sopt.fast = !opt.realtime;
+    sopt.noise_deg = 0;
+    pipe_ = std::make_unique<bridge::Pipeline>(bridge::make_source(board_, model, clock_, sopt),
+                                               model, false);
+    pipe_->add_sink(std::make_unique<Catch>(*this));
+  }
+  std::optional<hal::Pose> next() override {
+    have_ = false;
+    while (!have_) {
+      if (!pipe_->turn(100)) return std::nullopt;
+    }
+    return pose_;
+  }
+
+ private:
+  struct Catch final : hal::PoseSink {
+    explicit Catch(PlayStream& s) : s_(s) {}
+    void publish(const hal::Pose& p) override {
+      s_.pose_ = p;
+      s_.have_ = true;
+    }
+    hal::SinkStats stats() const override { return {}; }
+    std::string describe() const override { return "glovectl"; }
+    PlayStream& s_;
+  };
+  hal::Board board_;
+  hal::MonotonicClock clock_;
+  std::unique_ptr<bridge::Pipeline> pipe_;
+  hal::Pose pose_{};
+  bool have_ = false;
+};
+
+}  // namespace
+
+hal::Pose parse_pose_line(const std::string& line, const std::vector<std::string>& motions) {
+  const json j = json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw std::runtime_error("not a JSON object");
+  hal::Pose p;
+  if (j.contains("seq") && j["seq"].is_number_unsigned()) p.seq = j["seq"].get<std::uint32_t>();
+  if (j.contains("t") && j["t"].is_number() && j["t"].get<double>() >= 0)
+    p.t_us = static_cast<std::uint64_t>(j["t"].get<double>() * 1e6);
+  if (j.contains("status") && j["status"].is_number_unsigned())
+    p.status = static_cast<std::uint8_t>(j["status"].get<unsigned>());
+  if (!j.contains("angles")) throw std::runtime_error("no \"angles\"");
+  const json& a = j["angles"];
+  if (a.is_array()) {
+    if (a.size() != hal::kJoints) throw std::runtime_error("\"angles\" needs 15 numbers");
+    for (int k = 0; k < hal::kJoints; ++k) {
+      if (!a[k].is_number())
+        throw std::runtime_error("angle " + std::to_string(k) + " is not a number");
+      p.angle_deg[k] = a[k].get<float>();
+    }
+  } else if (a.is_object()) {
+    for (int k = 0; k < hal::kJoints; ++k) {
+      const auto it = a.find(model::kJointNames[k]);
+      if (it == a.end() || !it->is_number())
+        throw std::runtime_error(std::string("angle ") + model::kJointNames[k] + " missing");
+      p.angle_deg[k] = it->get<float>();
+    }
+  } else {
+    throw std::runtime_error("\"angles\" is neither an array nor an object");
+  }
+  if (j.contains("ratios")) {
+    const json& r = j["ratios"];
+    if (r.is_array()) {
+      for (std::size_t k = 0; k < r.size() && k < hal::kMaxMotionsOut; ++k)
+        if (r[k].is_number()) p.ratio[k] = r[k].get<float>(), p.motion_count = k + 1;
+    } else if (r.is_object()) {
+      // glovebridge's lines name the motions: put them where the model has them.
+      for (std::size_t k = 0; k < motions.size() && k < hal::kMaxMotionsOut; ++k) {
+        const auto it = r.find(motions[k]);
+        if (it != r.end() && it->is_number()) p.ratio[k] = it->get<float>();
+      }
+      p.motion_count =
+          static_cast<std::uint8_t>(std::min<std::size_t>(motions.size(), hal::kMaxMotionsOut));
+    }
+  }
+  return p;
+}
+
+std::unique_ptr<PoseStream> open_pose_stream(const PoseStreamOptions& opt,
+                                             const model::ModelSpec& model) {
+  std::vector<std::string> names;
+  for (const auto& m : model.motions) names.push_back(m.name);
+  if (opt.from == "json") return std::make_unique<JsonStream>(opt, names);
+  if (opt.from == "play") return std::make_unique<PlayStream>(opt, model);
+  throw std::runtime_error("--from " + opt.from + ": expected json or play");
+}
+
+}  // namespace glovebridge::glovectl

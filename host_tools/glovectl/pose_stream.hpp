@@ -1,0 +1,40 @@
+#pragma once
+// Poses for glovectl view / record, from wherever they come:
+//   json FILE|-   JSON lines: glovebridge's own (angles/ratios keyed by name) or
+//                 glovectl hid/can --json's (arrays); a malformed line is skipped,
+//                 reported with FILE:LINE and counted
+//   play FILE     a joint CSV recording through the simulated glove and the
+//                 estimator (the same path as glovebridge --play)
+#include <cstdint>
+#include <istream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glovebridge/hal/pose.hpp"
+#include "glovebridge/model/model_spec.hpp"
+
+namespace glovebridge::glovectl {
+
+class PoseStream {
+ public:
+  virtual ~PoseStream() = default;
+  // The next pose, waiting for it as long as it takes; nullopt at the end.
+  virtual std::optional<hal::Pose> next() = 0;
+  virtual std::uint64_t malformed() const { return 0; }
+};
+
+struct PoseStreamOptions {
+  std::string from;      // json | play
+  std::string file;      // "-" = stdin (json only)
+  bool realtime = true;  // pace a file by its time stamps
+};
+
+std::unique_ptr<PoseStream> open_pose_stream(const PoseStreamOptions& opt,
+                                             const model::ModelSpec& model);
+
+// One JSON line (either shape) into a pose; throws std::runtime_error with the reason.
+hal::Pose parse_pose_line(const std::string& line, const std::vector<std::string>& motions);
+
+}  // namespace glovebridge::glovectl

@@ -1,0 +1,94 @@
+// The glovebridge web view: frames arrive as server-sent events (/events);
+// the hand, the mix and the status are drawn from the newest one on each
+// animation frame, the plot keeps all of them. EventSource reconnects by
+// itself (the server asks for a 1 s retry), so a restarted glovebridge is
+// picked up without a reload. window.glovebridge holds counters the
+// real-browser test reads (web/test/).
+import { Hand } from './hand.js';
+import { Plot } from './plot.js';
+
+const STATUS = [
+  ['glove ok', false], ['calibrating', false], ['glove lost', true], ['clamped', true],
+  ['default model', false],
+];
+const $ = (id) => document.getElementById(id);
+const stats = { frames: 0, seqs: [], opens: 0, errors: 0, metas: 0, last: null, recognised: '' };
+window.glovebridge = stats;
+
+const hand = new Hand($('hand'));
+const plot = new Plot($('plot'));
+let meta = { joints: [], motions: [], title: 'glovebridge' };
+let newest = null, dirty = false;
+
+function buildPanels() {
+  $('title').textContent = meta.title;
+  $('ratios').innerHTML = meta.motions.map((m, i) =>
+    `<div class="bar" id="r${i}"><span class="name"></span><span class="track"><span class="fill"></span></span><span class="val"></span></div>`).join('');
+  meta.motions.forEach((m, i) => { $(`r${i}`).querySelector('.name').textContent = m; });
+  $('status').innerHTML = STATUS.map(([n, warn], b) => `<span id="s${b}" class="${warn ? 'warn' : ''}">${n}</span>`).join('');
+  $('joints').innerHTML = meta.joints.map((j, i) => `<span>${j}: <b id="j${i}"></b></span>`).join('');
+  const picked = new Set(['thumb_mcp', 'index_pip', 'middle_pip', 'little_pip']);
+  $('plotpick').innerHTML = meta.joints.map((j, i) =>
+    `<label><input type="checkbox" data-j="${i}" ${picked.has(j) ? 'checked' : ''}>${j}</label>`).join('');
+  const choose = () => plot.setJoints(meta.joints,
+    [...$('plotpick').querySelectorAll('input:checked')].map((e) => Number(e.dataset.j)));
+  $('plotpick').addEventListener('change', choose);
+  choose();
+}
+
+function draw() {
+  requestAnimationFrame(draw);
+  if (!dirty || !newest) return;
+  dirty = false;
+  const f = newest;
+  hand.setAngles(f.a);
+  hand.render();
+  let top = -1;
+  f.r.forEach((v, i) => { if (top < 0 || v > f.r[top]) top = i; });
+  f.r.forEach((v, i) => {
+    const row = $(`r${i}`);
+    if (!row) return;
+    row.classList.toggle('top', i === top);
+    row.querySelector('.fill').style.width = `${(100 * v).toFixed(1)}%`;
+    row.querySelector('.val').textContent = v.toFixed(2);
+  });
+  stats.recognised = top >= 0 ? meta.motions[top] ?? '' : '';
+  $('recognised').textContent = stats.recognised ? `— ${stats.recognised}` : '';
+  STATUS.forEach((_, b) => $(`s${b}`)?.classList.toggle('set', (f.s >> b) & 1));
+  f.a.forEach((v, i) => { const e = $(`j${i}`); if (e) e.textContent = v.toFixed(1); });
+  plot.draw();
+}
+
+function connect() {
+  const es = new EventSource('/events');
+  let count = 0, since = performance.now();
+  es.onopen = () => { stats.opens++; $('conn').textContent = 'live'; $('conn').className = 'on'; };
+  es.onerror = () => {
+    stats.errors++;
+    $('conn').textContent = 'reconnecting';
+    $('conn').className = 'off';
+    // EventSource retries by itself after a dropped stream, but gives up for
+    // good on an HTTP error (e.g. 503 while a server shuts down): start afresh.
+    if (es.readyState === EventSource.CLOSED) setTimeout(connect, 1000);
+  };
+  es.addEventListener('meta', (e) => { stats.metas++; meta = JSON.parse(e.data); buildPanels(); });
+  es.onmessage = (e) => {
+    const f = JSON.parse(e.data);
+    stats.frames++;
+    stats.seqs.push(f.seq);
+    if (stats.seqs.length > 20000) stats.seqs.splice(0, 10000);
+    stats.last = f;
+    newest = f;
+    dirty = true;
+    plot.push(f.a);
+    if (++count >= 75) {
+      const now = performance.now();
+      $('rate').textContent = `${(1000 * count / (now - since)).toFixed(0)} frames/s`;
+      count = 0; since = now;
+    }
+  };
+}
+
+hand.render();
+connect();
+requestAnimationFrame(draw);

@@ -1,0 +1,197 @@
+// The web view in a real browser: Debian's chromium, headless, driven by
+// puppeteer-core. Run by scripts/ci.d/40-web.sh (which bounds its time);
+// by hand:
+//   node web/test/browser.test.mjs BUILD_DIR [OUT_DIR]
+// Checks (issue 13): the page loads with no console error; an open hand and a
+// fist differ clearly in a screenshot of the hand's region; >= 90 % of a
+// 75 Hz stream's frames reach the page over 10 s (frame numbers counted in the
+// page); the page reconnects by itself after the server restarts.
+// Debian's chromium draws WebGL headless only through ANGLE's SwiftShader
+// (--use-angle=swiftshader --enable-unsafe-swiftshader).
+import { spawn } from 'node:child_process';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import puppeteer from 'puppeteer-core';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const top = path.resolve(here, '../..');
+const build = path.resolve(process.argv[2] ?? path.join(top, 'build/sim-release'));
+const out = path.resolve(process.argv[3] ?? path.join(build, 'web-test'));
+mkdirSync(out, { recursive: true });
+const glovebridge = path.join(build, 'firmware/bridge/glovebridge');
+const glovectl = path.join(build, 'host_tools/glovectl/glovectl');
+const chromium = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const port = Number(process.env.WEB_TEST_PORT ?? 18075);
+const url = `http://127.0.0.1:${port}/`;
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+function start(cmd, args, opts = {}) {
+  const p = spawn(cmd, args, { stdio: ['pipe', 'ignore', 'pipe'], ...opts });
+  p.stderrText = '';
+  p.stderr.on('data', (d) => { p.stderrText += d; });
+  p.exited = new Promise((r) => p.on('exit', (code, sig) => r({ code, sig })));
+  return p;
+}
+async function stop(p) {
+  if (p.exitCode === null && p.signalCode === null) p.kill('SIGTERM');
+  return p.exited;
+}
+// Waits for a condition in the page, polling; the bound is generous (busy machine).
+async function until(page, fn, ms, ...args) {
+  try {
+    await page.waitForFunction(fn, { timeout: ms, polling: 100 }, ...args);
+    return true;
+  } catch { return false; }
+}
+async function waitListening(p) {
+  for (let i = 0; i < 200; ++i) {
+    if (p.stderrText.includes('web view on')) return true;
+    if (p.exitCode !== null) return false;
+    await sleep(50);
+  }
+  return false;
+}
+
+// A pose line as glovebridge writes it (angles by name), for glovectl view.
+const JOINTS = ['thumb_cmc', 'thumb_mcp', 'thumb_ip', 'index_mcp', 'index_pip', 'index_dip',
+  'middle_mcp', 'middle_pip', 'middle_dip', 'ring_mcp', 'ring_pip', 'ring_dip', 'little_mcp',
+  'little_pip', 'little_dip'];
+function poseLine(seq, deg) {
+  const angles = Object.fromEntries(JOINTS.map((j, k) => [j, deg[k]]));
+  return JSON.stringify({ seq, t: 0, angles, ratios: { grip: 1 }, status: 1 }) + '\n';
+}
+const OPEN = JOINTS.map(() => 0);
+const FIST = [40, 50, 60, 85, 100, 70, 85, 100, 70, 85, 100, 70, 85, 100, 70];
+
+// Mean absolute difference per channel and the share of pixels that differ
+// by more than 24 levels, decoded by the browser itself from the two PNGs.
+async function compare(page, a, b) {
+  return page.evaluate(async (a, b) => {
+    const load = async (b64) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width; c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+    const x = await load(a), y = await load(b);
+    let sum = 0, changed = 0;
+    for (let i = 0; i < x.length; i += 4) {
+      const d = Math.abs(x[i] - y[i]) + Math.abs(x[i + 1] - y[i + 1]) + Math.abs(x[i + 2] - y[i + 2]);
+      sum += d / 3;
+      if (d / 3 > 24) changed++;
+    }
+    return { mean: sum / (x.length / 4), changed: changed / (x.length / 4) };
+  }, a, b);
+}
+
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: true,
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-dev-shm-usage', '--window-size=1280,900'],
+  defaultViewport: { width: 1280, height: 900 },
+});
+// Console errors, tagged with the phase: while a server is down on purpose the
+// browser logs its failed reconnection attempts (net::ERR_...), nothing else may appear.
+const consoleErrors = [];
+let phase = 'load';
+const downWindow = () => phase.startsWith('down');
+let page;
+try {
+  page = await browser.newPage();
+  page.on('console', (m) => {
+    if (m.type() !== 'error') return;
+    const network = /net::ERR_|Failed to load resource/.test(m.text());
+    if (!(network && downWindow())) consoleErrors.push(`[${phase}] ${m.text()}`);
+  });
+  page.on('pageerror', (e) => consoleErrors.push(`[${phase}] ${e}`));
+
+  // 1. Open hand vs fist, streamed through glovectl view from its stdin.
+  const view = start(glovectl, ['view', '--from', 'json', '-', '--listen', `127.0.0.1:${port}`]);
+  check(await waitListening(view), 'glovectl view serves the page');
+  await page.goto(url, { waitUntil: 'load' });
+  check(await until(page, () => window.glovebridge && window.glovebridge.metas > 0, 20000),
+    'the page connects and receives the meta event');
+  const show = async (deg, seq0) => {
+    for (let k = 0; k < 5; ++k) view.stdin.write(poseLine(seq0 + k, deg));
+    return until(page, (s) => window.glovebridge.last && window.glovebridge.last.seq === s, 20000, seq0 + 4);
+  };
+  const hand = await page.$('#hand canvas');
+  const shot = async () => {
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    return hand.screenshot({ encoding: 'base64' });
+  };
+  check(await show(OPEN, 1), 'open hand frames reach the page');
+  const open = await shot();
+  check(await show(FIST, 100), 'fist frames reach the page');
+  const fist = await shot();
+  writeFileSync(path.join(out, 'open.png'), Buffer.from(open, 'base64'));
+  writeFileSync(path.join(out, 'fist.png'), Buffer.from(fist, 'base64'));
+  const d = await compare(page, open, fist);
+  console.log(`     open vs fist: mean difference ${d.mean.toFixed(1)} levels, ${(100 * d.changed).toFixed(1)} % of pixels changed`);
+  check(d.changed > 0.03 && d.mean > 3, 'open hand and fist differ clearly in the hand region');
+  const same = await compare(page, fist, await shot());
+  check(same.changed < 0.005, 'the same pose draws the same picture (the difference is the pose)');
+  phase = 'down: glovectl view ends';
+  view.stdin.end();
+  await stop(view);
+
+  // 2. The simulator at 75 Hz through glovebridge --view web: frames reaching the page.
+  const args = ['--board', path.join(top, 'boards/sim.board'), '--view', 'web', '--listen',
+    `127.0.0.1:${port}`];
+  let bridge = start(glovebridge, args);
+  check(await waitListening(bridge), 'glovebridge --view web serves the page');
+  check(await until(page, () => window.glovebridge.opens >= 2 && window.glovebridge.frames > 5, 30000),
+    'the page reconnects to the new server by itself');
+  phase = 'stream';
+  const first = await page.evaluate(() => window.glovebridge.seqs.length);
+  const startSeq = await page.evaluate(() => window.glovebridge.last.seq);
+  // 10 s of stream, measured in frame numbers: wait until 750 frame numbers have passed.
+  const passed = await until(page, (s) => window.glovebridge.last.seq >= s + 750, 60000, startSeq);
+  const got = await page.evaluate((n) => window.glovebridge.seqs.slice(n), first);
+  const lastSeq = got.length ? got[got.length - 1] : startSeq;
+  const span = lastSeq - startSeq;
+  const inSpan = new Set(got.filter((s) => s > startSeq && s <= lastSeq)).size;
+  const rate = span > 0 ? inSpan / span : 0;
+  console.log(`     75 Hz stream: ${inSpan} of ${span} frames reached the page (${(100 * rate).toFixed(1)} %)`);
+  check(passed && rate >= 0.9, '>= 90 % of a 75 Hz stream over 10 s reach the page');
+  const rec = await page.evaluate(() => window.glovebridge.recognised);
+  check(typeof rec === 'string' && rec.length > 0, `the page names the recognised motion (${rec})`);
+  await page.screenshot({ path: path.join(out, 'page.png') });
+
+  // 3. Restart the server: the page picks it up by itself.
+  const [opensBefore, errorsBefore] = await page.evaluate(() => [window.glovebridge.opens, window.glovebridge.errors]);
+  phase = 'down: restart';
+  await stop(bridge);
+  check(await until(page, (e) => window.glovebridge.errors > e, 20000, errorsBefore), 'the page notices the server is gone');
+  const framesBefore = await page.evaluate(() => window.glovebridge.frames);
+  bridge = start(glovebridge, args);
+  check(await waitListening(bridge), 'glovebridge restarted');
+  const flowing = await until(page, (o, f) => window.glovebridge.opens > o && window.glovebridge.frames > f + 20,
+    30000, opensBefore, framesBefore);
+  if (!flowing) {
+    console.log('     before:', opensBefore, framesBefore, 'server:', await (await fetch(`${url}stats`)).text());
+  }
+  check(flowing, 'frames flow again after the restart without a reload');
+  console.log('     page counters:', JSON.stringify(await page.evaluate(() => {
+    const { frames, opens, errors, metas } = window.glovebridge;
+    return { frames, opens, errors, metas };
+  })));
+  await stop(bridge);
+} finally {
+  await browser.close();
+}
+check(consoleErrors.length === 0, `no console error (${consoleErrors.length}: ${consoleErrors.slice(0, 3).join(' | ')})`);
+console.log(failures ? `web test: ${failures} failed` : 'web test: all passed');
+process.exit(failures ? 1 : 0);
