@@ -34,11 +34,11 @@ export class Hand {
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(35, w / h, 1, 200);
-    this.camera.position.set(21, 15, 21);
-    this.camera.lookAt(0, 3.5, 0);
+    this.camera.position.set(16, 11, -33);  // the palm side, a little from above
+    this.camera.lookAt(0, 5.5, 0);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 2.0);
-    sun.position.set(10, 20, 15);
+    sun.position.set(10, 20, -15);
     this.scene.add(sun);
 
     const skin = new THREE.MeshStandardMaterial({ color: 0xe0ac8a, roughness: 0.7 });
