@@ -47,7 +47,7 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
     if (opt.fast) entry.options["realtime"] = "0";
     if (opt.noise_deg >= 0) entry.options["noise_deg"] = std::to_string(opt.noise_deg);
   }
-  if (auto s = sim::make_sim_source(entry, model.calibration, clock, opt.play_file)) return s;
+  if (auto s = sim::make_sim_source(entry, model, clock, opt.play_file)) return s;
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
   if (auto s = hal::make_input_source(board, entry)) return s;
 #endif

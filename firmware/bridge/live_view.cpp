@@ -40,6 +40,12 @@ std::string render_live_view(const hal::Pose& p, const std::vector<std::string>&
     s += line;
   }
   if (p.motion_count == 0) s += " (baseline: one motion)";
+  // The recognised motion: the largest ratio (the first of equals).
+  int top = -1;
+  for (int m = 0; m < p.motion_count; ++m)
+    if (top < 0 || p.ratio[m] > p.ratio[top]) top = m;
+  if (top >= 0)
+    s += "  -> " + (top < static_cast<int>(motions.size()) ? motions[top] : std::string("?"));
   s += "\n";
   std::string st;
   if (p.status & hal::kStatusSourceOk) st += " glove-ok";

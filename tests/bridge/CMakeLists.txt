@@ -1,4 +1,5 @@
-add_executable(bridge_tests test_pipeline.cpp test_views.cpp)
+add_executable(bridge_tests test_pipeline.cpp test_views.cpp test_default_simulation.cpp)
+target_compile_definitions(bridge_tests PRIVATE GLOVEBRIDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bridge_tests PRIVATE glovebridge_bridge nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 find_package(nlohmann_json REQUIRED)

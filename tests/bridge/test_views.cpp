@@ -32,4 +32,8 @@ TEST(LiveView, ShowsEveryFingerAndTheMix) {
   const std::string s = bridge::render_live_view(p, {"grip", "pinch", "clamp"}, "t");
   for (const char* word : {"thumb", "index", "middle", "ring", "little", "grip  50%", "55.0"})
     EXPECT_NE(s.find(word), std::string::npos) << word << "\n" << s;
+  EXPECT_NE(s.find("-> grip"), std::string::npos) << "the recognised motion is named\n" << s;
+  p.ratio = {0.2f, 0.3f, 0.5f};
+  EXPECT_NE(bridge::render_live_view(p, {"grip", "pinch", "clamp"}, "t").find("-> clamp"),
+            std::string::npos);
 }

@@ -54,14 +54,16 @@ std::string SimGlove::last_label() const {
   return index_ == 0 ? "" : motion_->label(static_cast<double>(index_ - 1) / cfg_.rate_hz);
 }
 
-std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& e,
-                                                  const model::Calibration& cal,
-                                                  const hal::Clock& clock,
-                                                  const std::string& play_override) {
+namespace {
+
+std::unique_ptr<hal::GloveSource> make_source(const hal::BoardEntry& e,
+                                              const model::Calibration& cal,
+                                              const model::ModelSpec* spec, const hal::Clock& clock,
+                                              const std::string& play_override) {
   const bool play = !play_override.empty() || e.type == "sim-play";
   if (play_override.empty() && e.type != "sim-synthetic" && e.type != "sim-play") return nullptr;
   if (e.type == "sim-synthetic" || e.type == "sim-play")
-    e.check_keys({"rate_hz", "noise_deg", "period_s", "realtime", "seed", "file"});
+    e.check_keys({"rate_hz", "noise_deg", "period_s", "realtime", "seed", "file", "cycle"});
   SimGloveConfig cfg;
   cfg.calibration = cal;
   cfg.rate_hz = e.get_double("rate_hz", 75.0);
@@ -76,9 +78,31 @@ std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& e,
     const std::string file = play_override.empty() ? e.require("file") : play_override;
     motion = make_recording_player(read_joint_csv(file));
   } else {
-    motion = make_synthetic_cycle(e.get_double("period_s", 2.0));
+    const std::string cycle = e.get("cycle").value_or("builtin");
+    if (cycle != "builtin" && cycle != "model")
+      throw hal::BoardError(e.where() + ": cycle must be builtin or model, not '" + cycle + "'");
+    if (cycle == "model" && spec == nullptr)
+      throw hal::BoardError(e.where() + ": cycle=model needs the model (not known here)");
+    motion = cycle == "model" ? make_model_cycle(*spec, e.get_double("period_s", 3.0))
+                              : make_synthetic_cycle(e.get_double("period_s", 2.0));
   }
   return std::make_unique<SimGlove>(std::move(motion), cfg, clock);
+}
+
+}  // namespace
+
+std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& e,
+                                                  const model::Calibration& cal,
+                                                  const hal::Clock& clock,
+                                                  const std::string& play_override) {
+  return make_source(e, cal, nullptr, clock, play_override);
+}
+
+std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& e,
+                                                  const model::ModelSpec& model,
+                                                  const hal::Clock& clock,
+                                                  const std::string& play_override) {
+  return make_source(e, model.calibration, &model, clock, play_override);
 }
 
 }  // namespace glovebridge::sim

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "glovebridge/model/model_spec.hpp"
 #include "glovebridge/sim/joint_csv.hpp"
 
 namespace glovebridge::sim {
@@ -23,6 +24,11 @@ class HandMotion {
 // grasp takes `period_s` (closing half, opening half) with smooth easing; the
 // completed poses are hand-made, anatomically plausible flexions.
 std::unique_ptr<HandMotion> make_synthetic_cycle(double period_s = 2.0);
+
+// The model's own motions in turn, one per period: the sensors follow each
+// motion's reference trajectory out and back (model_cycle.cpp). The label is
+// the motion's name. `sim-synthetic cycle=model`, the desktop simulator's default.
+std::unique_ptr<HandMotion> make_model_cycle(const model::ModelSpec& spec, double period_s = 3.0);
 
 // Plays every trial of a recording one after another, linearly interpolated
 // in time (recordings are sampled irregularly), then ends.

@@ -52,5 +52,11 @@ std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& entry,
                                                   const model::Calibration& cal,
                                                   const hal::Clock& clock,
                                                   const std::string& play_override = "");
+// The same, knowing the model: `sim-synthetic cycle=model` performs its motions
+// (make_model_cycle); `cycle=builtin` (the default) the hand-made grip/pinch/clamp.
+std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& entry,
+                                                  const model::ModelSpec& model,
+                                                  const hal::Clock& clock,
+                                                  const std::string& play_override = "");
 
 }  // namespace glovebridge::sim
