@@ -10,7 +10,8 @@
 namespace glovebridge::glovectl {
 void add_hid_command(CLI::App& app);
 void add_can_command(CLI::App& app);
-void add_view_command(CLI::App& app);  // view (the web view)
+void add_view_command(CLI::App& app);    // view (the web view)
+void add_record_command(CLI::App& app);  // record (joint CSV, BVH)
 }  // namespace glovebridge::glovectl
 
 int main(int argc, char** argv) {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   g::add_can_command(app);
 #ifdef GLOVECTL_HAVE_VIEW
   g::add_view_command(app);
+  g::add_record_command(app);
 #endif
   try {
     app.parse(argc, argv);

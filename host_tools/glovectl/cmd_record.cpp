@@ -1,0 +1,85 @@
+// glovectl record: poses from a recording or another program's JSON lines into
+// the shared joint CSV format (plays back through glovebridge --play and feeds
+// glovectl eval / fit), and optionally BVH for Blender and other animation tools.
+//
+//   glovectl record --from play rec.csv --out again.csv --motion grip
+//   glovebridge --board boards/rpi4.board --view json | glovectl record --from json - --out me.csv
+//   --bvh me.bvh
+//
+// Files are written atomically once the input ends (or Ctrl-C): an old file
+// of that name is replaced only by a complete new one.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "glovebridge/hal/inputs/atomic_file.hpp"
+#include "glovebridge/model/default_model.hpp"
+#include "glovebridge/model/model_file.hpp"
+#include "pose_stream.hpp"
+#include "recording_writer.hpp"
+
+namespace glovebridge::glovectl {
+namespace {
+
+struct RecordArgs {
+  std::string from = "json", file = "-", out, bvh, model, motion = "recorded";
+  double rate = 75.0;
+  long frames = 0;
+};
+
+int run_record(const RecordArgs& a) {
+  const model::ModelSpec spec =
+      a.model.empty() ? model::default_model() : model::read_model_file(a.model);
+  const auto stream = open_pose_stream(PoseStreamOptions{a.from, a.file, false}, spec);
+  std::vector<RecordedFrame> frames;
+  std::uint64_t t0 = 0;
+  while (const auto p = stream->next()) {
+    RecordedFrame f;
+    if (frames.empty()) t0 = p->t_us;
+    // Time from the poses' own stamps when they have them, else the rate.
+    f.t = p->t_us >= t0 && t0 != 0 ? static_cast<double>(p->t_us - t0) / 1e6
+                                   : static_cast<double>(frames.size()) / a.rate;
+    f.angle_deg = p->angle_deg;
+    frames.push_back(f);
+    if (a.frames > 0 && static_cast<long>(frames.size()) >= a.frames) break;
+  }
+  if (frames.empty()) {
+    std::cerr << "glovectl record: no pose in the input: nothing written\n";
+    return kExitBadInput;
+  }
+  hal::inputs::write_file_atomically(a.out, joint_csv_text(frames, a.motion));
+  if (!a.bvh.empty()) hal::inputs::write_file_atomically(a.bvh, bvh_text(frames, a.rate));
+  std::cerr << "glovectl record: " << frames.size() << " frames to " << a.out
+            << (a.bvh.empty() ? "" : " and " + a.bvh) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_record_command(CLI::App& app) {
+  auto a = std::make_shared<RecordArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "record", "Record poses into the joint CSV format (and BVH) from a recording or JSON lines");
+  cmd->add_option("--from", a->from,
+                  "json (glovebridge's or glovectl hid/can --json) | play (a joint CSV through the "
+                  "estimator)")
+      ->check(CLI::IsMember({"json", "play"}));
+  cmd->add_option("file", a->file, "input; '-' = stdin (json)");
+  cmd->add_option("--out", a->out, "joint CSV to write")->required();
+  cmd->add_option("--bvh", a->bvh, "also write BVH motion here");
+  cmd->add_option("--motion", a->motion, "the motion column's label (default: recorded)");
+  cmd->add_option("--rate", a->rate,
+                  "the glove's rate in Hz: BVH frame time, and times for poses without one")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", a->frames, "stop after this many poses")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--model", a->model, "model file (for --from play)")->check(CLI::ExistingFile);
+  cmd->callback([a] {
+    const int rc = run_record(*a);
+    if (rc != kExitOk) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace glovebridge::glovectl
