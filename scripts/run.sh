@@ -7,9 +7,13 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
-"$top/scripts/install-deps.sh"
-cmake --preset sim-release >/dev/null
-cmake --build --preset sim-release -j "$(nproc)" --target glovebridge
+# Only what the main job needs (scripts/deps/run.txt), and a build of its own
+# without the tests and benchmarks, so no test framework has to be installed.
+"$top/scripts/install-deps.sh" run
+build=$top/build/run
+cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
+  -DGLOVEBRIDGE_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j "$(nproc)" --target glovebridge
 
 board=boards/sim.board
 for arg in "$@"; do [ "$arg" = "--board" ] && board=""; done
@@ -17,4 +21,4 @@ if [ -n "$board" ] && grep -qsi '^5d70$' /sys/bus/usb/devices/*/idVendor && [ -f
   board=boards/rpi4.board
   echo "run: a 5DT glove is plugged in: using $board" >&2
 fi
-exec "$top/build/sim-release/firmware/bridge/glovebridge" ${board:+--board "$board"} "$@"
+exec "$build/firmware/bridge/glovebridge" ${board:+--board "$board"} "$@"
