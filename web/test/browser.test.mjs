@@ -120,8 +120,9 @@ try {
   // 1. Open hand vs fist, streamed through glovectl view from its stdin.
   const view = start(glovectl, ['view', '--from', 'json', '-', '--listen', `127.0.0.1:${port}`]);
   check(await waitListening(view), 'glovectl view serves the page');
-  await page.goto(url, { waitUntil: 'load' });
-  check(await until(page, () => window.glovebridge && window.glovebridge.metas > 0, 20000),
+  // Generous bounds: the machine may be busy (SwiftShader draws on the CPU).
+  await page.goto(url, { waitUntil: 'domcontentloaded', timeout: 90000 });
+  check(await until(page, () => window.glovebridge && window.glovebridge.metas > 0, 60000),
     'the page connects and receives the meta event');
   const show = async (deg, seq0) => {
     for (let k = 0; k < 5; ++k) view.stdin.write(poseLine(seq0 + k, deg));
@@ -168,6 +169,8 @@ try {
   check(passed && rate >= 0.9, '>= 90 % of a 75 Hz stream over 10 s reach the page');
   const rec = await page.evaluate(() => window.glovebridge.recognised);
   check(typeof rec === 'string' && rec.length > 0, `the page names the recognised motion (${rec})`);
+  // The picture for the README: a moment where a motion stands out (not a check).
+  await until(page, () => Math.max(...window.glovebridge.last.r) > 0.4, 15000);
   await page.screenshot({ path: path.join(out, 'page.png') });
 
   // 3. Restart the server: the page picks it up by itself.
