@@ -6,7 +6,8 @@ add_library(glovebridge_bridge STATIC
   json_sink.cpp
   live_view.cpp
   pipeline.cpp
-  pose_convert.cpp)
+  pose_convert.cpp
+  source_reporter.cpp)
 target_include_directories(glovebridge_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glovebridge_bridge PUBLIC glovebridge_core glovebridge_model
                       glovebridge_hal_common glovebridge_sim_motion)

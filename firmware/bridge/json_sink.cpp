@@ -1,6 +1,8 @@
 #include "json_sink.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 #include "glovebridge/model/model_spec.hpp"
 
@@ -44,13 +46,26 @@ std::string pose_json(const hal::Pose& p, const std::vector<std::string>& motion
 JsonLinesSink::JsonLinesSink(std::FILE* out, std::vector<std::string> motion_names)
     : out_(out), motions_(std::move(motion_names)) {}
 
+bool output_gone(std::FILE* out, int err, const char* what) {
+  std::clearerr(out);
+  if (err != EPIPE && err != EIO && err != ENXIO) return false;
+  std::fprintf(stderr, "glovebridge: stdout is closed (%s): the %s stops\n", std::strerror(err),
+               what);
+  return true;
+}
+
 void JsonLinesSink::publish(const hal::Pose& pose) {
-  const std::string line = pose_json(pose, motions_) + "\n";
-  if (std::fwrite(line.data(), 1, line.size(), out_) != line.size()) {
-    ++stats_.errors;
+  if (closed_) {
+    ++stats_.dropped;
     return;
   }
-  std::fflush(out_);
+  const std::string line = pose_json(pose, motions_) + "\n";
+  errno = 0;
+  if (std::fwrite(line.data(), 1, line.size(), out_) != line.size() || std::fflush(out_) != 0) {
+    ++stats_.errors;
+    closed_ = output_gone(out_, errno, "JSON sink");
+    return;
+  }
   ++stats_.sent;
 }
 

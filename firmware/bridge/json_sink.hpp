@@ -19,12 +19,20 @@ class JsonLinesSink final : public hal::PoseSink {
   void publish(const hal::Pose& pose) override;
   hal::SinkStats stats() const override { return stats_; }
   std::string describe() const override { return "JSON lines on stdout"; }
+  bool closed() const override { return closed_; }
 
  private:
   std::FILE* out_;
   std::vector<std::string> motions_;
   hal::SinkStats stats_;
+  bool closed_ = false;
 };
+
+// After a failed write or flush of `out`: true (and says so on stderr, once per
+// sink, naming `what`) when the reader is gone for good: EPIPE (a pipe's
+// reader exited, e.g. `| head -1`), EIO or ENXIO (the terminal was closed).
+// Other errors (EAGAIN, EINTR, ENOSPC on a file) are counted and retried.
+bool output_gone(std::FILE* out, int err, const char* what);
 
 // Formats one pose as a JSON object (no newline); used by the sink and tests.
 std::string pose_json(const hal::Pose& pose, const std::vector<std::string>& motion_names);

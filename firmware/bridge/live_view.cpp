@@ -1,9 +1,11 @@
 #include "live_view.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 
 #include "glovebridge/model/model_spec.hpp"
+#include "json_sink.hpp"
 
 namespace glovebridge::bridge {
 namespace {
@@ -55,10 +57,14 @@ LiveView::LiveView(std::FILE* out, std::vector<std::string> motion_names, std::s
     : out_(out), motions_(std::move(motion_names)), title_(std::move(title)) {}
 
 LiveView::~LiveView() {
-  if (drawn_) std::fputs("\n", out_);
+  if (drawn_ && !closed_) std::fputs("\n", out_);
 }
 
 void LiveView::publish(const hal::Pose& pose) {
+  if (closed_) {
+    ++stats_.dropped;
+    return;
+  }
   // Draw at most every 50 ms of glove time; the rest are not shown.
   if (drawn_ && pose.t_us < last_draw_us_ + 50000 && pose.t_us >= last_draw_us_) {
     ++stats_.dropped;
@@ -73,8 +79,12 @@ void LiveView::publish(const hal::Pose& pose) {
     if (c == '\n') out += "\x1b[K";  // clear what is left of the old line
     out += c;
   }
-  std::fputs(out.c_str(), out_);
-  std::fflush(out_);
+  errno = 0;
+  if (std::fputs(out.c_str(), out_) < 0 || std::fflush(out_) != 0) {
+    ++stats_.errors;
+    closed_ = output_gone(out_, errno, "live view");
+    return;
+  }
   drawn_ = true;
   ++stats_.sent;
 }

@@ -17,6 +17,7 @@ class LiveView final : public hal::PoseSink {
   ~LiveView() override;
   void publish(const hal::Pose& pose) override;
   hal::SinkStats stats() const override { return stats_; }
+  bool closed() const override { return closed_; }
   std::string describe() const override { return "live view on the terminal"; }
 
  private:
@@ -26,6 +27,7 @@ class LiveView final : public hal::PoseSink {
   std::uint64_t last_draw_us_ = 0;
   bool drawn_ = false;
   hal::SinkStats stats_;
+  bool closed_ = false;
 };
 
 // One frame of the view as text (tests check it; the sink adds cursor moves).

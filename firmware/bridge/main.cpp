@@ -14,6 +14,7 @@
 #include "glovebridge/sim/joint_csv.hpp"
 #include "method_option.hpp"
 #include "pipeline.hpp"
+#include "source_reporter.hpp"
 
 namespace {
 
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
               << ", model: " << (use_default ? "compiled-in " + spec.name : model_path)
               << ", method: " << method << "\n";
 
+    bridge::SourceReporter reporter(std::cerr);
     std::signal(SIGINT, on_stop);
     std::signal(SIGTERM, on_stop);
     std::signal(SIGHUP, on_reload);
@@ -107,11 +109,18 @@ int main(int argc, char** argv) {
                                     : "new model refused, keeping the old: " + why)
                     << "\n";
         } catch (const model::ModelFileError& e) {
+          pipe.count_model_refusal();
           std::cerr << "glovebridge: new model refused, keeping the old: " << e.what() << "\n";
         }
       }
       pipe.set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
       if (!pipe.turn(io.has_button() || io.has_led() ? 20 : 100)) break;
+      reporter.after_turn(pipe.source(), pipe.turn_frame() != nullptr);
+      if (pipe.all_sinks_closed()) {
+        // `| head -1` exited, or the terminal was closed: nobody reads any more.
+        std::cerr << "glovebridge: every output is closed; stopping\n";
+        break;
+      }
       if (auto cal = io.turn(pipe.turn_frame(), pipe.source_ok(), clock.now_us())) {
         // A finished calibration replaces eq. 4's line; a model that does not
         // compile with it is refused, and the file is written only after that.

@@ -39,6 +39,13 @@ std::string Pipeline::replace_model(const model::ModelSpec& spec, bool default_m
   return "";
 }
 
+bool Pipeline::all_sinks_closed() const {
+  if (sinks_.empty()) return false;
+  for (const auto& s : sinks_)
+    if (!s->closed()) return false;
+  return true;
+}
+
 bool Pipeline::turn(int timeout_ms) {
   const hal::ReadResult r = source_->read(frame_, timeout_ms);
   turn_had_frame_ = r == hal::ReadResult::frame;

@@ -38,6 +38,12 @@ class Pipeline {
   // returns the reason.
   std::string replace_model(const model::ModelSpec& spec, bool default_model);
 
+  // A model file that could not even be read (SIGHUP): counted with the
+  // models that did not compile.
+  void count_model_refusal() { ++stats_.model_refusals; }
+  // True when there are sinks and every one of them is closed for good.
+  bool all_sinks_closed() const;
+
   const PipelineStats& stats() const { return stats_; }
   const hal::GloveSource& source() const { return *source_; }
   const std::vector<std::unique_ptr<hal::PoseSink>>& sinks() const { return sinks_; }

@@ -1,4 +1,4 @@
-add_executable(bridge_tests test_pipeline.cpp test_views.cpp)
+add_executable(bridge_tests test_pipeline.cpp test_views.cpp test_loud_once.cpp)
 target_link_libraries(bridge_tests PRIVATE glovebridge_bridge nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 find_package(nlohmann_json REQUIRED)

@@ -2,6 +2,7 @@ add_executable(host_tools_tests
   test_least_squares.cpp
   test_resample.cpp
   test_fit.cpp
+  test_fit_readback.cpp
   test_evaluate.cpp
   test_calibration.cpp
   test_glovectl_cli.cpp

@@ -23,9 +23,9 @@ grep -q "bad.board:2: source 5dt-serial: model=dg9 is not one of" "$tmp/bad.json
 # 2. Capture from a simulated wired DG5 on a PTY: 20 frames, exit 0.
 "$sim_glove" --model dg5 --link "$tmp/tty" --rate 150 > "$tmp/glove.json" &
 glove_pid=$!
-for _ in $(seq 50); do [ -e "$tmp/tty" ] && break; sleep 0.1; done
+for _ in $(seq 200); do [ -e "$tmp/tty" ] && break; sleep 0.1; done
 [ -e "$tmp/tty" ] || fail "emulator did not come up"
-"$probe" capture --source "5dt-serial model=dg5 device=$tmp/tty" --count 20 --idle-ms 5000 > "$tmp/cap.json" \
+"$probe" capture --source "5dt-serial model=dg5 device=$tmp/tty" --count 20 --idle-ms 20000 > "$tmp/cap.json" \
   || fail "capture exit $?: $(cat "$tmp/cap.json")"
 [ "$(grep -c '"event":"frame"' "$tmp/cap.json")" -eq 20 ] || fail "frame count: $(cat "$tmp/cap.json")"
 tail -1 "$tmp/cap.json" | grep -q '"event":"end","reason":"count","frames":20,' || fail "end line: $(tail -1 "$tmp/cap.json")"

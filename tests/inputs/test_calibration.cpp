@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <mutex>
 #include <thread>
 
 #include "glovebridge/hal/inputs/calibration_flow.hpp"
@@ -165,10 +169,73 @@ TEST(CalibrationFlow, DeadSensorEndsInFault) {
   EXPECT_NE(flow.error().find("index"), std::string::npos);
 }
 
+namespace {
+
+// Forwards to the real source and remembers the last frame the flow was given,
+// so the test presses only once the new pose is on the line (frames come in
+// order: every later frame carries it too).
+class WatchedSource final : public GloveSource {
+ public:
+  explicit WatchedSource(GloveSource& inner) : inner_(inner) {}
+  ReadResult read(RawFrame& out, int timeout_ms) override {
+    const ReadResult r = inner_.read(out, timeout_ms);
+    if (r == ReadResult::frame) {
+      std::lock_guard<std::mutex> lock(mu_);
+      last_ = out.counts;
+      cv_.notify_all();
+    }
+    return r;
+  }
+  SourceStats stats() const override { return inner_.stats(); }
+  std::string describe() const override { return inner_.describe(); }
+  // Waits (bounded) until a frame with these counts was read.
+  bool wait_for(const std::array<std::uint16_t, 5>& counts, std::chrono::milliseconds limit) {
+    std::unique_lock<std::mutex> lock(mu_);
+    return cv_.wait_for(lock, limit, [&] { return last_ == counts; });
+  }
+
+ private:
+  GloveSource& inner_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::array<std::uint16_t, 5> last_{};
+};
+
+// The prompts the flow said, waited on by the test thread.
+struct Prompts {
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<std::string> said;
+  void say(const std::string& s) {
+    std::lock_guard<std::mutex> lock(mu);
+    said.push_back(s);
+    cv.notify_all();
+  }
+  // Waits (bounded) for a prompt at index `from` or later that `match` accepts;
+  // returns its index + 1, or 0 on time-out.
+  std::size_t wait_for(std::size_t from, const std::function<bool(const std::string&)>& match,
+                       std::chrono::milliseconds limit) {
+    std::unique_lock<std::mutex> lock(mu);
+    std::size_t found = 0;
+    cv.wait_for(lock, limit, [&] {
+      for (std::size_t i = from; i < said.size(); ++i)
+        if (match(said[i])) return (found = i + 1) != 0;
+      return false;
+    });
+    return found;
+  }
+};
+
+std::uint16_t s12(std::uint16_t v) { return static_cast<std::uint16_t>((v * 4095 + 127) / 255); }
+
+}  // namespace
+
 TEST(CalibrationFlow, EndToEndOnAPtyGloveWithAPipeButton) {
   // The wired DG5 emulator holds each pose's 8-bit readings; the test presses
   // "Enter" on a pipe for each step. The fitted line must match the readings
   // the glove gave (8-bit scaled to 12-bit), i.e. the whole chain is exact.
+  // Every step waits on events (the prompt, the pose seen on the line), never
+  // on the clock, so a busy machine only makes it slower.
   TempDir dir;
   glovebridge::sim::SerialGloveOptions go;
   go.link = dir / "tty";
@@ -179,12 +246,20 @@ TEST(CalibrationFlow, EndToEndOnAPtyGloveWithAPipeButton) {
     for (std::size_t k = 0; k < 5; ++k) v[k] = static_cast<std::uint16_t>(20 + k * 5 + angle * 2);
     return v;
   };
+  auto seen = [](const std::array<std::uint16_t, 5>& v) {
+    std::array<std::uint16_t, 5> c{};
+    for (std::size_t k = 0; k < 5; ++k) c[k] = s12(v[k]);
+    return c;
+  };
   glove.set_values(pose(0));
   glove.start();
   SerialSourceOptions so;
   so.device = glove.path();
   so.retry_ms = 50;
-  SerialGloveSource src(*find_layout("dg5"), so);
+  so.silence_ms = 60000;  // no false loss while the machine is busy
+  so.handshake_timeout_ms = 60000;
+  SerialGloveSource serial(*find_layout("dg5"), so);
+  WatchedSource src(serial);
   int p[2];
   ASSERT_EQ(::pipe(p), 0);
   TerminalButton button(p[0]);
@@ -192,27 +267,70 @@ TEST(CalibrationFlow, EndToEndOnAPtyGloveWithAPipeButton) {
   CalibrationOptions o;
   o.settle_ms = 50;
   o.capture_ms = 150;
-  std::vector<std::string> said;
+  Prompts prompts;
   std::optional<CalibrationResult> result;
   std::string failure;
+  std::atomic<bool> stop{false};
   std::thread runner([&] {
     try {
-      result = run_calibration(src, button, nullptr, o,
-                               [&](const std::string& s) { said.push_back(s); });
+      result = run_calibration(
+          src, button, nullptr, o, [&](const std::string& s) { prompts.say(s); }, &stop);
     } catch (const std::exception& e) {
       failure = e.what();
     }
+    prompts.say("runner ended");
   });
+  const auto limit = std::chrono::seconds(30);
   const double angles[5] = {0, 30, 60, 90, 100};
-  for (double a : angles) {
-    glove.set_values(pose(a));
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    ASSERT_EQ(::write(p[1], "\n", 1), 1);
-    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  std::size_t at = 0;
+  bool ok = true;
+  for (std::size_t step = 0; step < 5 && ok; ++step) {
+    glove.set_values(pose(angles[step]));
+    ok = src.wait_for(seen(pose(angles[step])), limit);
+    // Press whenever the flow waits for this step: again if a capture got too
+    // few frames (the runner was starved) and the flow asks for the same pose.
+    const std::string head = "step " + std::to_string(step + 1) + "/5: ";
+    const std::string next_head =
+        step + 1 < 5 ? "step " + std::to_string(step + 2) + "/5: " : "calibration done";
+    bool moved = false;
+    for (int tries = 0; ok && !moved && tries < 20; ++tries) {
+      const std::size_t asked = prompts.wait_for(
+          at,
+          [&](const std::string& s) {
+            return s.rfind(head, 0) == 0 && s.find("then press") != std::string::npos;
+          },
+          limit);
+      ok = asked != 0;
+      if (!ok) break;
+      at = asked;
+      ASSERT_EQ(::write(p[1], "\n", 1), 1);
+      // The press moves the flow on, or it asks again (too few frames).
+      const std::size_t after = prompts.wait_for(
+          at,
+          [&](const std::string& s) {
+            return s.rfind(next_head, 0) == 0 || s.find("press again") != std::string::npos;
+          },
+          limit);
+      ok = after != 0;
+      if (!ok) break;
+      {
+        std::lock_guard<std::mutex> lock(prompts.mu);
+        moved = prompts.said[after - 1].rfind(next_head, 0) == 0;
+      }
+      at = moved ? after - 1 : after;  // the next step's prompt is that one
+    }
+    ok = ok && moved;
   }
+  stop = true;  // ends the runner if a step never completed
   runner.join();
   ::close(p[0]);
   ::close(p[1]);
+  ASSERT_TRUE(ok) << "the flow never reached the next step; it said:\n"
+                  << [&] {
+                       std::string all;
+                       for (const auto& s : prompts.said) all += s + "\n";
+                       return all;
+                     }();
   ASSERT_TRUE(result) << failure;
   for (std::size_t k = 0; k < 5; ++k) {
     // counts(angle) = round((20 + 5k + 2 angle) * 4095 / 255): nearly 32.1 counts per degree.
@@ -223,9 +341,9 @@ TEST(CalibrationFlow, EndToEndOnAPtyGloveWithAPipeButton) {
     EXPECT_LT(result->rms_deg[k], 0.2);
   }
   EXPECT_TRUE(result->has_grip);
-  ASSERT_FALSE(said.empty());
-  EXPECT_NE(said.front().find("step 1/5"), std::string::npos);
-  EXPECT_EQ(said.back(), "calibration done");
+  ASSERT_FALSE(prompts.said.empty());
+  EXPECT_NE(prompts.said.front().find("step 1/5"), std::string::npos);
+  EXPECT_EQ(prompts.said[prompts.said.size() - 2], "calibration done");
 }
 
 TEST(CalibrationModel, ResultBecomesTheModelsEq4Block) {

@@ -141,7 +141,8 @@ TEST(IioSource, UnbindIsLostAndRebindRecovers) {
   FakeIioDevice again(dir / "sys", 3, "mcp3008", 5);
   again.set(0, 1023);
   ReadResult r = ReadResult::timeout;
-  for (int i = 0; i < 20 && r != ReadResult::frame; ++i) r = src.read(f, 20);
+  // Bounded by a count of reads (each retries the scan), generous for a busy machine.
+  for (int i = 0; i < 500 && r != ReadResult::frame; ++i) r = src.read(f, 20);
   ASSERT_EQ(r, ReadResult::frame);
   EXPECT_EQ(f.counts[0], 4095);
   EXPECT_EQ(src.stats().losses, 1u);

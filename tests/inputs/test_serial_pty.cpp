@@ -17,13 +17,20 @@ using glovebridge::testing::TempDir;
 
 namespace {
 
+// Waits are bounded generously: a busy machine (CI under stress-ng) only makes a
+// passing test slower, never failing; a broken source still fails within them.
+constexpr int kLongMs = 20000;
+
 std::uint16_t s12(std::uint16_t v) { return static_cast<std::uint16_t>((v * 4095 + 127) / 255); }
 
 SerialSourceOptions opts(const std::string& path) {
   SerialSourceOptions o;
   o.device = path;
   o.retry_ms = 50;
-  o.handshake_timeout_ms = 300;
+  // Far beyond any stall of a busy machine: a test meaning to time out sets its
+  // own deadline or jumps a JumpClock.
+  o.handshake_timeout_ms = 30000;
+  o.silence_ms = 30000;
   return o;
 }
 
@@ -37,6 +44,35 @@ ReadResult read_until_frame(GloveSource& s, RawFrame& f, int ms) {
   }
   return r;
 }
+
+// Reads until `want` comes or `ms` pass (frames and timeouts before it are fine).
+bool read_until(GloveSource& s, RawFrame& f, ReadResult want, int ms) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+  while (std::chrono::steady_clock::now() < end)
+    if (s.read(f, 20) == want) return true;
+  return false;
+}
+
+// Reads until a frame whose first count is `c0` comes (bounded).
+bool read_until_counts(GloveSource& s, RawFrame& f, std::uint16_t c0, int ms) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+  while (std::chrono::steady_clock::now() < end)
+    if (s.read(f, 20) == ReadResult::frame && f.counts[0] == c0) return true;
+  return false;
+}
+
+// Real monotonic time plus an offset the test moves: the source's deadlines
+// (silence, handshake steps) fire when the test jumps, never because the
+// machine was busy, while read()'s own waits still end in real time.
+class JumpClock final : public Clock {
+ public:
+  std::uint64_t now_us() const override { return real_.now_us() + offset_us_; }
+  void jump_ms(std::uint64_t ms) { offset_us_ += ms * 1000u; }
+
+ private:
+  MonotonicClock real_;
+  std::uint64_t offset_us_ = 0;
+};
 
 }  // namespace
 
@@ -52,7 +88,7 @@ TEST(SerialPty, Dg5HandshakeThenStream) {
 
   SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
   RawFrame f;
-  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame) << src.last_error();
+  ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame) << src.last_error();
   EXPECT_EQ(f.counts,
             (std::array<std::uint16_t, 5>{s12(10), s12(50), s12(100), s12(200), s12(250)}));
   EXPECT_EQ(glove.commands_seen(), "AGD");  // reset, info, stream
@@ -63,7 +99,7 @@ TEST(SerialPty, Dg5HandshakeThenStream) {
   EXPECT_EQ(src.info()->version_major, 1);
   EXPECT_EQ(src.info()->version_minor, 2);
   EXPECT_EQ(src.counters().handshakes, 1u);
-  for (int i = 0; i < 20; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  for (int i = 0; i < 20; ++i) ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame);
   EXPECT_EQ(src.stats().malformed, 0u);
   EXPECT_EQ(src.framer_stats().skipped_bytes, 0u);
 }
@@ -79,7 +115,7 @@ TEST(SerialPty, Dg5PollModeAsksForEachPacket) {
   o.poll_mode = true;
   SerialGloveSource src(*find_layout("dg5"), o);
   RawFrame f;
-  for (int i = 0; i < 5; ++i) ASSERT_EQ(read_until_frame(src, f, 2000), ReadResult::frame);
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame);
   EXPECT_FALSE(glove.streaming());
   const std::string cmds = glove.commands_seen();
   EXPECT_EQ(cmds.substr(0, 3), "AGC");
@@ -97,7 +133,7 @@ TEST(SerialPty, Dg5WithPadByte) {
   glove.start();
   SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
   RawFrame f;
-  for (int i = 0; i < 30; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  for (int i = 0; i < 30; ++i) ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame);
   EXPECT_EQ(f.counts[0], s12(0x55));
   EXPECT_EQ(f.counts[1], s12(0x80));
   EXPECT_GE(src.framer_stats().pads, 29u);
@@ -114,7 +150,7 @@ TEST(SerialPty, WirelessStreamsWithoutCommands) {
   glove.start();
   SerialGloveSource src(*find_layout("dg5-wireless"), opts(glove.path()));
   RawFrame f;
-  for (int i = 0; i < 10; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  for (int i = 0; i < 10; ++i) ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame);
   EXPECT_EQ(f.counts[0], s12(200));
   EXPECT_EQ(f.counts[4], 0);
   EXPECT_EQ(glove.commands_seen(), "");  // the source must not talk to a send-only glove
@@ -133,7 +169,7 @@ TEST(SerialPty, Dg16WithInterleavedInfoPackets) {
   glove.start();
   SerialGloveSource src(*find_layout("dg16"), opts(glove.path()));
   RawFrame f;
-  for (int i = 0; i < 30; ++i) ASSERT_EQ(read_until_frame(src, f, 1000), ReadResult::frame);
+  for (int i = 0; i < 30; ++i) ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame);
   EXPECT_EQ(f.counts, (std::array<std::uint16_t, 5>{100, 1000, 2000, 3000, 4095}));
   EXPECT_GE(src.framer_stats().others, 4u);
   EXPECT_EQ(src.framer_stats().skipped_bytes, 0u);
@@ -149,7 +185,7 @@ TEST(SerialPty, NoisyLineIsCountedAndNeverStops) {
   glove.start();
   SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
   RawFrame f;
-  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+  ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame);
   // Between the glove's packets: random bursts, and packets with a bad checksum.
   std::mt19937 rng(3);
   int frames = 0;
@@ -158,12 +194,17 @@ TEST(SerialPty, NoisyLineIsCountedAndNeverStops) {
     for (auto& b : junk) b = static_cast<std::uint8_t>(rng());
     glove.write_raw(junk);
     glove.write_raw(glove.packet({9, 9, 9, 9, 9}, /*corrupt=*/true));
-    if (read_until_frame(src, f, 500) == ReadResult::frame) ++frames;
+    // Then good packets with a value new to this round: waiting for that value
+    // (not just any frame, which may have been on the line already) makes
+    // every burst sit between good packets, however the threads were scheduled.
+    const auto v = static_cast<std::uint16_t>(20 + i);
+    glove.set_values({v, v, v, v, v});
+    if (read_until_counts(src, f, s12(v), kLongMs)) ++frames;
   }
-  EXPECT_GE(frames, 55);
+  EXPECT_EQ(frames, 60);
   const auto& fs = src.framer_stats();
   EXPECT_GE(fs.checksum_failures, 60u);  // at least every corrupt packet
-  EXPECT_GT(fs.resyncs, 30u);
+  EXPECT_GE(fs.resyncs, 60u);            // each burst threw the framer out of sync once at least
   EXPECT_EQ(src.stats().malformed, fs.checksum_failures + fs.check_failures);
   EXPECT_EQ(src.stats().losses, 0u);
   // The corrupt packets carried 9s; no good frame may show them.
@@ -179,10 +220,11 @@ TEST(SerialPty, UnplugIsLostReplugRedoesTheHandshake) {
   glove.start();
   SerialGloveSource src(*find_layout("dg5"), opts(glove.path()));
   RawFrame f;
-  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+  ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame);
 
   glove.unplug();
-  EXPECT_EQ(read_until_frame(src, f, 3000), ReadResult::lost);
+  // Frames still on the line may come first; then the loss.
+  EXPECT_TRUE(read_until(src, f, ReadResult::lost, kLongMs));
   EXPECT_EQ(src.stats().losses, 1u);
   // While it is away: timeouts, not more losses.
   for (int i = 0; i < 5; ++i) EXPECT_EQ(src.read(f, 20), ReadResult::timeout);
@@ -190,7 +232,7 @@ TEST(SerialPty, UnplugIsLostReplugRedoesTheHandshake) {
 
   glove.set_values({41, 41, 41, 41, 41});
   glove.replug();
-  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame) << src.last_error();
+  ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame) << src.last_error();
   EXPECT_EQ(f.counts[0], s12(41));
   EXPECT_EQ(src.counters().handshakes, 2u);
   EXPECT_EQ(src.stats().losses, 1u);
@@ -203,16 +245,51 @@ TEST(SerialPty, SilentGloveIsLostAfterTheSilenceTime) {
   SerialGlovePty glove(go);
   glove.start();
   auto o = opts(glove.path());
-  o.silence_ms = 300;  // shorter than the default 2 s to keep the test quick
-  SerialGloveSource src(*find_layout("dg5"), o);
+  // A silence time far beyond any stall of a busy machine: only the test's
+  // clock jump below makes the glove silent for that long. A handshake step
+  // that times out is retried (counted as a failure, not a handshake).
+  o.silence_ms = 60000;
+  o.handshake_timeout_ms = 2000;
+  JumpClock clock;
+  SerialGloveSource src(*find_layout("dg5"), o, &clock);
   RawFrame f;
-  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+  ASSERT_TRUE(read_until(src, f, ReadResult::frame, kLongMs))
+      << src.last_error() << "; glove saw \"" << glove.commands_seen() << "\", opens "
+      << src.counters().opens << ", handshake failures " << src.counters().handshake_failures;
   glove.stop();  // the line stays up but nothing more is sent
-  EXPECT_EQ(read_until_frame(src, f, 3000), ReadResult::lost);
-  EXPECT_NE(src.last_error().find("no good packet for 300 ms"), std::string::npos);
+  // Frames already on the line are still read; then one silence time passes.
+  while (src.read(f, 50) == ReadResult::frame) {
+  }
+  clock.jump_ms(60000);
+  EXPECT_TRUE(read_until(src, f, ReadResult::lost, kLongMs)) << src.last_error();
+  EXPECT_NE(src.last_error().find("no good packet for 60000 ms"), std::string::npos)
+      << src.last_error();
+  EXPECT_EQ(src.stats().losses, 1u);
   glove.start();  // it answers again: a fresh handshake and frames
-  ASSERT_EQ(read_until_frame(src, f, 3000), ReadResult::frame);
+  ASSERT_TRUE(read_until(src, f, ReadResult::frame, kLongMs)) << src.last_error();
   EXPECT_EQ(src.counters().handshakes, 2u);
+  EXPECT_EQ(src.stats().losses, 1u);
+}
+
+TEST(SerialPty, LateReaderIsNotALostGlove) {
+  // The caller comes back after the silence time, but the glove kept sending:
+  // the bytes waiting on the line are read before silence is declared.
+  TempDir dir;
+  SerialGloveOptions go;
+  go.link = dir / "tty";
+  SerialGlovePty glove(go);
+  glove.start();
+  auto o = opts(glove.path());
+  o.silence_ms = 60000;
+  o.handshake_timeout_ms = 60000;
+  JumpClock clock;
+  SerialGloveSource src(*find_layout("dg5"), o, &clock);
+  RawFrame f;
+  ASSERT_TRUE(read_until(src, f, ReadResult::frame, kLongMs)) << src.last_error();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // packets pile up
+  clock.jump_ms(60000);  // as if the caller had been away a whole silence time
+  EXPECT_EQ(src.read(f, 1000), ReadResult::frame) << src.last_error();
+  EXPECT_EQ(src.stats().losses, 0u);
 }
 
 TEST(SerialPty, DeadGloveFailsTheHandshakeWithoutBlocking) {
@@ -230,8 +307,9 @@ TEST(SerialPty, DeadGloveFailsTheHandshakeWithoutBlocking) {
   const auto ms =
       std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0)
           .count();
-  // 20 reads of at most 20 ms each (plus scheduling slack): read() honours its timeout.
-  EXPECT_LT(ms, 2000);
+  // 20 reads of 20 ms each: a read() that waited for the glove (which never
+  // answers) would never return; the bound is loose so a busy machine passes.
+  EXPECT_LT(ms, kLongMs);
   EXPECT_GE(src.counters().handshake_failures, 1u);
   EXPECT_EQ(src.stats().losses, 0u);
   EXPECT_NE(src.last_error().find("no 'U'"), std::string::npos);

@@ -5,6 +5,7 @@
 # with the real sinks (see docs/HID.md and docs/CAN.md).
 # usage: cli_roundtrip.sh EMIT GLOVECTL GADGET_TOOL WORKDIR
 set -eu
+# Waits below are bounded generously (20 s) so a busy machine only slows them.
 emit=$1 glovectl=$2 gadget=$3 work=$4
 here=$(cd "$(dirname "$0")" && pwd)
 py=/usr/bin/python3
@@ -18,10 +19,10 @@ echo "--- hid-file: emit -> file -> glovectl hid --file"
 $py "$here/compare_jsonl.py" sent-hid.jsonl got-hid.jsonl 0.00006 1.0
 
 echo "--- hid-file socket: emit -> unix datagram socket -> glovectl hid --socket"
-"$glovectl" hid --socket "$work/hid.sock" --json --count 50 --timeout-ms 3000 > got-sock.jsonl &
+"$glovectl" hid --socket "$work/hid.sock" --json --count 50 --timeout-ms 20000 > got-sock.jsonl &
 reader=$!
 i=0
-while [ ! -S hid.sock ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
+while [ ! -S hid.sock ] && [ $i -lt 400 ]; do sleep 0.05; i=$((i + 1)); done
 "$emit" --sink "hid-file socket=$work/hid.sock" --count 50 --rate 200 --json > sent-sock.jsonl
 wait $reader
 $py "$here/compare_jsonl.py" sent-sock.jsonl got-sock.jsonl 0.00006 0.9
@@ -46,7 +47,7 @@ rm -f og.link og.txt
 "$emit" --sink "opengloves pty=yes link=$work/og.link" --count 200 --rate 100 > /dev/null &
 emitter=$!
 i=0
-while [ ! -e og.link ] && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
+while [ ! -e og.link ] && [ $i -lt 400 ]; do sleep 0.05; i=$((i + 1)); done
 $py -c "
 import os, sys
 fd = os.open('og.link', os.O_RDONLY | os.O_NOCTTY)

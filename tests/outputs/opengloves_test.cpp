@@ -7,6 +7,8 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <chrono>
+
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/outputs/finger_curl.hpp"
 #include "glovebridge/hal/outputs/opengloves_sink.hpp"
@@ -61,11 +63,12 @@ TEST(OpenGlovesCodec, InfoReplyAndParseErrors) {
   EXPECT_EQ(err, "column 4: unexpected character ' '");
 }
 
-// Reads one line from `fd` (blocking up to 2 s in total).
+// Reads one line from `fd` (blocking up to 20 s in total: generous, so a busy
+// machine where the pty hands bytes over late only makes the test slower).
 std::string read_line(int fd) {
   std::string s;
   char c;
-  for (int waited = 0; waited < 2000;) {
+  for (int waited = 0; waited < 20000;) {
     pollfd p{fd, POLLIN, 0};
     if (::poll(&p, 1, 50) <= 0) {
       waited += 50;
@@ -106,7 +109,7 @@ TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
     }
   }
   ASSERT_EQ(::write(fd, "Z\n", 2), 2);  // what the driver sends to ask for info
-  for (int i = 0; i < 100; ++i) {
+  for (int i = 0; i < 2000; ++i) {      // up to 20 s: the pty may hand "Z\n" over late
     sink->poll();
     pollfd pf{fd, POLLIN, 0};
     if (::poll(&pf, 1, 10) > 0) break;
@@ -126,13 +129,15 @@ TEST(OpenGlovesSink, AReaderThatComesLateStartsWithTheNewestPose) {
   EXPECT_GT(sink.counters().unread_discarded, 0u);
   const int fd = ::open(sink.reader_path().c_str(), O_RDWR | O_NOCTTY);
   ASSERT_GE(fd, 0);
-  // What a reader finds on opening: at most the newest line, whole.
-  pollfd pf{fd, POLLIN, 0};
-  if (::poll(&pf, 1, 100) > 0) {
-    EXPECT_EQ(read_line(fd), opengloves::encode_line(testing::make_pose(499), true));
-  }
+  // What a reader finds on opening: at most the newest line, whole, then the
+  // next pose. Read in order rather than by a short poll, so a pty that hands
+  // the bytes over late cannot make the two lines look swapped.
   sink.publish(testing::make_pose(500));
-  EXPECT_EQ(read_line(fd), opengloves::encode_line(testing::make_pose(500), true));
+  const std::string newest = opengloves::encode_line(testing::make_pose(499), true);
+  const std::string next = opengloves::encode_line(testing::make_pose(500), true);
+  std::string line = read_line(fd);
+  if (line == newest) line = read_line(fd);
+  EXPECT_EQ(line, next);
   ::close(fd);
 }
 
@@ -148,15 +153,18 @@ TEST(OpenGlovesSink, SlowReaderNeverStallsNorTearsALine) {
   for (std::uint32_t n = 0; n < total; ++n) sink.publish(testing::make_pose(n));
   EXPECT_GT(sink.stats().dropped, 0u) << "the pty never filled: the test proves nothing";
   // Now read everything (the master side reads what the sink wrote to the slave).
+  // Until the newest pose (the last line the sink can send) has come, bounded
+  // at 20 s: an idle count would end early when the machine is busy.
+  const std::string last = opengloves::encode_line(testing::make_pose(total - 1), true);
   std::string all;
   char buf[4096];
-  for (int idle = 0; idle < 5;) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < give_up) {
     sink.poll();
+    if (all.size() >= last.size() && all.compare(all.size() - last.size(), last.size(), last) == 0)
+      break;
     pollfd pf{master, POLLIN, 0};
-    if (::poll(&pf, 1, 20) <= 0) {
-      ++idle;
-      continue;
-    }
+    if (::poll(&pf, 1, 20) <= 0) continue;
     const ssize_t n = ::read(master, buf, sizeof buf);
     if (n <= 0) break;
     all.append(buf, static_cast<std::size_t>(n));

@@ -57,6 +57,17 @@ TEST(JointCsv, BadInputNamesFileLineAndColumn) {
   EXPECT_EQ(error_of(std::string(kHeader) + "\n1,2\n"), "S4_x.csv:2: expected 16 cells, found 2");
 }
 
+TEST(JointCsv, TrialOutOfIntRangeIsRefusedWithItsLine) {
+  // Regression (issue 18, found by fuzzing): 3e9 was cast to int, undefined
+  // behaviour; the release build read 1e10 as some other trial.
+  const std::string head = std::string(kHeader) + ",trial\n" + row(0, 1) + ",1\n";
+  for (const char* v : {"3e9", "1e10", "2147483648", "1000001", "-1", "0", "1.5"})
+    EXPECT_EQ(error_of(head + row(0.1, 1) + "," + v + "\n"),
+              "S4_x.csv:3: column trial: trial must be a whole number from 1 to 1000000")
+        << v;
+  EXPECT_EQ(sim::parse_joint_csv(head + row(0.1, 1) + ",1000000\n", "x.csv").trials.size(), 2u);
+}
+
 TEST(SensorModel, SensorSpansMcpAndPip) {
   sim::JointVector j{};
   for (int i = 0; i < 15; ++i) j[i] = i + 1;

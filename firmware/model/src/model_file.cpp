@@ -10,8 +10,11 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <vector>
+
+#include "glovebridge/model/compile.hpp"
 
 namespace glovebridge::model {
 namespace {
@@ -307,18 +310,75 @@ ModelSpec Parser::parse(const std::string& text) {
 
 }  // namespace
 
+// Everything the loader (Parser above) refuses in a value is refused here too,
+// so a tool that validates before writing never writes a file the bridge will
+// not load (issue 18: a finger that never moved gave S_MIN == S_MAX; a 1e308
+// input gave NaN, written as "-nan").
 std::string validate(const ModelSpec& spec) {
   if (spec.motions.size() > 8) return "at most 8 motions (the core's capacity)";
   if (spec.method != Method::baseline && spec.motions.empty())
     return "methods mixed and natural need at least one motion";
-  for (int j = 0; j < kJoints; ++j)
+  const auto finite = [](std::initializer_list<double> vs) {
+    for (double v : vs)
+      if (!std::isfinite(v)) return false;
+    return true;
+  };
+  for (int f = 0; f < kFingers; ++f) {
+    const std::string finger = kFingerNames[f];
+    if (!finite({spec.calibration.gain[f], spec.calibration.offset[f]}))
+      return "calibration of " + finger + ": not a finite number";
+    if (spec.calibration.gain[f] == 0) return "calibration of " + finger + ": gain must not be 0";
+    if (!finite({spec.dip.ratio[f], spec.dip.offset[f]}))
+      return "dip of " + finger + ": not a finite number";
+    if (!finite({spec.baseline.a[f], spec.baseline.b[f], spec.baseline.c[f], spec.baseline.d[f]}))
+      return "baseline of " + finger + ": not a finite number";
+  }
+  for (int j = 0; j < kJoints; ++j) {
+    if (!finite({spec.angle_min[j], spec.angle_max[j]}))
+      return std::string("range of ") + kJointNames[j] + ": not a finite number";
     if (!(spec.angle_min[j] < spec.angle_max[j]))
       return std::string("range of ") + kJointNames[j] + ": MIN must be below MAX";
+  }
+  if (spec.method == Method::natural && spec.mix.sigma_deg > 0) {
+    if (!std::isfinite(spec.mix.sigma_deg)) return "mix filter: SIGMA is not a finite number";
+    if (!(spec.mix.stay >= 0 && spec.mix.stay <= 1)) return "mix filter: STAY must be 0..1";
+    if (!(spec.mix.reset >= 0 && spec.mix.reset < 1))
+      return "mix filter: RESET must be 0..1 (below 1)";
+  }
+  if (spec.method == Method::natural && spec.smooth.enabled) {
+    const auto& sm = spec.smooth;
+    if (!(sm.rate_hz >= 1 && sm.rate_hz <= 10000 && sm.rate_hz == std::floor(sm.rate_hz)))
+      return "smooth: RATE_HZ must be a whole number 1..10000";
+    if (!finite({sm.min_cutoff_hz, sm.beta, sm.d_cutoff_hz}) || !(sm.min_cutoff_hz > 0) ||
+        !(sm.d_cutoff_hz > 0) || !(sm.beta >= 0))
+      return "smooth: cut-offs must be above 0 Hz and BETA at least 0";
+  }
   for (const auto& m : spec.motions) {
     if (m.trajectory.size() < 2 || m.trajectory.size() > 64)
       return "motion " + m.name + ": 2..64 trajectory points (the core's capacity)";
     if (m.name.empty() || m.name.find_first_of(" \t#") != std::string::npos)
       return "motion names must be one word";
+    for (const auto& p : m.trajectory)
+      for (double v : p)
+        if (!std::isfinite(v)) return "motion " + m.name + ": a point is not a finite number";
+    for (int f = 0; f < kFingers; ++f)
+      for (int k = 0; k < kCubicSlots; ++k) {
+        const Cubic& c = m.cubic[f][k];
+        const std::string where =
+            "motion " + m.name + ": cubic " + kFingerNames[f] + " " + std::to_string(k) + ": ";
+        if (!finite({c.c[0], c.c[1], c.c[2], c.c[3], c.s_min, c.s_max}))
+          return where + "not a finite number";
+        if (!(c.s_min < c.s_max))
+          return where + "S_MIN must be below S_MAX (did this finger's sensor never move?)";
+      }
+    if (spec.method == Method::natural)
+      for (int j = 0; j < kJoints; ++j) {
+        bool ok = std::isfinite(m.map.bias[j]);
+        for (double w : m.map.w[j]) ok = ok && std::isfinite(w);
+        if (m.map.has_squares())
+          for (double w : m.map.w2[j]) ok = ok && std::isfinite(w);
+        if (!ok) return "motion " + m.name + ": map of " + kJointNames[j] + ": not a finite number";
+      }
   }
   if (spec.name.empty() || spec.name.find_first_of(" \t#") != std::string::npos)
     return "the model name must be one word";
@@ -416,6 +476,14 @@ void write_model_file(const std::string& path, const ModelSpec& spec) {
   if (std::string why = validate(spec); !why.empty())
     throw ModelFileError(path + ": refusing to write an invalid model: " + why);
   const std::string text = format_model(spec);
+  // The file must load as written (the text form is what the bridge reads),
+  // and the bridge must accept what it loads (the core's fixed-point ranges).
+  try {
+    const CompileResult core = compile(parse_model(text, path));
+    if (!core.ok()) throw ModelFileError("the bridge's core refuses it: " + core.errors.front());
+  } catch (const ModelFileError& e) {
+    throw ModelFileError(path + ": refusing to write a model that would not load: " + e.what());
+  }
   const std::string tmp = path + ".tmp";
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw ModelFileError(tmp + ": cannot create: " + std::strerror(errno));

@@ -50,6 +50,11 @@ void SerialGloveSource::close_port() {
   state_ = State::closed;
 }
 
+bool SerialGloveSource::input_waiting() const {
+  pollfd p{fd_, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0 && (p.revents & POLLIN) != 0;
+}
+
 void SerialGloveSource::send(char c) {
   // One byte to a non-blocking fd: it goes or the line is dead (seen on read).
   [[maybe_unused]] ssize_t n = ::write(fd_, &c, 1);
@@ -136,16 +141,23 @@ ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
       }
     }
 
-    // Deadlines inside the protocol: handshake steps, poll re-ask, silence.
-    if ((state_ == State::wait_reset || state_ == State::wait_info) &&
-        now - state_since_us_ >= ms_to_us(opt_.handshake_timeout_ms)) {
+    // Deadlines inside the protocol: handshake steps, poll re-ask, silence. A
+    // deadline only counts when nothing is waiting on the line: a caller that
+    // was late (a busy machine, a slow sink) must not turn bytes the glove sent
+    // in time into a handshake failure or a lost glove.
+    const bool handshake_late = (state_ == State::wait_reset || state_ == State::wait_info) &&
+                                now - state_since_us_ >= ms_to_us(opt_.handshake_timeout_ms);
+    const bool silent =
+        state_ == State::streaming && now - last_packet_us_ >= ms_to_us(opt_.silence_ms);
+    const bool expired = (handshake_late || silent) && !input_waiting();
+    if (handshake_late && expired) {
       ++counters_.handshake_failures;
       last_error_ =
           state_ == State::wait_reset ? "no 'U' after reset 'A'" : "no info block after 'G'";
       start_handshake(now);
     }
     if (state_ == State::streaming) {
-      if (now - last_packet_us_ >= ms_to_us(opt_.silence_ms)) {
+      if (silent && expired) {
         last_error_ = "no good packet for " + std::to_string(opt_.silence_ms) + " ms";
         const bool was_delivering = delivered_;
         close_port();

@@ -113,8 +113,12 @@ Recording parse_joint_csv(const std::string& text, const std::string& path) {
     int trial_value;
     if (trial_col != std::string::npos) {
       double tv = parse_number(cells[trial_col], path, lineno, "trial");
-      if (tv < 1 || tv != std::floor(tv))
-        fail(path, lineno, "trial", "trial must be a whole number from 1");
+      // Checked before the cast: a double beyond int's range cast to int is
+      // undefined behaviour (UBSan saw 3e9; the release build read 1e10 as
+      // something else). NaN fails the comparisons' negation below too.
+      constexpr double kMaxTrial = 1000000;
+      if (!(tv >= 1 && tv <= kMaxTrial) || tv != std::floor(tv))
+        fail(path, lineno, "trial", "trial must be a whole number from 1 to 1000000");
       trial_value = static_cast<int>(tv);
     } else {
       // Without a trial column, a time that goes backwards starts a new repetition.

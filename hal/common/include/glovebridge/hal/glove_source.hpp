@@ -29,6 +29,10 @@ class GloveSource {
   virtual SourceStats stats() const = 0;
   // One line for logs: what this source is and where it reads from.
   virtual std::string describe() const = 0;
+  // Why there is no glove right now (the open error, the silence, the hang-up),
+  // empty when there is one or the source cannot tell. The bridge says it on
+  // stderr once, and again when it changes.
+  virtual std::string why_no_glove() const { return {}; }
 };
 
 }  // namespace glovebridge::hal

@@ -22,6 +22,9 @@ class PoseSink {
   virtual void poll() {}
   virtual SinkStats stats() const = 0;
   virtual std::string describe() const = 0;
+  // True once the sink's output is gone for good (stdout's reader exited:
+  // EPIPE; its terminal closed: EIO). The bridge stops when every sink is.
+  virtual bool closed() const { return false; }
 };
 
 }  // namespace glovebridge::hal

@@ -46,6 +46,7 @@ class IioAdcSource final : public GloveSource {
   // Volts per count per finger, from the _scale files (mV/count / 1000); 0 if absent.
   const std::array<double, kFingers>& volts_per_count() const { return volts_; }
   const std::string& last_error() const { return last_error_; }
+  std::string why_no_glove() const override { return last_error_; }
 
  private:
   bool open_all();

@@ -60,11 +60,13 @@ class SerialGloveSource final : public GloveSource {
   const SerialSourceCounters& counters() const { return counters_; }
   const std::optional<Dg5Info>& info() const { return info_; }
   const std::string& last_error() const { return last_error_; }
+  std::string why_no_glove() const override { return last_error_; }
 
  private:
   enum class State { closed, wait_reset, wait_info, streaming };
   void close_port();
   void start_handshake(std::uint64_t now);
+  bool input_waiting() const;  // a byte is readable now (poll with no wait)
   void send(char c);
   void consume_handshake(const std::uint8_t* data, std::size_t n, std::uint64_t now);
 

@@ -28,6 +28,7 @@ class UsbGloveSource final : public GloveSource {
   std::string describe() const override;
   // Why the last connection attempt failed ("" when connected), for logs.
   const std::string& last_error() const { return last_error_; }
+  std::string why_no_glove() const override { return last_error_; }
   std::uint64_t clamped_reports() const { return clamped_; }
 
  private:
