@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -190,5 +191,39 @@ TEST(ModelFile, AtomicWriteLeavesOldFileOnFailureAndNewFileOnSuccess) {
   } catch (const model::ModelFileError&) {
   }
   EXPECT_EQ(model::format_model(in_use), model::format_model(good));
+  fs::remove_all(dir);
+}
+
+// Issue 18: a FIFO at the model path froze the bridge, /dev/zero ate memory.
+TEST(ModelFile, ReadRefusesNonRegularAndOversizedFilesWithoutBlocking) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("gb_model_nr_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string fifo = (dir / "m.gbm").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // No writer ever opens the FIFO: a blocking open would hang this test.
+  EXPECT_THROW(
+      {
+        try {
+          model::read_model_file(fifo);
+        } catch (const model::ModelFileError& e) {
+          EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos);
+          throw;
+        }
+      },
+      model::ModelFileError);
+  EXPECT_THROW(model::read_model_file("/dev/zero"), model::ModelFileError);
+  const std::string big = (dir / "big.gbm").string();
+  {
+    std::ofstream f(big);
+    f << model::format_model(model::default_model());
+    f << std::string(model::kMaxModelFileBytes, '#');
+  }
+  try {
+    model::read_model_file(big);
+    ADD_FAILURE() << "an oversized file was read";
+  } catch (const model::ModelFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("a model file may have"), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }

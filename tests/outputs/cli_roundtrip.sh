@@ -19,13 +19,17 @@ echo "--- hid-file: emit -> file -> glovectl hid --file"
 $py "$here/compare_jsonl.py" sent-hid.jsonl got-hid.jsonl 0.00006 1.0
 
 echo "--- hid-file socket: emit -> unix datagram socket -> glovectl hid --socket"
-"$glovectl" hid --socket "$work/hid.sock" --json --count 50 --timeout-ms 20000 > got-sock.jsonl &
+"$glovectl" hid --socket "$work/hid.sock" --json --count 50 --timeout-ms 10000 > got-sock.jsonl &
 reader=$!
 i=0
 while [ ! -S hid.sock ] && [ $i -lt 400 ]; do sleep 0.05; i=$((i + 1)); done
-"$emit" --sink "hid-file socket=$work/hid.sock" --count 50 --rate 200 --json > sent-sock.jsonl
+# The sink never blocks: when the reader is late (a busy machine; the kernel
+# queues only net.unix.max_dgram_qlen datagrams, 10 by default) it drops. So
+# every pose that arrives must match, but only some need arrive: at 50 Hz a
+# reader that runs at all in that second gets far more than 30 %.
+"$emit" --sink "hid-file socket=$work/hid.sock" --count 50 --rate 50 --json > sent-sock.jsonl
 wait $reader
-$py "$here/compare_jsonl.py" sent-sock.jsonl got-sock.jsonl 0.00006 0.9
+$py "$here/compare_jsonl.py" sent-sock.jsonl got-sock.jsonl 0.00006 0.3
 
 echo "--- can-log: emit -> candump log -> glovectl can (stdin)"
 "$emit" --sink "can-log path=$work/can.log iface=vcan0" --count 100 --rate 2000 --linger-ms 0 --json > sent-can.jsonl

@@ -1,6 +1,7 @@
 #include "glovebridge/model/model_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -465,11 +466,37 @@ ModelSpec parse_model(const std::string& text, const std::string& name) {
 }
 
 ModelSpec read_model_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ModelFileError(path + ": cannot open: " + std::strerror(errno));
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_model(ss.str(), path);
+  // Non-blocking open and a regular file only: a FIFO at the model path froze
+  // the bridge (SIGTERM ignored), /dev/zero ate 1 GB (issue 18). The size cap
+  // bounds the time a reload takes in the frame loop.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw ModelFileError(path + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw ModelFileError(path + ": not a regular file");
+  }
+  if (st.st_size > static_cast<off_t>(kMaxModelFileBytes)) {
+    ::close(fd);
+    throw ModelFileError(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+                         std::to_string(kMaxModelFileBytes) + " a model file may have");
+  }
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int e = errno;
+      ::close(fd);
+      throw ModelFileError(path + ": read failed: " + std::strerror(e));
+    }
+    if (n == 0) break;  // shrank while read: the parser finds it truncated
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text.resize(done);
+  return parse_model(text, path);
 }
 
 void write_model_file(const std::string& path, const ModelSpec& spec) {

@@ -3,6 +3,7 @@
 // calibration, motions and coefficients, closed by a CRC-32 of everything above
 // the checksum line. A bad file is refused with its line and the reason; the
 // caller's model is never touched by a failed read.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,9 @@ class ModelFileError : public std::runtime_error {
 std::string format_model(const ModelSpec& spec);
 // `name` appears in messages ("model.gbm:12: ...").
 ModelSpec parse_model(const std::string& text, const std::string& name);
+// Reads a regular file of at most kMaxModelFileBytes (a full-capacity model is
+// about 100 KB of text); a FIFO, a device or a bigger file is refused.
+inline constexpr std::size_t kMaxModelFileBytes = 1u << 20;
 ModelSpec read_model_file(const std::string& path);
 // Writes to a temporary file beside `path`, flushes it to disk and renames it
 // over `path`, so a crash leaves either the old file or the new one.
