@@ -40,7 +40,7 @@ double q16_to_deg(std::int32_t q) { return std::ldexp(static_cast<double>(q), -1
 
 CompileResult compile(const ModelSpec& spec) {
   CompileResult res;
-  if (std::string why = validate(spec); !why.empty()) {
+  if (std::string why = validate_structure(spec); !why.empty()) {
     res.errors.push_back(why);
     return res;
   }

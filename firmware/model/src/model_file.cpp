@@ -315,10 +315,30 @@ ModelSpec Parser::parse(const std::string& text) {
 // so a tool that validates before writing never writes a file the bridge will
 // not load (issue 18: a finger that never moved gave S_MIN == S_MAX; a 1e308
 // input gave NaN, written as "-nan").
-std::string validate(const ModelSpec& spec) {
+std::string validate_structure(const ModelSpec& spec) {
   if (spec.motions.size() > 8) return "at most 8 motions (the core's capacity)";
   if (spec.method != Method::baseline && spec.motions.empty())
     return "methods mixed and natural need at least one motion";
+  for (int j = 0; j < kJoints; ++j)
+    if (!(spec.angle_min[j] < spec.angle_max[j]))
+      return std::string("range of ") + kJointNames[j] + ": MIN must be below MAX";
+  for (const auto& m : spec.motions) {
+    if (m.trajectory.size() < 2 || m.trajectory.size() > 64)
+      return "motion " + m.name + ": 2..64 trajectory points (the core's capacity)";
+    if (m.name.empty() || m.name.find_first_of(" \t#") != std::string::npos)
+      return "motion names must be one word";
+  }
+  if (spec.name.empty() || spec.name.find_first_of(" \t#") != std::string::npos)
+    return "the model name must be one word";
+  return "";
+}
+
+// Everything the loader (Parser above) refuses in a value is refused here too,
+// so a tool that validates before writing never writes a file the bridge will
+// not load (issue 18: a finger that never moved gave S_MIN == S_MAX; a 1e308
+// input gave NaN, written as "-nan").
+std::string validate(const ModelSpec& spec) {
+  if (std::string why = validate_structure(spec); !why.empty()) return why;
   const auto finite = [](std::initializer_list<double> vs) {
     for (double v : vs)
       if (!std::isfinite(v)) return false;
@@ -334,12 +354,9 @@ std::string validate(const ModelSpec& spec) {
     if (!finite({spec.baseline.a[f], spec.baseline.b[f], spec.baseline.c[f], spec.baseline.d[f]}))
       return "baseline of " + finger + ": not a finite number";
   }
-  for (int j = 0; j < kJoints; ++j) {
+  for (int j = 0; j < kJoints; ++j)
     if (!finite({spec.angle_min[j], spec.angle_max[j]}))
       return std::string("range of ") + kJointNames[j] + ": not a finite number";
-    if (!(spec.angle_min[j] < spec.angle_max[j]))
-      return std::string("range of ") + kJointNames[j] + ": MIN must be below MAX";
-  }
   if (spec.method == Method::natural && spec.mix.sigma_deg > 0) {
     if (!std::isfinite(spec.mix.sigma_deg)) return "mix filter: SIGMA is not a finite number";
     if (!(spec.mix.stay >= 0 && spec.mix.stay <= 1)) return "mix filter: STAY must be 0..1";
@@ -355,10 +372,6 @@ std::string validate(const ModelSpec& spec) {
       return "smooth: cut-offs must be above 0 Hz and BETA at least 0";
   }
   for (const auto& m : spec.motions) {
-    if (m.trajectory.size() < 2 || m.trajectory.size() > 64)
-      return "motion " + m.name + ": 2..64 trajectory points (the core's capacity)";
-    if (m.name.empty() || m.name.find_first_of(" \t#") != std::string::npos)
-      return "motion names must be one word";
     for (const auto& p : m.trajectory)
       for (double v : p)
         if (!std::isfinite(v)) return "motion " + m.name + ": a point is not a finite number";
@@ -381,8 +394,6 @@ std::string validate(const ModelSpec& spec) {
         if (!ok) return "motion " + m.name + ": map of " + kJointNames[j] + ": not a finite number";
       }
   }
-  if (spec.name.empty() || spec.name.find_first_of(" \t#") != std::string::npos)
-    return "the model name must be one word";
   return "";
 }
 

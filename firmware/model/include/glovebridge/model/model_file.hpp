@@ -32,5 +32,8 @@ void write_model_file(const std::string& path, const ModelSpec& spec);
 // Structural checks shared by the parser and the fitter: counts within the
 // core's capacities, finite numbers, positive ranges. Returns "" when fine.
 std::string validate(const ModelSpec& spec);
+// The structural part of validate() (capacities, names, ranges): what compile()
+// checks before quantising, which reports bad values itself.
+std::string validate_structure(const ModelSpec& spec);
 
 }  // namespace glovebridge::model
