@@ -6,7 +6,8 @@ add_library(glovebridge_evaluation STATIC
   src/methods.cpp
   src/metrics.cpp
   src/report.cpp
-  src/response.cpp)
+  src/response.cpp
+  src/user_range.cpp)
 target_include_directories(glovebridge_evaluation PUBLIC include)
 target_link_libraries(glovebridge_evaluation PUBLIC glovebridge_fitting glovebridge_core
   glovebridge_reference glovebridge_recording nlohmann_json::nlohmann_json)

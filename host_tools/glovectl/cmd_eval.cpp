@@ -17,7 +17,8 @@ namespace {
 struct EvalArgs {
   FitCli fit;  // how each fold's model is fitted when cross-validating
   std::string model;
-  std::string train;  // `linear` without cross-validation: the data its map is fitted on
+  std::string train;     // `linear` without cross-validation: the data its map is fitted on
+  std::string fit_data;  // cross-lab: every model fitted on this folder, tested on --data
   std::string method = "default";
   std::string cross_validate;
   int calibration_trial = 0;
@@ -53,8 +54,25 @@ void run(const EvalArgs& a) {
   if (a.calibration_trial > 0 && a.cross_validate != "subject")
     throw std::invalid_argument("--calibration-trial needs --cross-validate subject");
 
+  if (!a.fit_data.empty() && (!a.cross_validate.empty() || !a.model.empty() || !a.train.empty()))
+    throw std::invalid_argument(
+        "--fit-data fits every model itself: it takes no --cross-validate, --model or --train");
+  if (a.eval.user_range_seconds > 0 && a.fit_data.empty() && a.train.empty() &&
+      a.cross_validate.empty())
+    throw std::invalid_argument(
+        "--user-range needs the population it calibrates onto: --fit-data, --train or "
+        "--cross-validate");
+
   evaluation::Json report;
-  if (!a.cross_validate.empty()) {
+  if (!a.fit_data.empty()) {
+    // Cross-lab: fitted on one folder exactly as `glovectl fit` would with the
+    // same options, scored on another.
+    const auto train = fitting::load_trials(a.fit_data, a.fit.labels());
+    if (train.empty()) throw std::invalid_argument(a.fit_data + ": no trials (after --motions)");
+    report = evaluation::metrics_json(evaluation::run_method(train, trials, nullptr, run));
+    report["protocol"] = "fitted on " + a.fit_data;
+    report["fit_data"] = a.fit_data;
+  } else if (!a.cross_validate.empty()) {
     if (!a.model.empty()) run.fit.calibration = model::read_model_file(a.model).calibration;
     if (a.cross_validate == "trial") {
       report = evaluation::folds_json(evaluation::cross_validate_trials(trials, run));
@@ -76,6 +94,7 @@ void run(const EvalArgs& a) {
     else
       spec.calibration = run.fit.calibration;
     std::vector<fitting::TrialData> train;
+    if (a.eval.user_range_seconds > 0) train = fitting::load_trials(a.train, a.fit.labels());
     if (*method == evaluation::EvalMethod::linear) {
       if (a.train.empty()) {
         train = trials;
@@ -91,6 +110,8 @@ void run(const EvalArgs& a) {
   report["engine"] = *method == evaluation::EvalMethod::linear ? "host-double"
                      : a.reference                             ? "reference"
                                                                : "core";
+  report["user_range_seconds"] = a.eval.user_range_seconds;
+  report["user_range_gain"] = a.eval.user_range_gain;
   report["noise_deg"] = a.eval.noise_deg;
   report["gain_error"] = a.eval.gain_error;
   report["offset_error_deg"] = a.eval.offset_error_deg;
@@ -143,6 +164,19 @@ void add_eval_command(CLI::App& app) {
       "--train", args->train,
       "linear without --cross-validate: fit its map on this data (default: the test data, "
       "reported as in-sample)");
+  cmd->add_option("--fit-data", args->fit_data,
+                  "cross-lab: fit the method's model on this joint CSV file or folder (as "
+                  "`glovectl fit` with the same options would) and score it on --data");
+  cmd->add_option("--user-range", args->eval.user_range_seconds,
+                  "a user range calibration: each person's first trial, its first this many "
+                  "seconds of sensor readings (never its joints), sets a gain and offset per "
+                  "finger onto the training population's 5th/95th percentiles of S over the "
+                  "same window; every frame is scored (needs --fit-data, --train or "
+                  "--cross-validate)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--user-range-gain", args->eval.user_range_gain,
+                "with --user-range: also a gain per finger matching the 5th-95th percentile span "
+                "(default: an offset only, the open hand onto the population's)");
   cmd->add_option("--noise", args->eval.noise_deg, "Gaussian sensor noise, degrees (SD)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--gain-error", args->eval.gain_error,

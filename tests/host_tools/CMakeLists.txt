@@ -6,7 +6,8 @@ add_executable(host_tools_tests
   test_calibration.cpp
   test_glovectl_cli.cpp
   test_real_data.cpp
-  test_sensor_recording.cpp)
+  test_sensor_recording.cpp
+  test_user_range.cpp)
 target_link_libraries(host_tools_tests PRIVATE glovebridge_fitting glovebridge_evaluation
                       glovebridge_model GTest::gtest_main)
 target_compile_definitions(host_tools_tests PRIVATE GLOVECTL_PATH="$<TARGET_FILE:glovectl>"

@@ -102,6 +102,11 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
   for (const fitting::TrialData& t : trials) order.push_back(&t);
   if (options.continuous) order = session_order(order);
   const std::string* session = nullptr;  // the subject whose session is playing
+  const std::map<std::string, SensorCorrection> corrections =
+      options.user_range_seconds > 0
+          ? user_corrections(trials, options.range_target, options.user_range_seconds,
+                             options.rate_hz, options.user_range_gain)
+          : std::map<std::string, SensorCorrection>{};
   for (const fitting::TrialData* raw_ptr : order) {
     const fitting::TrialData& raw = *raw_ptr;
     const std::string label = model::key_motion(raw.motion);
@@ -116,6 +121,7 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
     }
     if (!options.continuous || session == nullptr || *session != raw.subject) estimator.reset();
     session = &raw.subject;
+    const auto own_range = corrections.find(person_of(raw));
     const double t0 = trial.t.front();
     const double duration = trial.t.back() - t0;
     const std::size_t n = trial.t.size();
@@ -124,6 +130,9 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
       sim::SensorVector s = sim::sensors_from_joints(trial.joints[k]);
       if (options.noise_deg > 0 || options.gain_error > 0 || options.offset_error_deg > 0)
         s = sim::apply_noise(s, noise, rng);
+      if (own_range != corrections.end())
+        for (std::size_t f = 0; f < s.size(); ++f)
+          s[f] = own_range->second.gain[f] * s[f] + own_range->second.offset[f];
       estimator.step(sim::counts_from_sensors(cal, s), p);
       m.add_frame(trial.joints[k], p.angle, label);
       if (p.motion_count > 0) m.has_ratios = true;
@@ -301,6 +310,12 @@ Metrics run_method(const Training& train, const std::vector<fitting::TrialData>&
   } else {
     fitted.calibration = options.fit.calibration;
   }
+  if (options.eval.user_range_seconds > 0 && own.empty())
+    throw std::invalid_argument(
+        "a user range calibration needs training recordings (the population's span)");
+  if (options.eval.user_range_seconds > 0)
+    options.eval.range_target =
+        population_span(own, options.eval.user_range_seconds, options.eval.rate_hz);
   std::unique_ptr<FrameEstimator> est;
   if (options.method == EvalMethod::linear) {
     est = make_linear_estimator(fitting::fit_linear(own, options.fit.rate_hz), fitted.calibration);

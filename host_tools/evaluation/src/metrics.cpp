@@ -36,6 +36,7 @@ void Metrics::add_frame(const fitting::Joints& truth, const fitting::Joints& est
     const auto ji = static_cast<std::size_t>(j);
     const double e = estimate[ji] - truth[ji];
     overall.add(e);
+    if (j != 0) without_cmc.add(e);  // joint 0 is thumb_cmc (kJointNames)
     joint[ji].add(e);
     group[static_cast<std::size_t>(group_of(j))].add(e);
     per_motion.add(e);
@@ -45,6 +46,7 @@ void Metrics::add_frame(const fitting::Joints& truth, const fitting::Joints& est
 void Metrics::merge(const Metrics& o) {
   frames += o.frames;
   overall.merge(o.overall);
+  without_cmc.merge(o.without_cmc);
   for (std::size_t j = 0; j < joint.size(); ++j) joint[j].merge(o.joint[j]);
   for (std::size_t g = 0; g < group.size(); ++g) group[g].merge(o.group[g]);
   for (const auto& [k, v] : o.motion) motion[k].merge(v);

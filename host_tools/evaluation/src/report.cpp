@@ -51,6 +51,7 @@ Json metrics_json(const Metrics& m) {
   j["frames"] = m.frames;
   j["overall_rms_deg"] = number_or_null(m.overall.rms());
   j["overall_mae_deg"] = number_or_null(m.overall.mae());
+  j["rms14_deg"] = number_or_null(m.without_cmc.rms());
   json jr = json::object(), ja = json::object();
   for (int i = 0; i < model::kJoints; ++i) {
     jr[model::kJointNames[static_cast<std::size_t>(i)]] =
@@ -100,7 +101,8 @@ Json folds_json(const std::vector<Fold>& folds) {
   }
   json j;
   j["frames"] = frames;
-  for (const char* key : {"overall_rms_deg", "overall_mae_deg", "dominant_motion_accuracy"})
+  for (const char* key :
+       {"overall_rms_deg", "overall_mae_deg", "rms14_deg", "dominant_motion_accuracy"})
     j[key] = mean_of(fj, {key});
   for (const char* table : {"joint_rms_deg", "joint_mae_deg", "group_rms_deg", "group_mae_deg",
                             "motion_rms_deg", "motion_mae_deg", "dominant_motion_by_motion"}) {
@@ -123,6 +125,8 @@ std::string metrics_text(const Json& r) {
   line("frames " + std::to_string(r.value("frames", 0LL)) +
        (r.contains("folds") ? " (mean of " + std::to_string(r["folds"].size()) + " folds)" : ""));
   line("overall        RMS " + fmt(r["overall_rms_deg"]) + "  MAE " + fmt(r["overall_mae_deg"]));
+  if (r.contains("rms14_deg"))
+    line("14 joints      RMS " + fmt(r["rms14_deg"]) + "  (no thumb_cmc)");
   for (const auto& [g, v] : r["group_rms_deg"].items())
     line("group " + g + std::string(9 - std::min<std::size_t>(8, g.size()), ' ') + "RMS " + fmt(v) +
          "  MAE " + fmt(r["group_mae_deg"][g]));

@@ -8,6 +8,7 @@
 
 #include "glovebridge/evaluation/methods.hpp"
 #include "glovebridge/evaluation/metrics.hpp"
+#include "glovebridge/evaluation/user_range.hpp"
 #include "glovebridge/fitting/fit.hpp"
 #include "glovebridge/fitting/natural_fit.hpp"
 
@@ -26,6 +27,15 @@ struct EvalOptions {
   // only when the subject changes. This is what a motion filter that is too
   // sticky to switch between grasps fails.
   bool continuous = false;
+  // A user range calibration (user_range.hpp) when > 0: each person's first
+  // trial, its first this many seconds of sensor readings (never the joints),
+  // gives that person's gain and offset per finger onto `range_target`; every
+  // frame of the person is then scored through them (the window included:
+  // only its readings were used). run_method sets range_target from the
+  // training population over the same window.
+  double user_range_seconds = 0.0;
+  bool user_range_gain = false;  // also match the span (gain), not only the open hand
+  SensorSpan range_target;
 };
 
 // The trials through sensors_from_joints -> noise -> counts_from_sensors(cal) ->

@@ -44,6 +44,10 @@ struct HitCount {
 struct Metrics {
   long long frames = 0;
   ErrorSum overall;
+  // The 14 joints without thumb_cmc: the CyberGlove's thumb rotation sensor,
+  // which no sensor of the 5-sensor glove sees and whose zero differs by lab
+  // (it rests near 39 degrees in graspdb14, near 0 in west-hogan-r2g).
+  ErrorSum without_cmc;
   std::array<ErrorSum, model::kJoints> joint{};
   std::array<ErrorSum, kGroups> group{};
   std::map<std::string, ErrorSum> motion;  // by label; unlabelled frames under ""
