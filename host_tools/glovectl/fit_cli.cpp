@@ -51,6 +51,17 @@ void FitCli::add_to(CLI::App& cmd) {
   cmd.add_option("--lambda-pool", natural.lambda_pool, "natural: ridge strength of the pooled map")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd.add_option("--prior-dip", natural.prior_dip,
+                 "natural: pull the pooled map (by --lambda-pool) toward the equal split of "
+                 "each sensor with DIP = this times PIP")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_flag("--no-prior", no_prior,
+               "natural: pull the pooled map toward zero instead (before issue 15)");
+  cmd.add_option("--lambda-bias", natural.lambda_bias,
+                 "natural: pull of the pooled map's bias toward zero (0: not penalised), and of "
+                 "each motion's bias toward the pooled one by --lambda-motion")
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-personal", natural.lambda_personal,
                  "natural: pull of a personal map toward the population's")
       ->check(CLI::NonNegativeNumber)
@@ -107,6 +118,7 @@ fitting::NaturalOptions FitCli::natural_options(double frame_rate_hz) const {
     if (mix_reset) m->reset = *mix_reset;
   }
   n.squares = !no_squares;
+  if (no_prior) n.prior_dip = -1;
   if (no_mix_filter) n.mix.sigma_deg = n.personal_mix.sigma_deg = 0;
   if (no_range) n.range_margin_deg = 1e6;  // every range is then the anatomical limit
   return n;
@@ -156,6 +168,11 @@ std::string FitCli::arguments() const {
   if (mix_sigma) a += " --mix-sigma " + num(*mix_sigma);
   if (mix_stay) a += " --mix-stay " + num(*mix_stay);
   if (mix_reset) a += " --mix-reset " + num(*mix_reset);
+  if (no_prior)
+    a += " --no-prior";
+  else
+    a += " --prior-dip " + num(natural.prior_dip);
+  if (natural.lambda_bias > 0) a += " --lambda-bias " + num(natural.lambda_bias);
   if (natural.variant_maps) a += " --variant-maps";
   if (no_mix_filter) a += " --no-mix-filter";
   if (no_squares) a += " --no-squares";

@@ -27,6 +27,7 @@ struct FitCli {
   fitting::NaturalOptions natural;
   bool no_smooth = false;
   bool no_squares = false;
+  bool no_prior = false;  // the pooled map toward zero (before issue 15)
   // Given: sets the mix of population and personal models alike.
   std::optional<double> mix_sigma, mix_stay, mix_reset;
   bool no_mix_filter = false;

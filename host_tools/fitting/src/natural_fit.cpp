@@ -58,12 +58,15 @@ struct Gram {
 // argmin |X W - Y|^2 + lambda n |D (W - prior)|^2, D masking out the bias row.
 // Without squares in the samples their rows have no data and stay at the
 // prior (the penalty alone holds them).
-Weights ridge(const Gram& g, double lambda, const Weights& prior) {
+// With bias_lambda > 0 the bias is pulled toward the prior's too.
+Weights ridge(const Gram& g, double lambda, const Weights& prior, double bias_lambda = 0) {
   if (g.n == 0) throw std::invalid_argument("natural fit: no samples");
   Normal a = g.a;
   Rhs b = g.b;
-  for (int f = 0; f < kBias; ++f) {
-    const double pull = (f >= kSq && !g.squares) ? 1.0 : lambda * g.n;
+  for (int f = 0; f <= kBias; ++f) {
+    const double pull = f == kBias                 ? bias_lambda * g.n
+                        : (f >= kSq && !g.squares) ? 1.0
+                                                   : lambda * g.n;
     a(f, f) += pull;
     b.row(f) += pull * prior.row(f);
   }
@@ -87,6 +90,22 @@ std::vector<TrialData> uniform(const std::vector<TrialData>& trials, double rate
   out.reserve(trials.size());
   for (const TrialData& t : trials) out.push_back(resample_uniform(t, rate_hz));
   return out;
+}
+
+// The anatomical prior (NaturalOptions::prior_dip) in the features' units
+// (degrees per 100 degrees of S). Joint order: thumb cmc, mcp, ip, then per
+// finger mcp, pip, dip; sensor f = 0 is the thumb.
+Weights anatomical_prior(double dip) {
+  Weights w = Weights::Zero();
+  w(0, 1) = 50.0;
+  w(0, 2) = 50.0;
+  for (int f = 1; f < model::kFingers; ++f) {
+    const int j = model::kSlots * f;
+    w(f, j) = 50.0;
+    w(f, j + 1) = 50.0;
+    w(f, j + 2) = 50.0 * dip;
+  }
+  return w;
 }
 
 double percentile(std::vector<double>& v, double q) {
@@ -134,7 +153,10 @@ model::ModelSpec fit_natural(const std::vector<TrialData>& population,
   Gram all;
   all.squares = squares;
   for (const TrialData& t : pop) all.add(t);
-  Weights base = ridge(all, options.lambda_pool, Weights::Zero());
+  Weights base =
+      ridge(all, options.lambda_pool,
+            options.prior_dip >= 0 ? anatomical_prior(options.prior_dip) : Weights::Zero(),
+            options.lambda_bias);
   if (!mine.empty()) {
     Gram g;
     g.squares = squares;
@@ -149,7 +171,9 @@ model::ModelSpec fit_natural(const std::vector<TrialData>& population,
       if (options.variant_maps ? t.motion == m.name
                                : model::key_motion(t.motion) == model::key_motion(m.name))
         g.add(t);
-    m.map = to_map(g.n > 0 ? ridge(g, options.lambda_motion, base) : base);
+    m.map = to_map(g.n > 0 ? ridge(g, options.lambda_motion, base,
+                                   options.lambda_bias > 0 ? options.lambda_motion : 0.0)
+                           : base);
   }
 
   // The user's own trajectories from the calibration recording (its sensor

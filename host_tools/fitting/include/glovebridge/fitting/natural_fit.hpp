@@ -16,9 +16,23 @@ namespace glovebridge::fitting {
 struct NaturalOptions {
   // Ridge strengths, as a multiple of the sample count, on the weights of S in
   // units of 100 degrees (the bias is not penalised).
-  double lambda_pool = 0.01;      // the pooled map, toward zero
-  double lambda_personal = 0.1;   // a personal pooled map, toward the population's
-  double lambda_motion = 0.1;     // each motion's map, toward the pooled one
+  double lambda_pool = 0.1;      // the pooled map, toward the prior below (or zero)
+  double lambda_personal = 0.1;  // a personal pooled map, toward the population's
+  double lambda_motion = 0.1;    // each motion's map, toward the pooled one
+  // The anatomical prior of the pooled map, when >= 0: lambda_pool pulls it
+  // toward the equal split of each sensor (finger MCP = PIP = S / 2, thumb
+  // MCP = IP = S / 2) with DIP = prior_dip * PIP (2/3: the paper's eq. 3, the
+  // anatomical coupling) and thumb CMC at zero; < 0: toward zero (before issue
+  // 15). What one lab's glove says about how S splits and how large DIP reads
+  // is then a departure from anatomy that the data must pay for; the strength
+  // 0.1 is leave-one-subject-out's best on west-hogan-r2g (docs/ACCURACY.md,
+  // "Across labs").
+  double prior_dip = 2.0 / 3.0;
+  // The pooled map's bias (each joint's angle at S = 0) pulled toward zero by
+  // this (in units of (100 degrees)^2 per sample), and each motion's toward
+  // the pooled one by lambda_motion; 0: the bias is not penalised. A bias is
+  // where one lab's glove puts the joint's zero.
+  double lambda_bias = 0.0;
   double range_margin_deg = 5.0;  // beyond the 0.5 / 99.5 percentiles of the fitted angles
   // With motion variants ("harness/tied", model::key_motion): false fits one
   // map per key motion (every variant of it shares the map), true one per
