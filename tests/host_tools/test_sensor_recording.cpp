@@ -136,5 +136,34 @@ TEST(NaturalFit, SquareTermsOnlyInAPersonalModel) {
     EXPECT_FALSE(m.map.has_squares()) << m.name;
 }
 
+TEST(NaturalFit, AStrongPullReachesTheAnatomicalPriorOrZero) {
+  // lambda-pool and lambda-motion far above the data: every map is the prior.
+  TempDir dir("prior");
+  testing::write_recording(dir.file("S1_a.csv"), testing::two_motions(), 2, 80, 1.0, 5);
+  const auto trials = load_trials(dir.str(), {});
+  FitOptions o;
+  o.points = 8;
+  NaturalOptions strong;
+  strong.lambda_pool = 1e9;
+  strong.lambda_motion = 1e9;
+  for (const auto& m : fit_natural(trials, {}, {}, o, strong).motions) {
+    const auto& w = m.map.w;
+    EXPECT_NEAR(w[0][0], 0.0, 1e-6) << "thumb_cmc";
+    EXPECT_NEAR(w[1][0], 0.5, 1e-6) << "thumb_mcp";
+    EXPECT_NEAR(w[2][0], 0.5, 1e-6) << "thumb_ip";
+    for (int f = 1; f < model::kFingers; ++f)
+      for (int other = 0; other < model::kFingers; ++other) {
+        const double own = other == f ? 1.0 : 0.0;
+        EXPECT_NEAR(w[3 * f][other], 0.5 * own, 1e-6) << "mcp " << f << " " << other;
+        EXPECT_NEAR(w[3 * f + 1][other], 0.5 * own, 1e-6) << "pip " << f << " " << other;
+        EXPECT_NEAR(w[3 * f + 2][other], own / 3.0, 1e-6) << "dip " << f << " " << other;
+      }
+  }
+  strong.prior_dip = -1;  // --no-prior: toward zero
+  for (const auto& m : fit_natural(trials, {}, {}, o, strong).motions)
+    for (const auto& row : m.map.w)
+      for (double v : row) EXPECT_NEAR(v, 0.0, 1e-6) << m.name;
+}
+
 }  // namespace
 }  // namespace glovebridge::fitting
