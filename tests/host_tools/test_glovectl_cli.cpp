@@ -61,6 +61,48 @@ TEST(GlovectlCli, FitThenEvalEveryMethod) {
   EXPECT_NE(text.output.find("overall        RMS"), std::string::npos) << text.output;
 }
 
+TEST(GlovectlCli, CrossLabFitsOnOneFolderAndScoresAnother) {
+  TempDir fit_dir("clilaba"), test_dir("clilabb");
+  for (int s = 1; s <= 2; ++s)
+    testing::write_recording(fit_dir.file("S" + std::to_string(s) + "_a.csv"),
+                             testing::two_motions(), 2, 80, 1.0, static_cast<unsigned>(s));
+  testing::write_recording(test_dir.file("01_grasp-su07.csv"), testing::two_motions(), 2, 80, 1.0,
+                           7u);
+  const std::string model = fit_dir.file("m.gbm");
+  ASSERT_EQ(run_command(kGlovectl + " fit --data " + fit_dir.str() + " --out " + model).exit_code,
+            0);
+  for (const char* method : {"equal-split", "linear", "paper", "default"}) {
+    auto cross = run_command(kGlovectl + " eval --fit-data " + fit_dir.str() + " --data " +
+                             test_dir.str() + " --method " + method + " --json");
+    ASSERT_EQ(cross.exit_code, 0) << method << ": " << cross.output;
+    const auto j = nlohmann::json::parse(cross.output);
+    EXPECT_EQ(j["protocol"], "fitted on " + fit_dir.str());
+    EXPECT_TRUE(j["rms14_deg"].is_number()) << method;
+    if (std::string(method) == "linear") continue;  // --model would fit linear in-sample
+    // The same as fitting with `glovectl fit` and scoring that file: near, not
+    // equal, because eval fits its smoothing for its own frame rate (100 Hz)
+    // where the file has the glove's 75 Hz (measured 0.004 degrees apart).
+    auto given = run_command(kGlovectl + " eval --model " + model + " --data " + test_dir.str() +
+                             " --method " + method + " --json");
+    ASSERT_EQ(given.exit_code, 0) << given.output;
+    EXPECT_NEAR(j["overall_rms_deg"].get<double>(),
+                nlohmann::json::parse(given.output)["overall_rms_deg"].get<double>(), 0.05)
+        << method;
+  }
+  auto cal = run_command(kGlovectl + " eval --fit-data " + fit_dir.str() + " --data " +
+                         test_dir.str() + " --method default --user-range 1 --json");
+  ASSERT_EQ(cal.exit_code, 0) << cal.output;
+  EXPECT_EQ(nlohmann::json::parse(cal.output)["user_range_seconds"], 1.0);
+  auto bad = run_command(kGlovectl + " eval --fit-data " + fit_dir.str() + " --data " +
+                         test_dir.str() + " --cross-validate subject");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("--fit-data fits every model itself"), std::string::npos) << bad.output;
+  bad = run_command(kGlovectl + " eval --model " + model + " --data " + test_dir.str() +
+                    " --user-range 1");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("--user-range needs"), std::string::npos) << bad.output;
+}
+
 TEST(GlovectlCli, BadDataIsRefusedWithItsPlace) {
   TempDir dir("clibad");
   testing::write_recording(dir.file("S1_a.csv"), testing::two_motions(), 1, 10, 1.0);
