@@ -9,7 +9,8 @@ add_library(glovebridge_evaluation STATIC
   src/report.cpp
   src/response.cpp
   src/splits.cpp
-  src/tuning.cpp)
+  src/tuning.cpp
+  src/user_range.cpp)
 target_include_directories(glovebridge_evaluation PUBLIC include)
 target_link_libraries(glovebridge_evaluation PUBLIC glovebridge_fitting glovebridge_core
   glovebridge_reference glovebridge_recording nlohmann_json::nlohmann_json)

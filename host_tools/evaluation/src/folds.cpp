@@ -43,6 +43,12 @@ Metrics run_method(const Training& train, const std::vector<fitting::TrialData>&
   } else {
     fitted.calibration = options.fit.calibration;
   }
+  if (options.eval.user_range_seconds > 0 && own.empty())
+    throw std::invalid_argument(
+        "a user range calibration needs training recordings (the population's span)");
+  if (options.eval.user_range_seconds > 0)
+    options.eval.range_target =
+        population_span(own, options.eval.user_range_seconds, options.eval.rate_hz);
   std::unique_ptr<FrameEstimator> est;
   if (options.method == EvalMethod::linear) {
     est = make_linear_estimator(fitting::fit_linear(own, options.fit.rate_hz), fitted.calibration);

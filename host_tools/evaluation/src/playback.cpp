@@ -1,6 +1,7 @@
 // Playback: every trial through the simulated glove into one estimator, scored
 // frame by frame (evaluate()).
 #include <algorithm>
+#include <map>
 #include <random>
 #include <tuple>
 
@@ -57,6 +58,11 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
   for (const fitting::TrialData& t : trials) order.push_back(&t);
   if (options.continuous) order = session_order(order);
   const std::string* session = nullptr;  // the subject whose session is playing
+  const std::map<std::string, SensorCorrection> corrections =
+      options.user_range_seconds > 0
+          ? user_corrections(trials, options.range_target, options.user_range_seconds,
+                             options.rate_hz, options.user_range_gain)
+          : std::map<std::string, SensorCorrection>{};
   for (const fitting::TrialData* raw_ptr : order) {
     const fitting::TrialData& raw = *raw_ptr;
     const std::string label = model::key_motion(raw.motion);
@@ -71,6 +77,7 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
     }
     if (!options.continuous || session == nullptr || *session != raw.subject) estimator.reset();
     session = &raw.subject;
+    const auto own_range = corrections.find(person_of(raw));
     const double t0 = trial.t.front();
     const double duration = trial.t.back() - t0;
     const std::size_t n = trial.t.size();
@@ -79,6 +86,9 @@ Metrics evaluate(const std::vector<fitting::TrialData>& trials, FrameEstimator& 
       sim::SensorVector s = sim::sensors_from_joints(trial.joints[k]);
       if (options.noise_deg > 0 || options.gain_error > 0 || options.offset_error_deg > 0)
         s = sim::apply_noise(s, noise, rng);
+      if (own_range != corrections.end())
+        for (std::size_t f = 0; f < s.size(); ++f)
+          s[f] = own_range->second.gain[f] * s[f] + own_range->second.offset[f];
       estimator.step(sim::counts_from_sensors(cal, s), p);
       m.add_frame(trial.joints[k], p.angle, label);
       if (p.motion_count > 0) m.has_ratios = true;
