@@ -11,7 +11,8 @@ set(GLOVECTL_SOURCES
   cmd_eval.cpp
   cmd_calibrate.cpp
   cmd_response.cpp)
-set(GLOVECTL_LIBRARIES glovebridge_fitting glovebridge_evaluation glovebridge_model CLI11::CLI11)
+set(GLOVECTL_LIBRARIES glovebridge_fitting glovebridge_evaluation glovebridge_model glovebridge_files
+                       CLI11::CLI11)
 
 # Other parts append their cmd_<name>.cpp to GLOVECTL_SOURCES (and libraries to
 # GLOVECTL_LIBRARIES) in a .cmake file they own.

@@ -14,7 +14,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "glovebridge/hal/inputs/atomic_file.hpp"
+#include "glovebridge/files/atomic_file.hpp"
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
 #include "pose_stream.hpp"
@@ -49,8 +49,8 @@ int run_record(const RecordArgs& a) {
     std::cerr << "glovectl record: no pose in the input: nothing written\n";
     return kExitBadInput;
   }
-  hal::inputs::write_file_atomically(a.out, joint_csv_text(frames, a.motion));
-  if (!a.bvh.empty()) hal::inputs::write_file_atomically(a.bvh, bvh_text(frames, a.rate));
+  files::write_file_atomically(a.out, joint_csv_text(frames, a.motion));
+  if (!a.bvh.empty()) files::write_file_atomically(a.bvh, bvh_text(frames, a.rate));
   std::cerr << "glovectl record: " << frames.size() << " frames to " << a.out
             << (a.bvh.empty() ? "" : " and " + a.bvh) << "\n";
   return kExitOk;

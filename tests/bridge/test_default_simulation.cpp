@@ -36,8 +36,8 @@ TEST(DefaultSimulation, EachOfTheModelsMotionsIsRecognisedInItsOwnSegment) {
       hal::load_board(std::string(GLOVEBRIDGE_SOURCE_DIR) + "/boards/sim.board");
   const hal::BoardEntry& src = board.source();
   ASSERT_EQ(src.get("cycle").value_or(""), "model") << "sim.board should play the model's motions";
-  const double rate = src.get_double("rate_hz", 75.0);
-  const double period = src.get_double("period_s", 3.0);
+  const double rate = src.get_double("rate_hz", 75.0, 1.0, 10000.0);
+  const double period = src.get_double("period_s", 3.0, 0.1, 3600.0);
   const model::ModelSpec spec = model::default_model();
   const std::size_t motions = spec.motions.size();
   ASSERT_GE(motions, 2u);

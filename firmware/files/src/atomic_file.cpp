@@ -23,7 +23,11 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  // Built by appending: GCC 12's -Wrestrict misfires on "." + string + "..." at -O3.
+  std::string tmpl = dir.string();
+  tmpl += "/.";
+  tmpl += target.filename().string();
+  tmpl += ".XXXXXX";
   int fd = ::mkstemp(tmpl.data());
   if (fd < 0) sys_fail(tmpl);
   auto abandon = [&](const std::string& what) {
