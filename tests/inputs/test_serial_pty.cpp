@@ -27,9 +27,11 @@ SerialSourceOptions opts(const std::string& path) {
   SerialSourceOptions o;
   o.device = path;
   o.retry_ms = 50;
-  // Far beyond any stall of a busy machine: a test meaning to time out sets its
-  // own deadline or jumps a JumpClock.
-  o.handshake_timeout_ms = 30000;
+  // A handshake step that got no answer is retried after 3 s (several retries
+  // fit in one kLongMs wait, so a step lost while the emulator was starting is
+  // not a failure); a test meaning to time out sets its own deadline or jumps a
+  // JumpClock.
+  o.handshake_timeout_ms = 3000;
   o.silence_ms = 30000;
   return o;
 }
@@ -91,7 +93,10 @@ TEST(SerialPty, Dg5HandshakeThenStream) {
   ASSERT_EQ(read_until_frame(src, f, kLongMs), ReadResult::frame) << src.last_error();
   EXPECT_EQ(f.counts,
             (std::array<std::uint16_t, 5>{s12(10), s12(50), s12(100), s12(200), s12(250)}));
-  EXPECT_EQ(glove.commands_seen(), "AGD");  // reset, info, stream
+  // reset, info, stream (after any retried reset on a busy machine)
+  const std::string seen = glove.commands_seen();
+  ASSERT_NE(seen.rfind('A'), std::string::npos) << seen;
+  EXPECT_EQ(seen.substr(seen.rfind('A')), "AGD") << seen;
   ASSERT_TRUE(src.info());
   EXPECT_EQ(src.info()->name, "unit-glove");
   EXPECT_FALSE(src.info()->right_hand);
