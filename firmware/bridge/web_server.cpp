@@ -128,7 +128,9 @@ struct WebServer::Impl {
             c->started = true;
             {
               std::lock_guard lk(m);
-              c->cursor = next;  // a new viewer starts at the newest frame
+              // A new viewer starts with the newest frame, so it draws the hand at
+              // once (and a finished `glovectl view --hold` still shows its last pose).
+              c->cursor = next > 0 ? next - 1 : 0;
             }
             const std::string hello = "retry: 1000\nevent: meta\ndata: " + opt.meta_json + "\n\n";
             return sink.write(hello.data(), hello.size());

@@ -24,7 +24,7 @@ namespace glovebridge::glovectl {
 namespace {
 
 struct RecordArgs {
-  std::string from = "json", file = "-", out, bvh, model, motion = "recorded";
+  std::string from = "json", file = "-", out, bvh, model, motion = "recorded", reader;
   double rate = 75.0;
   long frames = 0;
 };
@@ -32,7 +32,7 @@ struct RecordArgs {
 int run_record(const RecordArgs& a) {
   const model::ModelSpec spec =
       a.model.empty() ? model::default_model() : model::read_model_file(a.model);
-  const auto stream = open_pose_stream(PoseStreamOptions{a.from, a.file, false}, spec);
+  const auto stream = open_pose_stream(pose_stream_options(a.from, a.file, false, a.reader), spec);
   std::vector<RecordedFrame> frames;
   std::uint64_t t0 = 0;
   while (const auto p = stream->next()) {
@@ -44,6 +44,13 @@ int run_record(const RecordArgs& a) {
     f.angle_deg = p->angle_deg;
     frames.push_back(f);
     if (a.frames > 0 && static_cast<long>(frames.size()) >= a.frames) break;
+  }
+  // A reader stopped by --frames ends by a broken pipe: only one that ended by
+  // itself says whether it failed.
+  const bool stopped = a.frames > 0 && static_cast<long>(frames.size()) >= a.frames;
+  if (const std::string why = stopped ? "" : stream->failure(); !why.empty()) {
+    std::cerr << "glovectl record: " << why << ": nothing written\n";
+    return kExitBadInput;
   }
   if (frames.empty()) {
     std::cerr << "glovectl record: no pose in the input: nothing written\n";
@@ -64,9 +71,11 @@ void add_record_command(CLI::App& app) {
       "record", "Record poses into the joint CSV format (and BVH) from a recording or JSON lines");
   cmd->add_option("--from", a->from,
                   "json (glovebridge's or glovectl hid/can --json) | play (a joint CSV through the "
-                  "estimator)")
-      ->check(CLI::IsMember({"json", "play"}));
+                  "estimator) | hid / can (glovectl hid / can --json with the --reader options)")
+      ->check(CLI::IsMember({"json", "play", "hid", "can"}));
   cmd->add_option("file", a->file, "input; '-' = stdin (json)");
+  cmd->add_option("--reader", a->reader,
+                  "--from hid|can: the reader's options as one string, e.g. \"--iface can0\"");
   cmd->add_option("--out", a->out, "joint CSV to write")->required();
   cmd->add_option("--bvh", a->bvh, "also write BVH motion here");
   cmd->add_option("--motion", a->motion, "the motion column's label (default: recorded)");
@@ -77,7 +86,12 @@ void add_record_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--model", a->model, "model file (for --from play)")->check(CLI::ExistingFile);
   cmd->callback([a] {
-    const int rc = run_record(*a);
+    int rc = kExitOk;
+    try {
+      rc = run_record(*a);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("glovectl record", e.what());
+    }
     if (rc != kExitOk) throw CLI::RuntimeError(rc);
   });
 }

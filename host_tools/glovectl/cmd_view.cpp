@@ -3,8 +3,12 @@
 //
 //   glovectl view --from play rec.csv            a joint CSV through the estimator
 //   glovectl view --from json poses.jsonl        glovebridge's JSON lines, at their pace
-//   glovectl hid --json | glovectl view --from json -      a live HID device
-//   glovectl can --iface can0 --json | glovectl view --from json -
+//   glovectl view --from hid                     the glovebridge HID device (glovectl hid)
+//   glovectl view --from hid --reader "--device /dev/hidraw3"
+//   glovectl view --from can --reader "--iface can0"     (glovectl can)
+//   candump -L can0 | glovectl view --from can           a candump log on stdin
+// --from hid|can runs this program's own `hid --json` / `can --json` with the
+// --reader options, so the view decodes and checks exactly as those commands do.
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
@@ -22,7 +26,7 @@ namespace glovebridge::glovectl {
 namespace {
 
 struct ViewArgs {
-  std::string from = "json", file = "-", listen = "127.0.0.1:8075", assets, model;
+  std::string from = "json", file = "-", listen = "127.0.0.1:8075", assets, model, reader;
   bool fast = false, hold = false;
 };
 
@@ -36,7 +40,7 @@ int run_view(const ViewArgs& a) {
   for (const auto& m : spec.motions) names.push_back(m.name);
   // The server is up before the first pose so a browser can be waiting for it.
   bridge::WebSink sink(opt, names, "glovectl view " + (a.file == "-" ? "stdin" : a.file));
-  PoseStreamOptions so{a.from, a.file, !a.fast};
+  const PoseStreamOptions so = pose_stream_options(a.from, a.file, !a.fast, a.reader);
   const auto stream = open_pose_stream(so, spec);
   std::uint64_t n = 0;
   while (const auto p = stream->next()) {
@@ -46,6 +50,10 @@ int run_view(const ViewArgs& a) {
   const auto st = sink.stats();
   std::cerr << "glovectl view: " << n << " poses, " << stream->malformed()
             << " malformed lines skipped, viewers dropped " << st.dropped << "\n";
+  if (const std::string why = stream->failure(); !why.empty()) {
+    std::cerr << "glovectl view: " << why << "\n";
+    return kExitBadInput;
+  }
   if (a.hold) {
     std::cerr << "glovectl view: the end; still serving the last pose (Ctrl-C stops)\n";
     sigset_t set;
@@ -68,9 +76,14 @@ void add_view_command(CLI::App& app) {
       "Show poses as a 3-D hand in the browser (the web view) from a recording or JSON lines");
   cmd->add_option("--from", a->from,
                   "json: JSON lines (glovebridge's, or glovectl hid/can --json); "
-                  "play: a joint CSV through the simulated glove and the estimator")
-      ->check(CLI::IsMember({"json", "play"}));
+                  "play: a joint CSV through the simulated glove and the estimator; "
+                  "hid / can: glovectl hid / can --json with the --reader options")
+      ->check(CLI::IsMember({"json", "play", "hid", "can"}));
   cmd->add_option("file", a->file, "the file to read; '-' = stdin (json)");
+  cmd->add_option("--reader", a->reader,
+                  "--from hid|can: the reader's options, as one string (e.g. \"--device "
+                  "/dev/hidraw3\", \"--iface can0\", \"--file reports.bin\"; see glovectl hid "
+                  "--help and glovectl can --help)");
   cmd->add_option("--listen", a->listen,
                   "HOST:PORT (default 127.0.0.1:8075, this machine only; 0.0.0.0:PORT opens it "
                   "to the network)");
@@ -80,7 +93,12 @@ void add_view_command(CLI::App& app) {
   cmd->add_flag("--fast", a->fast, "do not pace a file by its time stamps");
   cmd->add_flag("--hold", a->hold, "keep serving the last pose after the end (until Ctrl-C)");
   cmd->callback([a] {
-    const int rc = run_view(*a);
+    int rc = kExitOk;
+    try {
+      rc = run_view(*a);
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("glovectl view", e.what());
+    }
     if (rc != kExitOk) throw CLI::RuntimeError(rc);
   });
 }

@@ -1,9 +1,17 @@
 #include "pose_stream.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ext/stdio_filebuf.h>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -28,6 +36,9 @@ class JsonStream final : public PoseStream {
       in_ = &file_;
     }
   }
+  // Lines from a stream someone else owns (a reader's pipe), shown as they come.
+  JsonStream(std::string name, std::vector<std::string> motions, std::istream& in)
+      : name_(std::move(name)), motions_(std::move(motions)), realtime_(false), in_(&in) {}
   std::optional<hal::Pose> next() override {
     std::string line;
     while (std::getline(*in_, line)) {
@@ -69,6 +80,66 @@ class JsonStream final : public PoseStream {
   bool started_ = false;
   std::uint64_t t0_us_ = 0;
   std::chrono::steady_clock::time_point wall0_;
+};
+
+// Single quotes for /bin/sh: the reader's arguments reach it as the user wrote them.
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string self_exe() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error(std::string("/proc/self/exe: ") + std::strerror(errno));
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+// `glovectl hid|can --json ARGS` of this very program as a child: one decoder,
+// one set of checks, whether a person reads the lines or the view draws them.
+class ReaderStream final : public PoseStream {
+ public:
+  ReaderStream(const PoseStreamOptions& opt, std::vector<std::string> motions)
+      : command_("glovectl " + opt.from + " --json") {
+    std::string shell = shell_quote(self_exe()) + " " + opt.from + " --json";
+    for (const std::string& a : opt.reader_args) {
+      shell += " " + shell_quote(a);
+      command_ += " " + a;
+    }
+    pipe_ = ::popen(shell.c_str(), "r");
+    if (pipe_ == nullptr)
+      throw std::runtime_error("cannot start '" + command_ + "': " + std::strerror(errno));
+    buf_ = std::make_unique<__gnu_cxx::stdio_filebuf<char>>(pipe_, std::ios::in);
+    in_ = std::make_unique<std::istream>(buf_.get());
+    lines_ = std::make_unique<JsonStream>("glovectl " + opt.from, std::move(motions), *in_);
+  }
+  ~ReaderStream() override { close(); }
+  std::optional<hal::Pose> next() override { return lines_->next(); }
+  std::uint64_t malformed() const override { return lines_->malformed(); }
+  std::string failure() override {
+    const int status = close();
+    if (status == 0) return "";
+    if (WIFEXITED(status))
+      return "'" + command_ + "' exited with status " + std::to_string(WEXITSTATUS(status));
+    return "'" + command_ + "' ended abnormally";
+  }
+
+ private:
+  int close() {
+    if (pipe_ == nullptr) return status_;
+    in_.reset();
+    buf_.reset();  // a stdio_filebuf made from a FILE* leaves it open
+    status_ = ::pclose(pipe_);
+    pipe_ = nullptr;
+    return status_;
+  }
+  std::string command_;  // as a person would type it, for messages
+  FILE* pipe_ = nullptr;
+  int status_ = 0;
+  std::unique_ptr<__gnu_cxx::stdio_filebuf<char>> buf_;
+  std::unique_ptr<std::istream> in_;
+  std::unique_ptr<JsonStream> lines_;
 };
 
 class PlayStream final : public PoseStream {
@@ -157,13 +228,27 @@ hal::Pose parse_pose_line(const std::string& line, const std::vector<std::string
   return p;
 }
 
+PoseStreamOptions pose_stream_options(const std::string& from, const std::string& file,
+                                      bool realtime, const std::string& reader) {
+  const bool child = from == "hid" || from == "can";
+  if (child && file != "-")
+    throw std::invalid_argument("--from " + from + " reads through glovectl " + from +
+                                ": give its options with --reader, not a file");
+  if (!child && !reader.empty()) throw std::invalid_argument("--reader is only for --from hid|can");
+  PoseStreamOptions o{from, file, realtime, {}};
+  std::istringstream words(reader);
+  for (std::string w; words >> w;) o.reader_args.push_back(w);
+  return o;
+}
+
 std::unique_ptr<PoseStream> open_pose_stream(const PoseStreamOptions& opt,
                                              const model::ModelSpec& model) {
   std::vector<std::string> names;
   for (const auto& m : model.motions) names.push_back(m.name);
   if (opt.from == "json") return std::make_unique<JsonStream>(opt, names);
   if (opt.from == "play") return std::make_unique<PlayStream>(opt, model);
-  throw std::runtime_error("--from " + opt.from + ": expected json or play");
+  if (opt.from == "hid" || opt.from == "can") return std::make_unique<ReaderStream>(opt, names);
+  throw std::runtime_error("--from " + opt.from + ": expected json, play, hid or can");
 }
 
 }  // namespace glovebridge::glovectl

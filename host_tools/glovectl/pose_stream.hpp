@@ -5,6 +5,10 @@
 //                 reported with FILE:LINE and counted
 //   play FILE     a joint CSV recording through the simulated glove and the
 //                 estimator (the same path as glovebridge --play)
+//   hid / can     this glovectl's own `hid --json` / `can --json` run as a child
+//                 with `reader_args` (a device, a report file, a candump log on
+//                 stdin): the view shows what those commands decode, with their
+//                 checks and their errors
 #include <cstdint>
 #include <istream>
 #include <memory>
@@ -23,13 +27,22 @@ class PoseStream {
   // The next pose, waiting for it as long as it takes; nullopt at the end.
   virtual std::optional<hal::Pose> next() = 0;
   virtual std::uint64_t malformed() const { return 0; }
+  // Why the stream ended early (a reader that failed), empty when it just ended.
+  virtual std::string failure() { return ""; }
 };
 
 struct PoseStreamOptions {
-  std::string from;      // json | play
-  std::string file;      // "-" = stdin (json only)
-  bool realtime = true;  // pace a file by its time stamps
+  std::string from;                      // json | play | hid | can
+  std::string file;                      // "-" = stdin (json only)
+  bool realtime = true;                  // pace a file by its time stamps
+  std::vector<std::string> reader_args;  // hid / can: the reader's own options
 };
+
+// The options from a command line: `reader` is --reader's one string, split at
+// white space. Throws std::invalid_argument for a file given to hid/can or a
+// --reader given to json/play.
+PoseStreamOptions pose_stream_options(const std::string& from, const std::string& file,
+                                      bool realtime, const std::string& reader);
 
 std::unique_ptr<PoseStream> open_pose_stream(const PoseStreamOptions& opt,
                                              const model::ModelSpec& model);

@@ -6,4 +6,9 @@ if(GLOVEBRIDGE_HAVE_WEB AND TARGET glovectl)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/round_trip.sh $<TARGET_FILE:glovectl>
             $<TARGET_FILE:glovebridge> ${PROJECT_SOURCE_DIR}/boards/sim.board
             ${GLOVEBRIDGE_SHARED_DIR}/data/west-hogan-r2g)
+  if(TARGET glovebridge-emit)
+    add_test(NAME record_from_readers
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/from_readers.sh $<TARGET_FILE:glovectl>
+              $<TARGET_FILE:glovebridge-emit>)
+  endif()
 endif()

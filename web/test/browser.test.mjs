@@ -8,7 +8,7 @@
 // page); the page reconnects by itself after the server restarts.
 // Debian's chromium draws WebGL headless only through ANGLE's SwiftShader
 // (--use-angle=swiftshader --enable-unsafe-swiftshader).
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -147,6 +147,31 @@ try {
   phase = 'down: glovectl view ends';
   view.stdin.end();
   await stop(view);
+
+  // 1b. The HID output read back through glovectl view --from hid (glovectl hid's
+  // decoder as the reader): the page shows the last report's pose.
+  const emit = path.join(build, 'hal/outputs/glovebridge-emit');
+  const hidFile = path.join(out, 'view-from-hid.bin');
+  const sent = spawnSync(emit, ['--sink', `hid-file path=${hidFile}`, '--count', '40', '--rate', '2000',
+    '--linger-ms', '0', '--json'], { encoding: 'utf8' });
+  check(sent.status === 0, 'glovebridge-emit wrote HID reports');
+  const lastSent = JSON.parse(sent.stdout.trim().split('\n').pop());
+  const opensHid = await page.evaluate(() => window.glovebridge.opens);
+  const fromHid = start(glovectl, ['view', '--from', 'hid', '--reader', `--file ${hidFile}`, '--hold',
+    '--listen', `127.0.0.1:${port}`]);
+  check(await waitListening(fromHid), 'glovectl view --from hid serves the page');
+  const hidPose = await until(page, (o, s) => window.glovebridge.opens > o && window.glovebridge.last &&
+    window.glovebridge.last.seq === s, 30000, opensHid, lastSent.seq);
+  check(hidPose, `the page shows the last HID report's pose (seq ${lastSent.seq})`);
+  phase = 'view --from hid';
+  if (hidPose) {
+    const a = await page.evaluate(() => window.glovebridge.last.a);
+    const worst = Math.max(...a.map((v, k) => Math.abs(v - lastSent.angles[k])));
+    console.log(`     view --from hid: worst angle difference ${worst.toFixed(3)} degrees`);
+    check(worst <= 0.011, 'its angles are the sent ones within the HID report\'s 0.01 degrees');
+  }
+  phase = 'down: view --from hid ends';
+  await stop(fromHid);
 
   // 2. The simulator at 75 Hz through glovebridge --view web: frames reaching the page.
   const args = ['--board', path.join(top, 'boards/sim.board'), '--view', 'web', '--listen',
