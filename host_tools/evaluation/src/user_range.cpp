@@ -1,8 +1,8 @@
 #include "glovebridge/evaluation/user_range.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <regex>
 
 #include "glovebridge/fitting/resample.hpp"
 #include "glovebridge/sim/sensor_model.hpp"
@@ -27,9 +27,13 @@ double percentile(std::vector<double> v, double p) {
 std::string person_of(const fitting::TrialData& t) {
   if (!t.subject.empty()) return t.subject;
   const std::string file = t.origin.substr(0, t.origin.rfind(':'));
-  static const std::regex su("su([0-9]+)");
-  std::smatch m;
-  if (std::regex_search(file, m, su)) return "su" + m[1].str();
+  // The first "su" followed by digits (graspdb14's "...-grasp-su03.csv"). No
+  // std::regex: GCC 12's <regex> warns falsely under the sanitizers.
+  for (std::size_t at = file.find("su"); at != std::string::npos; at = file.find("su", at + 1)) {
+    std::size_t end = at + 2;
+    while (end < file.size() && std::isdigit(static_cast<unsigned char>(file[end]))) ++end;
+    if (end > at + 2) return file.substr(at, end - at);
+  }
   return file;
 }
 
