@@ -33,8 +33,16 @@ if(CPP_HTTPLIB_FOUND)
   set(GLOVEBRIDGE_HAVE_WEB ON CACHE INTERNAL "the bridge has the web view")
   # Where the page's assets are found (web_server.cpp, find_web_assets).
   target_compile_definitions(glovebridge_bridge PRIVATE
-    GLOVEBRIDGE_WEB_SOURCE_DIR="${PROJECT_SOURCE_DIR}/web"
-    GLOVEBRIDGE_WEB_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/share/glovebridge/web")
+    GLOVEBRIDGE_WEB_SOURCE_DIR="${PROJECT_SOURCE_DIR}/web")
+  # The page and three.js (npm ci: scripts/setup-web.sh) beside the program, in
+  # PREFIX/share/glovebridge/web; three.js is left out, with the view then
+  # refusing with its reason, when npm has not installed it.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/page DESTINATION share/glovebridge/web)
+  install(FILES ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.module.js
+                ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.core.js
+          DESTINATION share/glovebridge/web/three OPTIONAL)
+  install(FILES ${PROJECT_SOURCE_DIR}/web/node_modules/three/LICENSE
+          DESTINATION share/doc/glovebridge RENAME three.js-LICENSE OPTIONAL)
 else()
   set(GLOVEBRIDGE_HAVE_WEB OFF CACHE INTERNAL "the bridge has the web view")
 endif()

@@ -57,8 +57,8 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
                                                        const model::ModelSpec& model, View view,
-                                                       const hal::Clock& clock,
-                                                       const WebViewOptions& web) {
+                                                       [[maybe_unused]] const hal::Clock& clock,
+                                                       [[maybe_unused]] const WebViewOptions& web) {
   std::vector<std::string> names;
   for (const auto& m : model.motions) names.push_back(m.name);
   std::vector<std::unique_ptr<hal::PoseSink>> sinks;

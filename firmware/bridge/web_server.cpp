@@ -17,9 +17,6 @@
 #ifndef GLOVEBRIDGE_WEB_SOURCE_DIR
 #define GLOVEBRIDGE_WEB_SOURCE_DIR ""
 #endif
-#ifndef GLOVEBRIDGE_WEB_INSTALL_DIR
-#define GLOVEBRIDGE_WEB_INSTALL_DIR ""
-#endif
 
 namespace glovebridge::bridge {
 namespace {
@@ -51,6 +48,8 @@ const std::pair<const char*, const char*> kAssets[] = {
     {"/three/three.core.js", "node_modules/three/build/three.core.js"},
 };
 
+constexpr const char* kNpmThree = "node_modules/three/build/";
+
 std::string type_of(const std::string& file) {
   if (file.ends_with(".html")) return "text/html; charset=utf-8";
   if (file.ends_with(".js")) return "text/javascript; charset=utf-8";
@@ -79,8 +78,14 @@ struct WebServer::Impl {
 
   void load_assets() {
     for (const auto& [url, file] : kAssets) {
-      const fs::path p = fs::path(opt.assets_dir) / file;
+      fs::path p = fs::path(opt.assets_dir) / file;
       std::string body = read_whole(p);
+      // An installed tree keeps three.js's two files in three/ (no build/ path in a
+      // package); a source tree has them where npm put them.
+      if (body.empty() && std::string(file).starts_with(kNpmThree)) {
+        p = fs::path(opt.assets_dir) / "three" / fs::path(file).filename();
+        body = read_whole(p);
+      }
       if (body.empty()) {
         throw std::runtime_error(
             "web view: cannot read " + p.string() +
@@ -258,10 +263,14 @@ void parse_listen(const std::string& text, std::string& host, int& port) {
 std::string find_web_assets(const std::string& explicit_dir) {
   if (!explicit_dir.empty()) return explicit_dir;
   if (const char* env = std::getenv("GLOVEBRIDGE_WEB_DIR"); env && *env) return env;
-  const std::string installed = GLOVEBRIDGE_WEB_INSTALL_DIR;
+  // Installed beside the program (PREFIX/bin/glovebridge -> PREFIX/share/glovebridge/web),
+  // wherever the package put the prefix; else the source tree's web/ (a build tree).
   std::error_code ec;
-  if (!installed.empty() && fs::exists(fs::path(installed) / "page/index.html", ec))
-    return installed;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share/glovebridge/web";
+    if (fs::exists(installed / "page/index.html", ec)) return installed.string();
+  }
   return GLOVEBRIDGE_WEB_SOURCE_DIR;
 }
 

@@ -18,8 +18,9 @@ WebServerOptions with_meta(WebServerOptions opt, const std::vector<std::string>&
 
 WebSink::WebSink(WebServerOptions opt, const std::vector<std::string>& motion_names,
                  const std::string& title)
-    : server_(with_meta(std::move(opt), motion_names, title)) {
-  std::cerr << "glovebridge: web view on " << server_.url() << "\n";
+    : assets_dir_(opt.assets_dir), server_(with_meta(std::move(opt), motion_names, title)) {
+  std::cerr << "glovebridge: web view on " << server_.url() << " (page from " << assets_dir_
+            << ")\n";
 }
 
 void WebSink::publish(const hal::Pose& pose) {

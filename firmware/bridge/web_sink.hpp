@@ -25,6 +25,7 @@ class WebSink final : public hal::PoseSink {
   const WebServer& server() const { return server_; }
 
  private:
+  std::string assets_dir_;  // said at start: which page a viewer gets
   WebServer server_;
   std::uint64_t published_ = 0;
 };
