@@ -82,8 +82,8 @@ TEST(Board, TypedGettersReadOneDialectAndRefuseOutOfRange) {
   EXPECT_EQ(e.get_int("absent", 1234, 0, 1), 1234);  // the code's own default is not checked
   EXPECT_EQ(refusal([&] { return e.get_int("hex", 0, 0, 30); }),
             "b.board:2: source sim: hex=0x1f is out of range 0..30");
-  EXPECT_EQ(refusal([&] { return e.get_int("big", 0, 0, 1L << 31); }),
-            "b.board:2: source sim: big=4294967297 is out of range 0..2147483648");
+  EXPECT_EQ(refusal([&] { return e.get_int("big", 0, 0, 2147483647L); }),
+            "b.board:2: source sim: big=4294967297 is out of range 0..2147483647");
   EXPECT_EQ(refusal([&] { return e.get_int("half", 0, 0, 1); }),
             "b.board:2: source sim: half=0.5 is not an integer");
   EXPECT_EQ(e.get_unsigned("u", 0, UINT64_MAX), UINT64_MAX);
