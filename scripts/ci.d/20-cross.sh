@@ -85,7 +85,7 @@ wrap() {
 # emulator hook (below); the bridge's one runs here with a wrapper.
 declare -A qemu_cannot=(
   [bridge]='^bridge_main_job$'
-  [inputs]='^(SerialPty\.(Dg5HandshakeThenStream|Dg5PollModeAsksForEachPacket|Dg5WithPadByte|WirelessStreamsWithoutCommands|Dg16WithInterleavedInfoPackets|NoisyLineIsCountedAndNeverStops|UnplugIsLostReplugRedoesTheHandshake|SilentGloveIsLostAfterTheSilenceTime)|LibusbSource\.NoGloveOnThisMachineIsATimeoutWithAReason|CalibrationFlow\.EndToEndOnAPtyGloveWithAPipeButton|inputs_probe_cli)$'
+  [inputs]='^(SerialPty\.(Dg5HandshakeThenStream|LateReaderIsNotALostGlove|Dg5PollModeAsksForEachPacket|Dg5WithPadByte|WirelessStreamsWithoutCommands|Dg16WithInterleavedInfoPackets|NoisyLineIsCountedAndNeverStops|UnplugIsLostReplugRedoesTheHandshake|SilentGloveIsLostAfterTheSilenceTime)|LibusbSource\.NoGloveOnThisMachineIsATimeoutWithAReason|CalibrationFlow\.EndToEndOnAPtyGloveWithAPipeButton|inputs_probe_cli)$'
   [outputs]='^outputs\.(can_dbc_canmatrix|candump_log2asc|cli_roundtrip)$')
 
 for a in $arches; do
