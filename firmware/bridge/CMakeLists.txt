@@ -3,12 +3,14 @@ find_package(CLI11 REQUIRED)
 add_library(glovebridge_bridge STATIC
   board_io.cpp
   factories.cpp
+  hand_run.cpp
   json_sink.cpp
   live_view.cpp
   model_loader.cpp
   pipeline.cpp
   pose_convert.cpp
   service_notifier.cpp
+  source_hub.cpp
   source_reporter.cpp)
 target_include_directories(glovebridge_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glovebridge_bridge PUBLIC glovebridge_core glovebridge_model

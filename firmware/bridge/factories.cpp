@@ -20,6 +20,36 @@
 #endif
 
 namespace glovebridge::bridge {
+namespace {
+
+// The live view and the web view draw one hand: on a two-glove board, the
+// first source line's (the others' poses are not theirs to show).
+class OneHandSink final : public hal::PoseSink {
+ public:
+  OneHandSink(std::unique_ptr<hal::PoseSink> inner, core::Hand hand)
+      : inner_(std::move(inner)), hand_(hand) {}
+  void publish(const hal::Pose& pose) override {
+    if (pose.hand == hand_) inner_->publish(pose);
+  }
+  void poll() override { inner_->poll(); }
+  hal::SinkStats stats() const override { return inner_->stats(); }
+  std::string describe() const override {
+    return inner_->describe() + " (" + core::hand_name(hand_) + " hand)";
+  }
+  bool closed() const override { return inner_->closed(); }
+
+ private:
+  std::unique_ptr<hal::PoseSink> inner_;
+  core::Hand hand_;
+};
+
+std::unique_ptr<hal::PoseSink> first_hand_only(const hal::Board& board,
+                                               std::unique_ptr<hal::PoseSink> sink) {
+  if (board.sources().size() < 2) return sink;
+  return std::make_unique<OneHandSink>(std::move(sink), hal::source_hand(board.source()));
+}
+
+}  // namespace
 
 #ifdef GLOVEBRIDGE_HAVE_WEB
 namespace {
@@ -33,14 +63,30 @@ std::unique_ptr<hal::PoseSink> web_sink(const hal::Board& board,
 }  // namespace
 #endif
 
+core::HandMask board_hands(const hal::Board& board) {
+  core::HandMask m = 0;
+  for (const hal::BoardEntry* s : board.sources())
+    m = static_cast<core::HandMask>(m | core::hand_bit(hal::source_hand(*s)));
+  return m;
+}
+
 std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
                                               const model::ModelSpec& model,
                                               const hal::Clock& clock, const SourceOptions& opt) {
-  hal::BoardEntry entry = board.source();
+  return make_source(board, board.source(), model, clock, opt);
+}
+
+std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
+                                              const hal::BoardEntry& source,
+                                              const model::ModelSpec& model,
+                                              const hal::Clock& clock, const SourceOptions& opt) {
+  hal::BoardEntry entry = source;
   if (!opt.play_file.empty()) {
     // --play replaces whatever the board reads with a recording.
     entry.type = "sim-play";
+    const auto hand = entry.get("hand");
     entry.options.clear();
+    if (hand) entry.options["hand"] = *hand;
   }
   // --fast and --noise concern the simulated glove only; a real glove keeps its options.
   if (entry.type.rfind("sim-", 0) == 0) {
@@ -62,12 +108,13 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
   std::vector<std::string> names;
   for (const auto& m : model.motions) names.push_back(m.name);
   std::vector<std::unique_ptr<hal::PoseSink>> sinks;
+  [[maybe_unused]] const core::HandMask hands = board_hands(board);
   bool have_web = false;
   for (const hal::BoardEntry* e : board.all("sink")) {
     if (e->type == "web") {
 #ifdef GLOVEBRIDGE_HAVE_WEB
       have_web = true;
-      sinks.push_back(web_sink(board, names, web_options(*e), web));
+      sinks.push_back(first_hand_only(board, web_sink(board, names, web_options(*e), web)));
       continue;
 #else
       throw hal::BoardError(e->where() +
@@ -80,13 +127,14 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
       if (view == View::none || view == View::web) continue;
       const bool live = view == View::live || (view == View::automatic && isatty(STDOUT_FILENO));
       if (live)
-        sinks.push_back(std::make_unique<LiveView>(stdout, names, "glovebridge " + board.name));
+        sinks.push_back(first_hand_only(
+            board, std::make_unique<LiveView>(stdout, names, "glovebridge " + board.name)));
       else
         sinks.push_back(std::make_unique<JsonLinesSink>(stdout, names));
       continue;
     }
 #ifdef GLOVEBRIDGE_HAVE_OUTPUTS
-    if (auto s = hal::outputs::make_output_sink(*e, clock)) {
+    if (auto s = hal::outputs::make_output_sink(*e, clock, hands)) {
       sinks.push_back(std::move(s));
       continue;
     }
@@ -95,7 +143,7 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
   }
   if (view == View::web && !have_web) {
 #ifdef GLOVEBRIDGE_HAVE_WEB
-    sinks.push_back(web_sink(board, names, WebServerOptions{}, web));
+    sinks.push_back(first_hand_only(board, web_sink(board, names, WebServerOptions{}, web)));
 #else
     (void)have_web;
     throw std::runtime_error(

@@ -21,9 +21,18 @@ struct SourceOptions {
   double noise_deg = -1;  // simulated sources: override the board's noise (>= 0)
 };
 
+// The source of one board `source` line (one hand's glove).
+std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
+                                              const hal::BoardEntry& source,
+                                              const model::ModelSpec& model,
+                                              const hal::Clock& clock, const SourceOptions& opt);
+// The board's first (on a one-glove board, only) source.
 std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
                                               const model::ModelSpec& model,
                                               const hal::Clock& clock, const SourceOptions& opt);
+
+// The hands the board has gloves for.
+core::HandMask board_hands(const hal::Board& board);
 
 enum class View { automatic, json, live, none, web };
 

@@ -36,6 +36,7 @@ void append_pose_json(std::string& s, const hal::Pose& p, const std::vector<std:
   hal::append_unsigned(s, p.seq);
   s += ",\"t\":";
   hal::append_fixed(s, static_cast<double>(p.t_us) / 1e6, 6);
+  s += p.hand == core::Hand::left ? ",\"hand\":\"left\"" : ",\"hand\":\"right\"";
   const JsonKeys& keys = json_keys();
   s += ",\"angles\":{";
   for (int j = 0; j < hal::kJoints; ++j) {

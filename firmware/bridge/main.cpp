@@ -10,14 +10,10 @@
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/cli_range.hpp"
 #include "glovebridge/hal/clock.hpp"
-#include "glovebridge/model/default_model.hpp"
-#include "glovebridge/model/model_file.hpp"
-#include "glovebridge/sim/joint_csv.hpp"
+#include "hand_run.hpp"
 #include "method_option.hpp"
-#include "model_loader.hpp"
-#include "pipeline.hpp"
 #include "service_notifier.hpp"
-#include "source_reporter.hpp"
+#include "source_hub.hpp"
 
 namespace {
 
@@ -35,7 +31,8 @@ const char* kDescription =
     "Examples:\n"
     "  glovebridge --board boards/sim.board                 simulated glove, default model\n"
     "  glovebridge --board boards/sim.board --play rec.csv  replay a joint recording\n"
-    "  glovebridge --board boards/rpi4.board --model my.gbm a 5DT glove over USB\n\n"
+    "  glovebridge --board boards/rpi4.board --model my.gbm a 5DT glove over USB\n"
+    "  glovebridge --board boards/sim-two-hands.board       two gloves, one bridge\n\n"
     "Signals: SIGINT/SIGTERM stop; SIGHUP reloads the model file (a bad file is\n"
     "refused and the model in use stays).\n";
 
@@ -44,21 +41,29 @@ const char* kDescription =
 int main(int argc, char** argv) {
   using namespace glovebridge;
   CLI::App app{kDescription, "glovebridge"};
-  std::string board_path, model_path, play, method = "default", view_name = "auto";
+  std::string board_path, play, method = "default", view_name = "auto";
+  bridge::ModelChoice models;
   long frames = 0;
   bool fast = false, stats = false;
   double noise = -1;
-  app.add_option("--board", board_path, "Board file (boards/*.board): glove source and sinks")
+  app.add_option("--board", board_path, "Board file (boards/*.board): glove sources and sinks")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--model", model_path,
-                 "Model file (glovectl fit); default: the board's 'set model=', else the "
-                 "compiled-in model");
+  app.add_option("--model", models.any,
+                 "Model file (glovectl fit) of every hand; default: the board's 'set model=', "
+                 "else the compiled-in model");
+  app.add_option("--left-model", models.left,
+                 "Model file of the left hand (a two-glove board; default: --model, the "
+                 "board's 'set left_model=')");
+  app.add_option("--right-model", models.right,
+                 "Model file of the right hand (default: --model, the board's 'set "
+                 "right_model=')");
   app.add_option("--play", play, "Play a joint CSV recording through the simulated glove")
       ->check(CLI::ExistingFile);
   app.add_option("--method", method, "default | paper | paper-points | baseline")
       ->check(CLI::IsMember(bridge::method_names()));
-  app.add_option("--frames", frames, "Stop after this many poses (0 = run until stopped)")
+  app.add_option("--frames", frames,
+                 "Stop after this many poses of each hand (0 = run until stopped)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--fast", fast, "Simulated glove: produce frames as fast as they are read");
   app.add_option("--noise", noise, "Simulated glove: sensor noise in degrees (overrides board)")
@@ -78,109 +83,113 @@ int main(int argc, char** argv) {
 
   try {
     const hal::Board board = hal::load_board(board_path);
-    if (model_path.empty()) model_path = board.setting("model").value_or("");
-    const bool use_default = model_path.empty();
-    // `stored` is the model as its file has it; `spec` is what runs (--method applied).
-    model::ModelSpec stored =
-        use_default ? model::default_model() : model::read_model_file(model_path);
-    model::ModelSpec spec = stored;
-    bridge::apply_method(method, spec);
+    const auto source_lines = board.sources();
+    const bool two_hands = source_lines.size() > 1;
+    // One HandRun per glove, in the board's order; the first one's model names
+    // the motions in the sinks and its glove is the one the button calibrates.
+    std::vector<std::unique_ptr<bridge::HandRun>> hands;
+    for (const hal::BoardEntry* line : source_lines) {
+      const core::Hand hand = hal::source_hand(*line);
+      hands.push_back(std::make_unique<bridge::HandRun>(
+          hand, bridge::model_path_for(board, hand, models), method, two_hands));
+    }
 
     hal::MonotonicClock clock;
     bridge::SourceOptions sopt{play, fast, noise};
-    bridge::Pipeline pipe(bridge::make_source(board, spec, clock, sopt), spec, use_default);
+    std::vector<std::unique_ptr<hal::GloveSource>> sources;
+    for (std::size_t i = 0; i < hands.size(); ++i)
+      sources.push_back(
+          bridge::make_source(board, *source_lines[i], hands[i]->running(), clock, sopt));
+    // Two gloves: each is read on its own thread (source_hub.hpp), so one that
+    // is unplugged never holds up the other. One glove: read in the loop.
+    std::unique_ptr<bridge::SourceHub> hub;
+    if (two_hands) {
+      hub = std::make_unique<bridge::SourceHub>(std::move(sources));
+      for (std::size_t i = 0; i < hands.size(); ++i) hands[i]->start(hub->take_source(i));
+    } else {
+      hands[0]->start(std::move(sources[0]));
+    }
+    bridge::HandRun& first = *hands[0];
     const bridge::View view = view_name == "json"   ? bridge::View::json
                               : view_name == "live" ? bridge::View::live
                               : view_name == "none" ? bridge::View::none
                               : view_name == "web"  ? bridge::View::web
                                                     : bridge::View::automatic;
-    for (auto& s : bridge::make_sinks(board, spec, view, clock, web)) pipe.add_sink(std::move(s));
+    for (auto& s : bridge::make_sinks(board, first.running(), view, clock, web)) {
+      std::shared_ptr<hal::PoseSink> shared(std::move(s));
+      for (auto& h : hands) h->pipe().add_sink(shared);
+    }
     bridge::BoardIo io(board);
-    std::cerr << "glovebridge: board " << board.name << ", source: " << pipe.source().describe()
-              << ", model: " << (use_default ? "compiled-in " + spec.name : model_path)
-              << ", method: " << method << "\n";
+    for (const auto& h : hands) {
+      std::cerr << "glovebridge: board " << board.name << ", " << h->label()
+                << "source: " << h->pipe().source().describe() << ", model: "
+                << (h->use_default() ? "compiled-in " + h->running().name : h->model_path())
+                << ", method: " << method << "\n";
+    }
 
-    bridge::SourceReporter reporter(std::cerr);
-    // SIGHUP: the file is read, parsed and compiled on the loader's thread;
-    // the loop keeps making frames and installs the model when it is ready.
-    bridge::ModelLoader loader([&] {
-      model::ModelSpec fresh =
-          use_default ? model::default_model() : model::read_model_file(model_path);
-      model::ModelSpec running = fresh;
-      bridge::apply_method(method, running);
-      return std::make_pair(std::move(fresh), std::move(running));
-    });
     std::signal(SIGINT, on_stop);
     std::signal(SIGTERM, on_stop);
     std::signal(SIGHUP, on_reload);
     std::signal(SIGPIPE, SIG_IGN);
+    if (hub) hub->start();
     // Under systemd (Type=notify): ready now, then pinged from every turn of the
     // loop below, so a loop that stops turning is restarted by the watchdog.
     bridge::ServiceNotifier notifier;
-    notifier.ready("streaming from " + pipe.source().describe());
-    while (!g_stop && (frames == 0 || static_cast<long>(pipe.stats().poses) < frames)) {
+    notifier.ready("streaming from " + first.pipe().source().describe());
+    auto enough = [&] {
+      if (frames == 0) return false;
+      for (const auto& h : hands)
+        if (!h->ended && static_cast<long>(h->pipe().stats().poses) < frames) return false;
+      return true;
+    };
+    const int timeout_ms = io.has_button() || io.has_led() ? 20 : 100;
+    while (!g_stop && !enough()) {
       if (g_reload) {
         g_reload = 0;
-        loader.request();
+        for (auto& h : hands) h->request_reload();
       }
-      if (auto loaded = loader.poll()) {
-        if (loaded->compiled) {
-          pipe.install_model(std::move(loaded->compiled), loaded->running, use_default);
-          stored = std::move(loaded->stored);
-          std::cerr << "glovebridge: model reloaded\n";
-        } else {
-          pipe.count_model_refusal();
-          std::cerr << "glovebridge: new model refused, keeping the old: " << loaded->error << "\n";
+      for (auto& h : hands) h->poll_reload(std::cerr);
+      first.pipe().set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
+      if (!hub) {
+        if (!first.pipe().turn(timeout_ms)) break;
+      } else {
+        hub->wait(timeout_ms);
+        bool any_left = false;
+        for (auto& h : hands) {
+          if (!h->ended && !h->pipe().turn(0)) h->ended = true;
+          any_left = any_left || !h->ended;
         }
+        if (!any_left) break;
       }
-      pipe.set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
-      if (!pipe.turn(io.has_button() || io.has_led() ? 20 : 100)) break;
       notifier.loop_alive(clock.now_us());
-      reporter.after_turn(pipe.source(), pipe.turn_frame() != nullptr);
-      if (pipe.all_sinks_closed()) {
+      for (auto& h : hands) h->after_turn();
+      if (first.pipe().all_sinks_closed()) {
         // `| head -1` exited, or the terminal was closed: nobody reads any more.
         std::cerr << "glovebridge: every output is closed; stopping\n";
         break;
       }
-      if (auto cal = io.turn(pipe.turn_frame(), pipe.source_ok(), clock.now_us())) {
-        // A finished calibration replaces eq. 4's line; a model that does not
-        // compile with it is refused, and the file is written only after that.
-        model::ModelSpec fresh = stored;
-        fresh.calibration = *cal;
-        model::ModelSpec running = fresh;
-        bridge::apply_method(method, running);
-        const std::string why = pipe.replace_model(running, false);
-        if (!why.empty()) {
-          std::cerr << "glovebridge: calibration refused, keeping the old one: " << why << "\n";
-        } else {
-          stored = fresh;
-          if (model_path.empty()) {
-            std::cerr << "glovebridge: calibration applied (no model file to store it in: use "
-                         "--model or 'set model=')\n";
-          } else {
-            try {
-              model::write_model_file(model_path, stored);
-              std::cerr << "glovebridge: calibration applied and stored in " << model_path << "\n";
-            } catch (const model::ModelFileError& e) {
-              std::cerr << "glovebridge: calibration applied but not stored: " << e.what() << "\n";
-            }
-          }
-        }
-      }
+      if (auto cal = io.turn(first.pipe().turn_frame(), first.pipe().source_ok(), clock.now_us()))
+        first.apply_calibration(*cal, std::cerr);
     }
     notifier.stopping();
     if (stats) {
-      const auto s = pipe.source().stats();
-      std::cerr << "source: frames " << s.frames << ", malformed " << s.malformed << ", resyncs "
-                << s.resyncs << ", losses " << s.losses << "\n";
-      for (const auto& k : pipe.sinks()) {
+      for (const auto& h : hands) {
+        const auto s = h->pipe().source().stats();
+        std::cerr << "source" << (two_hands ? std::string(" ") + core::hand_name(h->hand()) : "")
+                  << ": frames " << s.frames << ", malformed " << s.malformed << ", resyncs "
+                  << s.resyncs << ", losses " << s.losses << "\n";
+      }
+      for (const auto& k : first.pipe().sinks()) {
         const auto ks = k->stats();
         std::cerr << "sink " << k->describe() << ": sent " << ks.sent << ", dropped " << ks.dropped
                   << ", errors " << ks.errors << "\n";
       }
-      std::cerr << "pipeline: poses " << pipe.stats().poses << ", timeouts "
-                << pipe.stats().timeouts << ", model reloads " << pipe.stats().model_reloads
-                << ", refused " << pipe.stats().model_refusals << "\n";
+      for (const auto& h : hands) {
+        const auto& p = h->pipe().stats();
+        std::cerr << "pipeline" << (two_hands ? std::string(" ") + core::hand_name(h->hand()) : "")
+                  << ": poses " << p.poses << ", timeouts " << p.timeouts << ", model reloads "
+                  << p.model_reloads << ", refused " << p.model_refusals << "\n";
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << "glovebridge: " << e.what() << "\n";

@@ -19,13 +19,16 @@ std::unique_ptr<core::Model> compile_or_throw(const model::ModelSpec& spec) {
 }  // namespace
 
 Pipeline::Pipeline(std::unique_ptr<hal::GloveSource> source, const model::ModelSpec& spec,
-                   bool default_model)
+                   bool default_model, core::Hand hand)
     : source_(std::move(source)),
       model_(compile_or_throw(spec)),
       estimator_(*model_),
       gesture_cfg_(model::gesture_config(spec, *model_)),
       spec_(spec),
-      default_model_(default_model) {}
+      default_model_(default_model),
+      hand_(hand) {
+  last_pose_.hand = hand;
+}
 
 std::string Pipeline::replace_model(const model::ModelSpec& spec, bool default_model) {
   auto res = model::compile(spec);
@@ -65,6 +68,7 @@ bool Pipeline::turn(int timeout_ms) {
       if (default_model_) status |= hal::kStatusDefaultModel;
       core::detect_gestures(gesture_cfg_, out_.angle, gesture_state_, gestures_);
       last_pose_ = to_pose(out_, seq_++, frame_.t_us, status);
+      last_pose_.hand = hand_;
       hal::store_gestures(gestures_, last_pose_);
       lost_ = false;
       ++stats_.poses;

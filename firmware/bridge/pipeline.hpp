@@ -1,7 +1,8 @@
 #pragma once
 // The one path for data: source -> normalise -> estimate -> sinks. The model
 // can be replaced while running (SIGHUP); a model that fails to load or
-// compile is refused and the one in use stays.
+// compile is refused and the one in use stays. A pipeline is one hand's: a
+// two-glove bridge runs two, which share their sinks (each pose says its hand).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -27,9 +28,10 @@ class Pipeline {
  public:
   // Throws std::runtime_error if `spec` does not compile.
   Pipeline(std::unique_ptr<hal::GloveSource> source, const model::ModelSpec& spec,
-           bool default_model);
+           bool default_model, core::Hand hand = core::Hand::right);
 
-  void add_sink(std::unique_ptr<hal::PoseSink> sink) { sinks_.push_back(std::move(sink)); }
+  // A sink may be shared with the other hand's pipeline.
+  void add_sink(std::shared_ptr<hal::PoseSink> sink) { sinks_.push_back(std::move(sink)); }
 
   // One turn: wait up to timeout_ms for a frame, estimate, publish, poll the
   // sinks. Returns false once the source has ended.
@@ -50,7 +52,8 @@ class Pipeline {
 
   const PipelineStats& stats() const { return stats_; }
   const hal::GloveSource& source() const { return *source_; }
-  const std::vector<std::unique_ptr<hal::PoseSink>>& sinks() const { return sinks_; }
+  const std::vector<std::shared_ptr<hal::PoseSink>>& sinks() const { return sinks_; }
+  core::Hand hand() const { return hand_; }
   const core::Output& last_output() const { return out_; }
   const core::GestureConfig& gesture_config() const { return gesture_cfg_; }
   // The frame of the last turn, or nullptr when that turn had none.
@@ -62,7 +65,7 @@ class Pipeline {
 
  private:
   std::unique_ptr<hal::GloveSource> source_;
-  std::vector<std::unique_ptr<hal::PoseSink>> sinks_;
+  std::vector<std::shared_ptr<hal::PoseSink>> sinks_;
   // The compiled model lives on the heap: it is large (tens of KiB at full
   // capacity) and the estimator only keeps a reference to it.
   std::unique_ptr<core::Model> model_;
@@ -81,6 +84,7 @@ class Pipeline {
   std::uint32_t seq_ = 0;
   bool default_model_ = false;
   bool lost_ = false;
+  core::Hand hand_ = core::Hand::right;
   PipelineStats stats_;
 };
 

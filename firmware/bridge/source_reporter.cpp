@@ -7,18 +7,18 @@ void SourceReporter::after_turn(const hal::GloveSource& source, bool had_frame) 
   if (s.losses > losses_) {
     losses_ = s.losses;
     said_ = source.why_no_glove();
-    out_ << "glovebridge: glove lost (loss " << losses_ << ")"
-         << (said_.empty() ? "" : ": " + said_) << "; retrying\n";
+    out_ << prefix_ << "glove lost (loss " << losses_ << ")" << (said_.empty() ? "" : ": " + said_)
+         << "; retrying\n";
     have_glove_ = false;
   }
   if (had_frame) {
     if (!have_glove_) {
       if (ever_) {
         ++reconnects_;
-        out_ << "glovebridge: glove back (reconnect " << reconnects_ << ", losses " << losses_
+        out_ << prefix_ << "glove back (reconnect " << reconnects_ << ", losses " << losses_
              << ")\n";
       } else {
-        out_ << "glovebridge: first frame from the glove\n";
+        out_ << prefix_ << "first frame from the glove\n";
       }
     }
     have_glove_ = ever_ = true;
@@ -26,13 +26,13 @@ void SourceReporter::after_turn(const hal::GloveSource& source, bool had_frame) 
   } else if (!have_glove_) {
     const std::string why = source.why_no_glove();
     if (!why.empty() && why != said_) {
-      out_ << "glovebridge: no glove: " << why << "; retrying\n";
+      out_ << prefix_ << "no glove: " << why << "; retrying\n";
       said_ = why;
     }
   }
   if (const std::string n = source.notice(); n != notice_) {
     notice_ = n;
-    if (!n.empty()) out_ << "glovebridge: " << n << "\n";
+    if (!n.empty()) out_ << prefix_ << "" << n << "\n";
   }
   // Most packets rejected: the bytes come, but the checksum or the layout is
   // not the glove's. Judged over each run of kJudgeAfter packets; said when it
@@ -43,11 +43,11 @@ void SourceReporter::after_turn(const hal::GloveSource& source, bool had_frame) 
     const std::uint64_t bad = s.malformed - judged_bad_, all = seen - judged_seen_;
     const bool rejecting = bad * 2 > all;
     if (rejecting && !warned_rejects_)
-      out_ << "glovebridge: the source rejects most packets (" << bad << " of " << all
+      out_ << prefix_ << "the source rejects most packets (" << bad << " of " << all
            << " malformed): the checksum or packet layout does not match this glove (see the "
               "board's source options)\n";
     else if (!rejecting && warned_rejects_)
-      out_ << "glovebridge: packets match again (" << bad << " of " << all << " malformed)\n";
+      out_ << prefix_ << "packets match again (" << bad << " of " << all << " malformed)\n";
     warned_rejects_ = rejecting;
     judged_seen_ = seen;
     judged_bad_ = s.malformed;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <utility>
 
 #include "glovebridge/hal/glove_source.hpp"
 
@@ -13,7 +14,10 @@ namespace glovebridge::bridge {
 
 class SourceReporter {
  public:
-  explicit SourceReporter(std::ostream& out) : out_(out) {}
+  // `prefix` starts every line: "glovebridge: ", or "glovebridge: left hand: "
+  // on a two-glove board.
+  explicit SourceReporter(std::ostream& out, std::string prefix = "glovebridge: ")
+      : out_(out), prefix_(std::move(prefix)) {}
   // After every pipeline turn; `had_frame`: that turn delivered a frame.
   void after_turn(const hal::GloveSource& source, bool had_frame);
 
@@ -22,6 +26,7 @@ class SourceReporter {
 
  private:
   std::ostream& out_;
+  std::string prefix_;
   std::string said_;  // the reason last said, so it is not repeated
   bool have_glove_ = false;
   bool ever_ = false;

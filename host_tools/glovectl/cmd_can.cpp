@@ -21,6 +21,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "glovebridge/hal/outputs/can_codec.hpp"
@@ -37,6 +38,8 @@ constexpr int kExitTimeout = 4;
 struct CanArgs {
   std::string iface;
   std::uint32_t base = hal::outputs::can::kDefaultBaseId;
+  std::optional<std::uint32_t> left_base;  // default: base + 0x10, as the sink's
+  std::string hand = "right";
   bool extended = false, json = false;
   long count = 0;
   int timeout_ms = 5000;
@@ -144,7 +147,11 @@ void add_can_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "can", "Decode glovebridge CAN frames live, or candump -L log lines from stdin");
   cmd->add_option("--iface", args->iface, "SocketCAN interface to listen on (default: stdin)");
-  cmd->add_option("--base", args->base, "base identifier (default 0x300)");
+  cmd->add_option("--base", args->base, "the right hand's base identifier (default 0x300)");
+  cmd->add_option("--left-base", args->left_base,
+                  "the left hand's base identifier (default: --base + 0x10)");
+  cmd->add_option("--hand", args->hand, "whose frames to decode (a two-glove bus: one run each)")
+      ->check(CLI::IsMember({"right", "left"}));
   cmd->add_flag("--extended", args->extended, "29-bit identifiers");
   cmd->add_flag("--json", args->json, "one JSON object per line");
   cmd->add_option("--count", args->count, "stop after this many poses")
@@ -154,13 +161,15 @@ void add_can_command(CLI::App& app) {
   cmd->callback([args] {
     hal::outputs::can::Layout layout;
     layout.base_id = args->base;
+    layout.left_base_id = args->left_base.value_or(args->base + 0x10);
     layout.extended = args->extended;
     try {
       hal::outputs::can::check_layout(layout);
     } catch (const std::invalid_argument& e) {
       throw CLI::ValidationError("--base", e.what());
     }
-    Run r{*args, hal::outputs::can::Decoder(layout)};
+    const core::Hand hand = args->hand == "left" ? core::Hand::left : core::Hand::right;
+    Run r{*args, hal::outputs::can::Decoder(layout, hand)};
     const int rc = args->iface.empty() ? run_stdin(r) : run_live(r);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

@@ -2,7 +2,8 @@
 // reports, print angles (or JSON lines), and check its report descriptor
 // against the one the project documents (docs/HID.md).
 //
-//   glovectl hid [--vid 0x1d6b --pid 0x0104 | --device /dev/hidrawN] [--json] [--curl]
+//   glovectl hid [--vid 0x1d6b --pid 0x0104 [--hand left] | --device /dev/hidrawN] [--json]
+//   [--curl]
 //                [--count N] [--timeout-ms MS] [--no-descriptor-check]
 //   glovectl hid --file reports.bin       # the simulator's hid-file stand-in
 //   glovectl hid --socket /tmp/hid.sock   # bind and read the hid-file socket stand-in
@@ -45,6 +46,7 @@ struct HidArgs {
   std::uint16_t vid = hid::kDefaultVendorId;
   std::uint16_t pid = hid::kDefaultProductId;
   std::string device, file, socket, descriptor_file;
+  std::string hand;  // "right" / "left": that hand's interface of a two-glove gadget
   bool json = false, curl = false, no_descriptor_check = false;
   long count = 0;  // 0: until interrupted / end of file
   int timeout_ms = 5000;
@@ -71,14 +73,15 @@ struct Printer {
     } else if (a.curl) {
       const auto& c = std::get<hid::DecodedCurl>(d);
       if (a.json) {
-        std::cout << "{\"source\":\"hid\",\"joystick_curl\":[" << c.curl[0] << ',' << c.curl[1]
-                  << ',' << c.curl[2] << ',' << c.curl[3] << ',' << c.curl[4]
-                  << "],\"buttons\":" << c.buttons
+        std::cout << "{\"source\":\"hid\",\"hand\":\"" << core::hand_name(c.hand)
+                  << "\",\"joystick_curl\":[" << c.curl[0] << ',' << c.curl[1] << ',' << c.curl[2]
+                  << ',' << c.curl[3] << ',' << c.curl[4] << "],\"buttons\":" << c.buttons
                   << ",\"gesture\":" << hid::five_dt_number(c.buttons) << "}\n";
       } else {
-        std::cout << "joystick curl " << c.curl[0] << ' ' << c.curl[1] << ' ' << c.curl[2] << ' '
-                  << c.curl[3] << ' ' << c.curl[4] << " buttons 0x" << std::hex << c.buttons
-                  << std::dec << " gesture " << hid::five_dt_number(c.buttons) << "\n";
+        std::cout << (c.hand == core::Hand::left ? "left hand " : "") << "joystick curl "
+                  << c.curl[0] << ' ' << c.curl[1] << ' ' << c.curl[2] << ' ' << c.curl[3] << ' '
+                  << c.curl[4] << " buttons 0x" << std::hex << c.buttons << std::dec << " gesture "
+                  << hid::five_dt_number(c.buttons) << "\n";
       }
     }
     std::cout.flush();
@@ -88,14 +91,22 @@ struct Printer {
 };
 
 int check_descriptor(std::span<const std::uint8_t> got, const std::string& where, bool warn_only) {
-  if (const auto diff = hid::compare_descriptor(got)) {
-    std::cerr << "glovectl hid: " << where
-              << ": report descriptor differs from the project's: " << *diff << "\n";
-    return warn_only ? 0 : kExitDescriptor;
+  // One glove (right or left) or two: the project's three descriptors.
+  for (const auto& [hands, name] : {std::pair{hid::kRightHand, "one glove, right hand"},
+                                    std::pair{hid::kLeftHand, "one glove, left hand"},
+                                    std::pair{hid::kBothHands, "two gloves"}}) {
+    if (!hid::compare_descriptor(got, hands)) {
+      std::cerr << "glovectl hid: " << where << ": report descriptor matches (" << got.size()
+                << " bytes, " << name << ")\n";
+      return 0;
+    }
   }
-  std::cerr << "glovectl hid: " << where << ": report descriptor matches (" << got.size()
-            << " bytes)\n";
-  return 0;
+  // Said against the descriptor of the same length, else the one-glove one.
+  const auto hands = got.size() == hid::report_descriptor(hid::kBothHands).size() ? hid::kBothHands
+                                                                                  : hid::kRightHand;
+  std::cerr << "glovectl hid: " << where << ": report descriptor differs from the project's: "
+            << *hid::compare_descriptor(got, hands) << "\n";
+  return warn_only ? 0 : kExitDescriptor;
 }
 
 // The hidraw node's report descriptor (hidapi 0.13 has no call for it).
@@ -180,13 +191,24 @@ int run_device(const HidArgs& a) {
   }
   std::string path = a.device;
   if (path.empty()) {
+    // A two-glove gadget has an interface per hand: --hand picks by the
+    // descriptor (reports 1-2 right, 3-4 left); otherwise the first.
     hid_device_info* list = hid_enumerate(a.vid, a.pid);
-    if (list != nullptr) path = list->path;
+    for (hid_device_info* d = list; d != nullptr && path.empty(); d = d->next) {
+      std::vector<std::uint8_t> desc;
+      std::string ignored;
+      const auto want = a.hand == "left" ? hid::kLeftHand : hid::kRightHand;
+      if (a.hand.empty() ||
+          (read_hidraw_descriptor(d->path, desc, ignored) && !hid::compare_descriptor(desc, want)))
+        path = d->path;
+    }
     hid_free_enumeration(list);
     if (path.empty()) {
       char id[32];
       std::snprintf(id, sizeof id, "%04x:%04x", a.vid, a.pid);
-      std::cerr << "glovectl hid: no HID device " << id << " found\n";
+      std::cerr << "glovectl hid: no HID device " << id
+                << (a.hand.empty() ? std::string() : " with the " + a.hand + " hand's interface")
+                << " found\n";
       hid_exit();
       return kExitNoDevice;
     }
@@ -263,6 +285,9 @@ void add_hid_command(CLI::App& app) {
   dev->excludes(file, sock, desc);
   file->excludes(sock, desc);
   sock->excludes(desc);
+  cmd->add_option("--hand", args->hand,
+                  "a two-glove gadget: read this hand's interface (default: the first found)")
+      ->check(CLI::IsMember({"right", "left"}));
   cmd->add_flag("--json", args->json, "one JSON object per line");
   cmd->add_flag("--curl", args->curl, "also print the joystick (curl) reports");
   cmd->add_option("--count", args->count, "stop after this many poses")

@@ -19,6 +19,7 @@ PrintablePose common_fields(const Decoded& p, std::string source) {
   o.angle_deg = p.angle_deg;
   o.ratio = p.ratio;
   o.source = std::move(source);
+  o.hand = p.hand;
   return o;
 }
 
@@ -49,7 +50,8 @@ std::string status_names(std::uint8_t s) {
 }
 
 std::string to_json_line(const PrintablePose& p) {
-  std::string s = "{\"source\":\"" + p.source + "\",\"seq\":" + std::to_string(p.seq) +
+  std::string s = "{\"source\":\"" + p.source + "\",\"hand\":\"" + core::hand_name(p.hand) +
+                  "\",\"seq\":" + std::to_string(p.seq) +
                   ",\"status\":" + std::to_string(p.status) +
                   ",\"motion_count\":" + std::to_string(p.motion_count) + ",\"angles\":[";
   for (int j = 0; j < kJoints; ++j) {
@@ -75,7 +77,9 @@ std::string to_json_line(const PrintablePose& p) {
 }
 
 std::string to_text_line(const PrintablePose& p) {
-  std::string s = "seq " + std::to_string(p.seq) + " [" + status_names(p.status) + "] mix";
+  // A left hand's poses say so (two gloves); the right hand's lines are as ever.
+  std::string s = std::string(p.hand == core::Hand::left ? "left hand " : "") + "seq " +
+                  std::to_string(p.seq) + " [" + status_names(p.status) + "] mix";
   for (int m = 0; m < p.motion_count && m < kMaxMotionsOut; ++m) {
     s += ' ';
     hal::append_fixed(s, static_cast<double>(p.ratio[static_cast<std::size_t>(m)]), 2);

@@ -1,7 +1,7 @@
 #pragma once
 // glovectl hid / can: one decoded pose as a JSON line or a human-readable line, the same for
 // every decoder (`glovectl hid`, `glovectl can`), so scripts parse one shape:
-//   {"seq":12,"status":1,"motion_count":3,"angles":[...15],"ratios":[...],"curl":[...5]}
+//   {"source":"hid","hand":"right","seq":12,"status":1,"motion_count":3,"angles":[...15],"ratios":[...],"curl":[...5]}
 // Angles in degrees (2 decimals), ratios and curls 0..1 (4 decimals).
 #include <array>
 #include <cstdint>
@@ -24,7 +24,8 @@ struct PrintablePose {
   std::array<float, kJoints> angle_deg{};
   std::array<float, kMaxMotionsOut> ratio{};
   std::optional<std::array<float, kFingers>> curl;
-  std::string source;  // "hid" or "can" or "canfd"
+  std::string source;                   // "hid" or "can" or "canfd"
+  core::Hand hand = core::Hand::right;  // from the report id / the CAN base
 };
 
 PrintablePose printable(const hal::outputs::hid::DecodedPose& p);

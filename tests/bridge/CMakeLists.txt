@@ -26,3 +26,12 @@ endif()
 add_test(NAME bridge_main_job
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_main_job.sh $<TARGET_FILE:glovebridge>
           ${CMAKE_SOURCE_DIR}/boards/sim.board ${GLOVEBRIDGE_SHARED_DIR}/data/west-hogan-r2g)
+
+# Two gloves, one bridge: unplugging the left glove never stalls the right
+# (the real binary, two simulated DG5 serial gloves on ptys; about 15 s).
+if(TARGET glovebridge-sim-serial-glove)
+  add_test(NAME bridge_two_hands_unplug
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/two_hands_unplug.py $<TARGET_FILE:glovebridge>
+            $<TARGET_FILE:glovebridge-sim-serial-glove> ${CMAKE_CURRENT_BINARY_DIR}/two-hands)
+  set_tests_properties(bridge_two_hands_unplug PROPERTIES TIMEOUT 400)
+endif()

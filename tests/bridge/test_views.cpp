@@ -22,6 +22,9 @@ TEST(JsonLines, OnePoseIsOneValidObject) {
   EXPECT_DOUBLE_EQ(j["angles"]["little_dip"].get<double>(), 21.0);
   EXPECT_DOUBLE_EQ(j["ratios"]["pinch"].get<double>(), 0.75);
   EXPECT_EQ(j["status"], 1);
+  EXPECT_EQ(j["hand"], "right");
+  p.hand = core::Hand::left;  // a two-glove board's other hand
+  EXPECT_EQ(nlohmann::json::parse(bridge::pose_json(p, {"grip", "pinch"}))["hand"], "left");
 }
 
 TEST(LiveView, ShowsEveryFingerAndTheMix) {

@@ -38,7 +38,16 @@ TEST(Board, BadFilesAreRefusedWithLineAndReason) {
   EXPECT_EQ(error_of(""), "b.board: empty board file (no 'board NAME' line)");
   EXPECT_EQ(error_of("source sim-synthetic\n"), "b.board:1: the first line must be 'board NAME'");
   EXPECT_EQ(error_of("board x\nsoruce sim\n"), "b.board:2: unknown keyword 'soruce'");
-  EXPECT_EQ(error_of("board x\nsource a\nsource b\n"), "b.board:3: a board has exactly one source");
+  EXPECT_EQ(error_of("board x\nsource a\nsource b\n"),
+            "b.board:2: two sources: say which hand this one is (hand=left or hand=right)");
+  EXPECT_EQ(error_of("board x\nsource a hand=left\nsource b\n"),
+            "b.board:3: two sources: say which hand this one is (hand=left or hand=right)");
+  EXPECT_EQ(error_of("board x\nsource a hand=left\nsource b hand=left\n"),
+            "b.board:3: both sources are the left hand");
+  EXPECT_EQ(error_of("board x\nsource a hand=left\nsource b hand=right\nsource c hand=right\n"),
+            "b.board:4: a board has one source per hand, two at most");
+  EXPECT_EQ(error_of("board x\nsource a hand=both\n"),
+            "b.board:2: source a: hand=both is not left or right");
   EXPECT_EQ(error_of("board x\nsource a rate\n"), "b.board:2: expected key=value, got 'rate'");
   EXPECT_EQ(error_of("board x\nsource a k=1 k=2\n"), "b.board:2: option k= given twice");
   EXPECT_EQ(error_of("board x\nadc pinky channel=0\nsource a\n"),

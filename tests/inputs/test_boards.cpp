@@ -37,11 +37,17 @@ TEST(Boards, EveryBoardFileIsAccepted) {
     SCOPED_TRACE(f.path().string());
     Board b = load_board(f.path().string());
     EXPECT_FALSE(b.description.empty());
-    const BoardEntry& src = b.source();
-    if (kOtherSources.count(src.type)) continue;
-    auto s = make_input_source(b);
-    ASSERT_TRUE(s) << src.where() << ": " << src.type << " not built";
-    EXPECT_FALSE(s->describe().empty());
+    bool other = false;
+    for (const BoardEntry* src : b.sources()) {  // one per hand
+      if (kOtherSources.count(src->type)) {
+        other = true;
+        continue;
+      }
+      auto s = make_input_source(b, *src);
+      ASSERT_TRUE(s) << src->where() << ": " << src->type << " not built";
+      EXPECT_FALSE(s->describe().empty());
+    }
+    if (other) continue;
     for (const auto& e : b.entries) {
       if (e.keyword == "sink" || e.keyword == "set") continue;  // the outputs' and the bridge's
       EXPECT_TRUE(check_input_entry(b, e)) << e.where() << ": " << e.keyword << " " << e.type;
@@ -77,6 +83,11 @@ TEST(Boards, BadEntriesNameTheLineAndTheReason) {
        "bad.board:3: source 5dt-usb-hidraw: product=0x10000 is out of range 0..65535"},
       {"source 5dt-usb-libusb vendor=five\n",
        "bad.board:3: source 5dt-usb-libusb: vendor=five is not an integer"},
+      {"source 5dt-usb-hidraw hand=right product=0x0011\n",
+       "bad.board:3: source 5dt-usb-hidraw: product=0x0011 is a left-hand glove, not right"},
+      {"source 5dt-usb-libusb left_order=sideways\n",
+       "bad.board:3: source 5dt-usb-libusb: left_order=sideways is not little-first or "
+       "thumb-first"},
       {"source 5dt-usb-hidraw silence_ms=0\n",
        "bad.board:3: source 5dt-usb-hidraw: silence_ms=0 is out of range 1..600000"},
       {"source 5dt-serial device=/dev/ttyUSB0\n", "bad.board:3: source 5dt-serial: missing model="},

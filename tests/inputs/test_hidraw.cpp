@@ -188,3 +188,38 @@ TEST(HidrawSource, NodeThatNeverReportsIsNotALoss) {
   rig.tree.send("hidraw0", make_usb_report({3, 3, 3, 3, 3}));
   ASSERT_EQ(rig.src->read(f, 50), ReadResult::frame);  // reopened and reading
 }
+
+TEST(HidrawSource, TwoGlovesEachSourceFindsItsOwnHand) {
+  // hand= on a source: the product id's bit 0 picks the glove, so a two-glove
+  // board's sources never both open the first 5DT node; a left glove's words
+  // are read little first when the board says so (left_order=little-first).
+  TempDir dir;
+  FakeHidrawTree tree(dir.path());
+  ManualClock clock;
+  tree.plug("hidraw1", 0x5D70, 0x0011, "5DT left");
+  auto make = [&](glovebridge::core::Hand hand, bool little_first) {
+    HidrawLinkOptions o;
+    o.hand = hand;
+    o.sysfs_root = tree.sysfs_root();
+    o.dev_root = tree.dev_root();
+    UsbSourceOptions so;
+    so.retry_ms = 100;
+    so.left_little_first = little_first;
+    return std::make_unique<UsbGloveSource>(std::make_unique<HidrawLink>(o), so, &clock);
+  };
+  auto right = make(glovebridge::core::Hand::right, false);
+  auto left = make(glovebridge::core::Hand::left, true);
+  RawFrame f;
+  EXPECT_EQ(right->read(f, 0), ReadResult::timeout) << "the right source took the left glove";
+  EXPECT_NE(right->why_no_glove().find("no right-hand 5DT glove"), std::string::npos)
+      << right->why_no_glove();
+  tree.send("hidraw1", make_usb_report({500, 400, 300, 200, 100}));  // little first
+  ASSERT_EQ(left->read(f, 100), ReadResult::frame);
+  EXPECT_EQ(f.counts, (std::array<std::uint16_t, 5>{100, 200, 300, 400, 500}));
+  tree.plug("hidraw2", 0x5D70, 0x0010, "5DT right");
+  clock.advance_us(150000);
+  tree.send("hidraw2", make_usb_report({1, 2, 3, 4, 5}));
+  ASSERT_EQ(right->read(f, 100), ReadResult::frame);
+  EXPECT_EQ(f.counts, (std::array<std::uint16_t, 5>{1, 2, 3, 4, 5}));  // a right glove: as sent
+  EXPECT_NE(right->describe().find("hidraw2"), std::string::npos);
+}

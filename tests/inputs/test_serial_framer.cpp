@@ -313,3 +313,46 @@ TEST(SerialFramer, RandomGarbageWithHeaderBytesLosesLittleAndNeverStalls) {
   EXPECT_GT(fr.stats().resyncs, 0u);
   EXPECT_GT(fr.stats().checksum_failures, 0u);
 }
+
+TEST(SerialFramer, ALeftDg5sFingersComeLittleFirst) {
+  // A left wired DG5 sends little..thumb; once the glove is known to be a left
+  // one (its info block, or the board's hand=), the frame is thumb..little.
+  const Bytes left_packet = dg5({250, 200, 100, 50, 10});  // little first
+  PacketLayout l = *find_layout("dg5");
+  l.detect_checksum = false;
+  ASSERT_TRUE(l.left_little_first);
+  SerialFramer fr(l);
+  fr.set_left_glove(true);
+  auto got = frame_all(fr, left_packet, 3);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].counts,
+            (std::array<std::uint16_t, 5>{s12(10), s12(50), s12(100), s12(200), s12(250)}));
+  fr.set_left_glove(false);  // a right glove: the bytes are thumb first
+  got = frame_all(fr, left_packet, 9);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].counts[0], s12(250));
+  // left_order=thumb-first: a board that says its left glove is not reversed.
+  l.left_little_first = false;
+  SerialFramer as_is(l);
+  as_is.set_left_glove(true);
+  got = frame_all(as_is, left_packet, 9);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].counts[0], s12(250));
+}
+
+TEST(SerialFramer, TheWirelessDg5SaysItsHandInEveryPacket) {
+  PacketLayout l = *find_layout("dg5-wireless");
+  l.detect_checksum = false;
+  SerialFramer fr(l);  // no set_left_glove: the capability byte decides
+  Bytes right = dg5({10, 50, 100, 200, 250});
+  right.push_back(0x01);
+  Bytes left = dg5({250, 200, 100, 50, 10});
+  left.push_back(0x40);
+  Bytes stream = right;
+  stream.insert(stream.end(), left.begin(), left.end());
+  const auto got = frame_all(fr, stream, 4);
+  ASSERT_EQ(got.size(), 2u);
+  const std::array<std::uint16_t, 5> want{s12(10), s12(50), s12(100), s12(200), s12(250)};
+  EXPECT_EQ(got[0].counts, want);
+  EXPECT_EQ(got[1].counts, want);
+}

@@ -22,7 +22,7 @@ add_test(NAME outputs.can_dbc_canmatrix
 find_program(LOG2ASC log2asc)
 if(LOG2ASC)
   add_test(NAME outputs.candump_log2asc
-           COMMAND sh -c "${LOG2ASC} -I dbc/classic.log vcan0 | grep -c ' Rx ' | grep -qx 480 && ${LOG2ASC} -I dbc/fd.log vcan0 | grep -c 'CANFD' | grep -qx 64"
+           COMMAND sh -c "${LOG2ASC} -I dbc/classic.log vcan0 | grep -c ' Rx ' | grep -qx 960 && ${LOG2ASC} -I dbc/fd.log vcan0 | grep -c 'CANFD' | grep -qx 128"
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(outputs.candump_log2asc PROPERTIES DEPENDS outputs.can_dbc_canmatrix)
 endif()

@@ -57,8 +57,9 @@ def main():
         if abs(got - want) > tol:
             failures.append(f"{what}: decoded {got}, sent {want}")
 
-    # Classic: gather each pose's frames until its status frame (sent last).
-    pending, decoded = {}, []
+    # Classic: gather each pose's frames until its status frame (sent last),
+    # each hand apart: GB_* the right hand's messages, GBL_* the left's.
+    pending, decoded = {"GB_": {}, "GBL_": {}}, {"GB_": [], "GBL_": []}
     for can_id, fd, data in read_log(f"{work}/classic.log"):
         frame = db.frame_by_id(canmatrix.ArbitrationId(can_id))
         if frame is None or fd:
@@ -67,15 +68,17 @@ def main():
             sys.exit(f"classic log: 0x{can_id:X} has {len(data)} bytes, DBC says {frame.size}")
         values = {k: float(v.raw_value * v.signal.factor + v.signal.offset)
                   for k, v in frame.decode(data).items()}
-        pending.update(values)
-        if frame.name == "GB_Status":
-            decoded.append(pending)
-            pending = {}
-    if len(decoded) != len(poses):
-        sys.exit(f"classic: {len(decoded)} poses decoded, {len(poses)} sent")
+        hand = frame.name.split("_")[0] + "_"
+        pending[hand].update(values)
+        if frame.name == hand + "Status":
+            decoded[hand].append(pending[hand])
+            pending[hand] = {}
+    for hand, got_poses in decoded.items():
+        if len(got_poses) != len(poses):
+            sys.exit(f"classic {hand}*: {len(got_poses)} poses decoded, {len(poses)} sent")
     gestures_seen = set()
-    for got, want in zip(decoded, poses):
-        tag = f"classic seq {want['seq']}"
+    for hand, got, want in [(h, g, w) for h in decoded for g, w in zip(decoded[h], poses)]:
+        tag = f"classic {hand}* seq {want['seq']}"
         check_gestures(check, tag, got, want)
         check(f"{tag} GestureSeq8", got["GestureSeq8"], want["seq"] & 0xFF, 0)
         gestures_seen.add((want["gesture"], want["buttons"]))
@@ -93,15 +96,20 @@ def main():
             check(f"{tag} Ratio{m}", got[f"Ratio{m}"], r, 0.0026)
 
     fd_frames = read_log(f"{work}/fd.log")
-    if len(fd_frames) != len(poses):
-        sys.exit(f"fd: {len(fd_frames)} frames, {len(poses)} poses sent")
-    for (can_id, fd, data), want in zip(fd_frames, poses):
+    if len(fd_frames) != 2 * len(poses):
+        sys.exit(f"fd: {len(fd_frames)} frames, {len(poses)} poses sent for each hand")
+    # Right, then left, for each pose.
+    for k, (can_id, fd, data) in enumerate(fd_frames):
+        want = poses[k // 2]
         frame = db.frame_by_id(canmatrix.ArbitrationId(can_id))
         if frame is None or not fd or not frame.is_fd or len(data) != frame.size:
             sys.exit(f"fd log: 0x{can_id:X} does not match an FD frame of the DBC")
+        hand = "GB_" if k % 2 == 0 else "GBL_"
+        if frame.name != hand + "PoseFD":
+            sys.exit(f"fd log: 0x{can_id:X} is {frame.name}, expected {hand}PoseFD")
         got = {k: float(v.raw_value * v.signal.factor + v.signal.offset)
                for k, v in frame.decode(data).items()}
-        tag = f"fd seq {want['seq']}"
+        tag = f"fd {hand}* seq {want['seq']}"
         check_gestures(check, tag, got, want)
         check(f"{tag} Seq", got["Seq"], want["seq"] & 0xFFFF, 0)
         check(f"{tag} MotionCount", got["MotionCount"], want["motion_count"], 0)
@@ -117,7 +125,8 @@ def main():
     if failures:
         print("\n".join(failures[:40]))
         sys.exit(f"{len(failures)} signal mismatches")
-    print(f"ok: {len(poses)} classic and {len(poses)} FD poses decoded with the DBC match what was sent")
+    print(f"ok: {len(poses)} classic and {len(poses)} FD poses of each hand decoded with the DBC "
+          "match what was sent")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,8 @@
 // Writes what the CAN sink puts on the bus, for the DBC check: the real CanSink
-// with its candump-log port (classic and FD layouts, default base 0x300), plus
-// the poses it was given as JSON lines, one file each. Usage:
+// with its candump-log port (classic and FD layouts, default bases: 0x300 for
+// the right hand, 0x310 for the left), each pose sent for the right hand and
+// then for the left (as a two-glove board does), plus the poses it was given
+// as JSON lines, one file each. Usage:
 //   outputs_can_dbc_gen DIR     -> DIR/classic.log DIR/fd.log DIR/poses.jsonl
 #include <cstdio>
 #include <memory>
@@ -27,10 +29,13 @@ int main(int argc, char** argv) {
     layout.fd = std::string(name) == "fd";
     CanSink sink(make_candump_log_port(path, "vcan0", clock), layout, clock);
     for (std::uint32_t n = 0; n < 64; ++n) {
-      sink.publish(testing::make_pose(n, 1 + static_cast<int>(n % 8)));
+      Pose p = testing::make_pose(n, 1 + static_cast<int>(n % 8));
+      sink.publish(p);
+      p.hand = glovebridge::core::Hand::left;
+      sink.publish(p);
       clock.advance_us(10000);
     }
-    if (sink.stats().sent != 64) {
+    if (sink.stats().sent != 128) {
       std::fprintf(stderr, "%s: only %llu poses written\n", name,
                    static_cast<unsigned long long>(sink.stats().sent));
       return 1;

@@ -148,6 +148,34 @@ TEST(CanCodec, MalformedFramesAreSkippedAndCounted) {
   EXPECT_EQ(dec.stats().foreign, 1u);
 }
 
+TEST(CanCodec, EachHandHasItsOwnBase) {
+  can::Layout l;  // right 0x300, left 0x310
+  can::Decoder right(l), left(l, core::Hand::left);
+  for (std::uint32_t n = 0; n < 50; ++n) {
+    Pose p = testing::make_pose(n, 1 + static_cast<int>(n % 8));
+    p.hand = n % 2 ? core::Hand::left : core::Hand::right;
+    const auto fs = can::encode_pose(p, l);
+    const std::uint32_t base = n % 2 ? 0x310u : 0x300u;
+    for (int k = 0; k < fs.count; ++k) {
+      EXPECT_GE(fs.frames[static_cast<std::size_t>(k)].id, base);
+      EXPECT_LT(fs.frames[static_cast<std::size_t>(k)].id, base + can::kIdSpan);
+    }
+    const auto mine = feed_all(n % 2 ? left : right, fs);
+    ASSERT_TRUE(mine.has_value()) << n;
+    EXPECT_EQ(mine->hand, p.hand);
+    expect_same(*mine, p);
+    EXPECT_FALSE(feed_all(n % 2 ? right : left, fs).has_value()) << "the other hand's decoder";
+  }
+  EXPECT_EQ(right.stats().poses, 25u);
+  EXPECT_EQ(left.stats().poses, 25u);
+  EXPECT_GT(right.stats().foreign, 0u);
+  can::Layout overlap;
+  overlap.left_base_id = 0x308;  // 0x308..0x310 overlaps 0x300..0x308
+  EXPECT_THROW(can::check_layout(overlap), std::invalid_argument);
+  overlap.left_base_id = 0x309;
+  EXPECT_NO_THROW(can::check_layout(overlap));
+}
+
 TEST(CanCodec, LayoutMustFitTheIdWidth) {
   EXPECT_THROW(can::check_layout({0x7F8, false, false, false}), std::invalid_argument);
   EXPECT_NO_THROW(can::check_layout({0x7F7, false, false, false}));

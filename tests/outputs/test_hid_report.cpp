@@ -119,6 +119,56 @@ TEST(HidDescriptor, ReportSizesMatchTheEncoder) {
   EXPECT_EQ(bits[hid::kPoseReportId] % 8, 0u);
 }
 
+TEST(HidDescriptor, TwoGlovesHaveTheirOwnReportIds) {
+  // Right 1 and 2, left 3 and 4: the same layouts, so each hand's reports have
+  // the encoder's sizes; the one-glove descriptor is the two-glove one's start.
+  for (const auto hands : {hid::kLeftHand, hid::kBothHands}) {
+    int errors = 0;
+    const auto fields = walk(hid::report_descriptor(hands), errors);
+    EXPECT_EQ(errors, 0);
+    std::map<std::uint32_t, std::uint32_t> bits;
+    for (const auto& f : fields) bits[f.report_id] += f.report_size * f.report_count;
+    ASSERT_EQ(bits.size(), hands == hid::kBothHands ? 4u : 2u);
+    for (const auto hand : {core::Hand::right, core::Hand::left}) {
+      if ((hands & core::hand_bit(hand)) == 0) continue;
+      EXPECT_EQ(bits[hid::pose_report_id(hand)] / 8 + 1, hid::kPoseReportSize);
+      EXPECT_EQ(bits[hid::curl_report_id(hand)] / 8 + 1, hid::kCurlReportSize);
+      EXPECT_EQ(hid::report_size(hid::pose_report_id(hand)), hid::kPoseReportSize);
+      EXPECT_EQ(hid::report_size(hid::curl_report_id(hand)), hid::kCurlReportSize);
+    }
+  }
+  EXPECT_EQ(hid::pose_report_id(core::Hand::left), 3);
+  EXPECT_EQ(hid::curl_report_id(core::Hand::left), 4);
+  const auto one = hid::report_descriptor(), both = hid::report_descriptor(hid::kBothHands);
+  ASSERT_EQ(both.size(), 2 * one.size());
+  EXPECT_TRUE(std::equal(one.begin(), one.end(), both.begin()));
+  EXPECT_FALSE(hid::compare_descriptor(both, hid::kBothHands).has_value());
+  EXPECT_TRUE(hid::compare_descriptor(one, hid::kBothHands).has_value());
+  EXPECT_EQ(hid::report_size(5), 0u);
+}
+
+TEST(HidReport, ALeftPoseGoesInTheLeftHandsReports) {
+  Pose p = testing::make_pose(7);
+  p.hand = core::Hand::left;
+  const auto pose = hid::encode_pose_report(p);
+  const auto curl = hid::encode_curl_report(p);
+  EXPECT_EQ(pose[0], 3);
+  EXPECT_EQ(curl[0], 4);
+  const auto d = hid::decode_report(pose);
+  ASSERT_TRUE(std::holds_alternative<hid::DecodedPose>(d));
+  EXPECT_EQ(std::get<hid::DecodedPose>(d).hand, core::Hand::left);
+  EXPECT_EQ(std::get<hid::DecodedPose>(d).seq, 7);
+  const auto c = hid::decode_report(curl);
+  ASSERT_TRUE(std::holds_alternative<hid::DecodedCurl>(c));
+  EXPECT_EQ(std::get<hid::DecodedCurl>(c).hand, core::Hand::left);
+  // The same bytes after the id as the right hand's reports.
+  p.hand = core::Hand::right;
+  const auto right = hid::encode_pose_report(p);
+  EXPECT_TRUE(std::equal(right.begin() + 1, right.end(), pose.begin() + 1));
+  const auto rd = hid::decode_report(right);
+  EXPECT_EQ(std::get<hid::DecodedPose>(rd).hand, core::Hand::right);
+}
+
 TEST(HidDescriptor, AnglesAreCentidegreesOnTheVendorPage) {
   int errors = 0;
   const auto fields = walk(hid::report_descriptor(), errors);

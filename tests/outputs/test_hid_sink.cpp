@@ -93,6 +93,37 @@ TEST(HidSink, BusyPortKeepsOnlyTheNewestPoseAndCountsTheRest) {
   for (std::size_t i = 1; i < all.size(); ++i) EXPECT_GT(all[i].seq, all[i - 1].seq);
 }
 
+TEST(HidSink, TwoHandsOnABusyPortNeitherReplacesTheOther) {
+  // Both gloves' poses to one node: while the host is slow, each hand keeps its
+  // own newest pose, and once there is room both go (left as reports 3 and 4).
+  Pair pair;
+  ManualClock clock;
+  HidSink sink(make_fd_report_port(pair.writer, "socketpair"), clock);
+  const std::uint32_t total = 400;
+  for (std::uint32_t n = 0; n < total; ++n) {
+    Pose p = testing::make_pose(n);
+    p.hand = n % 2 ? core::Hand::left : core::Hand::right;
+    sink.publish(p);
+  }
+  EXPECT_GT(sink.counters().busy, 0u) << "the socketpair never filled: the test proves nothing";
+  auto all = poses_in(pair.drain());
+  for (int i = 0; i < 4 && sink.pending(); ++i) {
+    sink.poll();
+    const auto more = poses_in(pair.drain());
+    all.insert(all.end(), more.begin(), more.end());
+  }
+  EXPECT_FALSE(sink.pending());
+  std::vector<hid::DecodedPose> right, left;
+  for (const auto& p : all) (p.hand == core::Hand::left ? left : right).push_back(p);
+  ASSERT_FALSE(right.empty());
+  ASSERT_FALSE(left.empty());
+  EXPECT_EQ(right.back().seq, total - 2) << "the right hand's newest pose must have waited";
+  EXPECT_EQ(left.back().seq, total - 1) << "the left hand's newest pose must have waited";
+  for (const auto& p : left) EXPECT_EQ(p.seq % 2, 1u);
+  for (const auto& p : right) EXPECT_EQ(p.seq % 2, 0u);
+  EXPECT_EQ(sink.stats().sent + sink.stats().dropped, total);
+}
+
 TEST(HidSink, WaitsQuietlyWithoutAHostAndResumes) {
   Pair pair;
   ManualClock clock;

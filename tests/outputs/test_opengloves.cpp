@@ -131,9 +131,10 @@ BoardEntry sink_line(const std::string& line) {
 }
 
 TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
+  // The left port of a two-glove board: it takes the left hand's poses only.
   const std::string link = ::testing::TempDir() + "/og-" + std::to_string(::getpid());
   auto sink = make_output_sink(sink_line("opengloves pty=yes pace=no hand=left link=" + link),
-                               factory_clock());
+                               factory_clock(), core::kBothHands);
   ASSERT_NE(sink, nullptr);
   const int fd = ::open(link.c_str(), O_RDWR | O_NOCTTY);
   ASSERT_GE(fd, 0) << "cannot open the pty through " << link;
@@ -143,7 +144,10 @@ TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
   EXPECT_EQ(t.c_lflag & ICANON, 0u) << "the line must be raw";
 
   for (std::uint32_t n = 0; n < 20; ++n) {
-    const Pose p = testing::make_pose(n);
+    Pose right = testing::make_pose(1000 + n);
+    sink->publish(right);  // the other hand's: not for this port
+    Pose p = testing::make_pose(n);
+    p.hand = core::Hand::left;
     sink->publish(p);
     const std::string line = read_line(fd);
     EXPECT_EQ(line, opengloves::encode_line(p, true));
@@ -349,6 +353,16 @@ TEST(OutputFactory, UnknownTypesAndBadOptions) {
   };
   EXPECT_EQ(msg("opengloves pty=yes hand=middle"),
             "test.board:3: sink opengloves: hand=middle is not left or right");
+  EXPECT_EQ(msg("opengloves pty=yes hand=left"),
+            "test.board:3: sink opengloves: hand=left: the board has no left glove");
+  try {
+    make_output_sink(sink_line("opengloves pty=yes"), factory_clock(), core::kBothHands);
+    ADD_FAILURE() << "a two-glove port without hand= was taken";
+  } catch (const BoardError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "test.board:3: sink opengloves: two gloves: say which hand this port serves "
+              "(hand=left or hand=right; one port each)");
+  }
   EXPECT_EQ(msg("opengloves"),
             "test.board:3: sink opengloves: give exactly one of device= or pty=yes");
   EXPECT_EQ(msg("opengloves pty=yes legacy=maybe"),

@@ -161,6 +161,8 @@ double BoardEntry::get_double(const std::string& key, double fallback, double mi
 
 void BoardEntry::check_keys(const std::vector<std::string>& allowed) const {
   for (const auto& [k, v] : options) {
+    // `hand=` belongs to every source line; the board checks it (parse_board).
+    if (keyword == "source" && k == "hand") continue;
     if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
       refuse("unknown option " + k + "=");
   }
@@ -170,6 +172,12 @@ const BoardEntry& Board::source() const {
   for (const auto& e : entries)
     if (e.keyword == "source") return e;
   throw BoardError(file + ": no source line");
+}
+
+std::vector<const BoardEntry*> Board::sources() const { return all("source"); }
+
+core::Hand source_hand(const BoardEntry& source) {
+  return source.get_or("hand", "right") == "left" ? core::Hand::left : core::Hand::right;
 }
 
 std::vector<const BoardEntry*> Board::all(const std::string& keyword) const {
@@ -248,12 +256,27 @@ Board parse_board(const std::string& text, const std::string& file) {
         fail(file, line, "option " + key + "= given twice");
     }
     if (kw == "set" && e.options.empty()) fail(file, line, "set: expected key=value");
-    if (kw == "source") ++sources;
-    if (sources > 1) fail(file, line, "a board has exactly one source");
+    if (kw == "source") {
+      ++sources;
+      if (sources > core::kMaxHands)
+        fail(file, line, "a board has one source per hand, two at most");
+      if (auto h = e.get("hand"); h && *h != "left" && *h != "right")
+        fail(file, line, "source " + e.type + ": hand=" + *h + " is not left or right");
+    }
     board.entries.push_back(std::move(e));
   }
   if (board.name.empty()) throw BoardError(file + ": empty board file (no 'board NAME' line)");
   if (sources == 0) throw BoardError(file + ": no 'source' line");
+  if (sources == 2) {
+    // Two gloves: each line says its hand, and they differ.
+    const auto two = board.sources();
+    for (const BoardEntry* s : two)
+      if (!s->get("hand"))
+        fail(file, s->line, "two sources: say which hand this one is (hand=left or hand=right)");
+    if (source_hand(*two[0]) == source_hand(*two[1]))
+      fail(file, two[1]->line,
+           std::string("both sources are the ") + core::hand_name(source_hand(*two[1])) + " hand");
+  }
   return board;
 }
 

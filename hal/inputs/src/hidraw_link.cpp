@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "glovebridge/hal/inputs/fivedt_usb.hpp"
 #include "glovebridge/hal/inputs/hidraw_lookup.hpp"
 
 namespace glovebridge::hal::inputs {
@@ -21,6 +22,18 @@ bool HidrawLink::open(std::string& why) {
   open_product_ = opt_.product;
   if (path.empty()) {
     auto nodes = find_hidraw(opt_.sysfs_root, opt_.dev_root, opt_.vendor, opt_.product);
+    if (opt_.hand) {
+      const bool left = *opt_.hand == core::Hand::left;
+      const std::size_t all = nodes.size();
+      std::erase_if(nodes, [&](const HidrawNode& n) {
+        return decode_product_id(n.product).left_hand != left;
+      });
+      if (nodes.empty() && all > 0) {
+        why = "no " + std::string(core::hand_name(*opt_.hand)) +
+              "-hand 5DT glove (only the other hand's is plugged in)";
+        return false;
+      }
+    }
     if (nodes.empty()) {
       why = "no hidraw node with vendor " + std::to_string(opt_.vendor) + " under " +
             opt_.sysfs_root + "/class/hidraw";

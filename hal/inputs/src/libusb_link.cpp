@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "glovebridge/hal/inputs/fivedt_usb.hpp"
+
 namespace glovebridge::hal::inputs {
 namespace {
 
@@ -69,6 +71,12 @@ bool LibusbLink::open(std::string& why) {
     libusb_device_descriptor d{};
     if (libusb_get_device_descriptor(list[i], &d) != 0) continue;
     if (d.idVendor != opt_.vendor || (opt_.product && d.idProduct != *opt_.product)) continue;
+    if (opt_.hand &&
+        (decode_product_id(d.idProduct).left_hand != (*opt_.hand == core::Hand::left))) {
+      why = "no " + std::string(core::hand_name(*opt_.hand)) + "-hand glove (" + hex4(d.idVendor) +
+            ":" + hex4(d.idProduct) + " is the other hand's)";
+      continue;
+    }
     int itf = -1;
     unsigned char ep = 0;
     if (!find_interrupt_in(list[i], itf, ep)) {

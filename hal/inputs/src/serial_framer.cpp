@@ -126,10 +126,13 @@ bool SerialFramer::next(RawFrame& out) {
       drop_byte();
       continue;
     }
+    const bool left = l.check_at && l.left_mark ? p[*l.check_at] == *l.left_mark : left_glove_;
+    const bool reversed = left && l.left_little_first;
     for (int f = 0; f < kFingers; ++f) {
       const std::size_t off = l.finger_offset[static_cast<std::size_t>(f)];
       const std::int64_t v = l.value_width == 1 ? p[off] : (std::int64_t{p[off]} << 8) | p[off + 1];
-      out.counts[static_cast<std::size_t>(f)] = scale_to_12bit(v, l.value_bits);
+      const int finger = reversed ? kFingers - 1 - f : f;  // field f holds this finger
+      out.counts[static_cast<std::size_t>(finger)] = scale_to_12bit(v, l.value_bits);
     }
     head_ += l.length;
     in_sync_ = true;

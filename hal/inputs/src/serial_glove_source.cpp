@@ -39,6 +39,7 @@ SerialGloveSource::SerialGloveSource(PacketLayout layout, SerialSourceOptions op
                                      const Clock* clock)
     : framer_(std::move(layout)), opt_(std::move(options)), clock_(clock ? clock : &own_clock_) {
   if (opt_.baud == 0) opt_.baud = framer_.layout().baud;
+  framer_.set_left_glove(opt_.hand == core::Hand::left);
   if (!is_standard_baud(opt_.baud))
     throw std::invalid_argument("unsupported baud rate " + std::to_string(opt_.baud));
 }
@@ -96,6 +97,7 @@ void SerialGloveSource::consume_handshake(const std::uint8_t* data, std::size_t 
       return;
     }
     ++counters_.handshakes;
+    framer_.set_left_glove(!info_->right_hand);  // the glove knows best
     send(opt_.poll_mode ? 'C' : 'D');
     state_ = State::streaming;
     state_since_us_ = now;
@@ -210,6 +212,17 @@ ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
     }
     if (now >= deadline) return ReadResult::timeout;
   }
+}
+
+std::string SerialGloveSource::notice() const {
+  std::string n = framer_.checksum_note();
+  if (info_ && opt_.hand && (*opt_.hand == core::Hand::left) == info_->right_hand) {
+    if (!n.empty()) n += "; ";
+    n += std::string("the board says hand=") + core::hand_name(*opt_.hand) +
+         " but the glove says it is a " + (info_->right_hand ? "right" : "left") +
+         " glove: its fingers are read as the glove says";
+  }
+  return n;
 }
 
 SourceStats SerialGloveSource::stats() const {

@@ -23,6 +23,7 @@ std::vector<PacketLayout> make_table() {
     l.detect_checksum = true;
     l.pad_after = 0x55;
     l.command_protocol = true;
+    l.left_little_first = true;  // per the 5DT glove's description (issue 14); unverified
     t.push_back(l);
   }
   {
@@ -43,6 +44,8 @@ std::vector<PacketLayout> make_table() {
     l.detect_checksum = true;
     l.check_at = 9;
     l.check_values = {0x01, 0x40};
+    l.left_little_first = true;  // as the wired DG5; unverified
+    l.left_mark = 0x40;
     t.push_back(l);
   }
   {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "glovebridge/core/hand.hpp"
+#include "glovebridge/hal/inputs/fivedt_usb.hpp"
 #include "glovebridge/hal/inputs/hidraw_link.hpp"
 #include "glovebridge/hal/inputs/libusb_link.hpp"
 #include "glovebridge/hal/inputs/serial_glove_source.hpp"
@@ -31,6 +32,21 @@ std::string board_path(const BoardEntry& e, const std::string& p) {
   return (fs::path(e.file).parent_path() / p).lexically_normal().string();
 }
 
+// The board's hand= (not said: nullopt).
+std::optional<core::Hand> said_hand(const BoardEntry& e) {
+  if (!e.get("hand")) return std::nullopt;
+  return source_hand(e);
+}
+
+// left_order=little-first|thumb-first: how a left glove's fingers come.
+bool left_little_first(const BoardEntry& e, bool fallback) {
+  const auto v = e.get("left_order");
+  if (!v) return fallback;
+  if (*v == "little-first") return true;
+  if (*v == "thumb-first") return false;
+  e.refuse("left_order=" + *v + " is not little-first or thumb-first");
+}
+
 const std::vector<std::string> kSerialLayoutKeys = {
     "header", "length", "fields", "width", "bits", "checksum", "checksum_at", "checksum_range"};
 
@@ -38,21 +54,33 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
   UsbSourceOptions so;
   so.silence_ms = positive_ms(e, "silence_ms", so.silence_ms);
   so.retry_ms = positive_ms(e, "retry_ms", so.retry_ms);
+  so.left_little_first = left_little_first(e, false);
+  // hand=: only that hand's gloves (the product id's bit 0), so the two sources
+  // of a two-glove board each find their own; a product= of the other hand is
+  // a contradiction.
+  const auto hand = said_hand(e);
+  const auto product = usb_id(e, "product");
+  if (hand && product && decode_product_id(*product).left_hand != (*hand == core::Hand::left))
+    e.refuse("product=" + e.require("product") + " is a " +
+             (decode_product_id(*product).left_hand ? "left" : "right") + "-hand glove, not " +
+             core::hand_name(*hand));
   if (hidraw) {
-    e.check_keys(
-        {"vendor", "product", "device", "sysfs", "dev", "silence_ms", "retry_ms", "realtime"});
+    e.check_keys({"vendor", "product", "device", "sysfs", "dev", "silence_ms", "retry_ms",
+                  "realtime", "left_order"});
     HidrawLinkOptions o;
     o.vendor = usb_id(e, "vendor").value_or(o.vendor);
-    o.product = usb_id(e, "product");
+    o.product = product;
+    o.hand = hand;
     o.device = board_path(e, e.get_or("device", ""));
     o.sysfs_root = board_path(e, e.get_or("sysfs", o.sysfs_root));
     o.dev_root = board_path(e, e.get_or("dev", o.dev_root));
     return std::make_unique<UsbGloveSource>(std::make_unique<HidrawLink>(o), so);
   }
-  e.check_keys({"vendor", "product", "silence_ms", "retry_ms", "realtime"});
+  e.check_keys({"vendor", "product", "silence_ms", "retry_ms", "realtime", "left_order"});
   LibusbLinkOptions o;
   o.vendor = usb_id(e, "vendor").value_or(o.vendor);
-  o.product = usb_id(e, "product");
+  o.product = product;
+  o.hand = hand;
   return std::make_unique<UsbGloveSource>(std::make_unique<LibusbLink>(o), so);
 }
 
@@ -73,8 +101,8 @@ std::unique_ptr<GloveSource> make_replay(const BoardEntry& e) {
 }
 
 std::unique_ptr<GloveSource> make_serial(const BoardEntry& e) {
-  std::vector<std::string> keys = {"model",      "device",   "baud",    "mode",
-                                   "silence_ms", "retry_ms", "realtime"};
+  std::vector<std::string> keys = {"model",      "device",   "baud",     "mode",
+                                   "silence_ms", "retry_ms", "realtime", "left_order"};
   keys.insert(keys.end(), kSerialLayoutKeys.begin(), kSerialLayoutKeys.end());
   e.check_keys(keys);
   PacketLayout layout = serial_layout_for(e);
@@ -89,6 +117,7 @@ std::unique_ptr<GloveSource> make_serial(const BoardEntry& e) {
   if (mode == "poll" && !layout.command_protocol)
     e.refuse("mode=poll needs a glove that takes commands (model=dg5)");
   o.poll_mode = mode == "poll";
+  o.hand = said_hand(e);
   o.silence_ms = positive_ms(e, "silence_ms", o.silence_ms);
   o.retry_ms = positive_ms(e, "retry_ms", o.retry_ms);
   return std::make_unique<SerialGloveSource>(layout, o);
@@ -142,6 +171,7 @@ PacketLayout serial_layout_for(const BoardEntry& e) {
   }
   l.checksum_at =
       static_cast<std::size_t>(e.get_int("checksum_at", static_cast<long>(l.checksum_at), 0, 254));
+  l.left_little_first = left_little_first(e, l.left_little_first);
   if (e.get("checksum_range")) {
     // Bytes FROM..TO-1 of a packet of at most 255 bytes.
     const auto r = e.get_int_list("checksum_range", 0, 255, '-');

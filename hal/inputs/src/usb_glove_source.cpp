@@ -54,6 +54,11 @@ ReadResult UsbGloveSource::read(RawFrame& out, int timeout_ms) {
       }
       if (decode_usb_report(std::span<const std::uint8_t>(buf, len), out) == ReportStatus::clamped)
         ++clamped_;
+      if (opt_.left_little_first) {
+        const auto pid = link_->open_product();
+        if (pid && decode_product_id(*pid).left_hand)
+          std::reverse(out.counts.begin(), out.counts.end());
+      }
       out.t_us = t;
       last_report_us_ = t;
       reported_ = true;

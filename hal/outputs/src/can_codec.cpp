@@ -20,9 +20,9 @@ std::uint8_t curl_byte(float c) {
       wire::saturate_round(c * wire::kRatioByteScale, 0, wire::kRatioByteScale, ignored));
 }
 
-CanFrame make_frame(const Layout& l, std::uint32_t offset, int len) {
+CanFrame make_frame(const Layout& l, core::Hand hand, std::uint32_t offset, int len) {
   CanFrame f;
-  f.id = l.base_id + offset;
+  f.id = base_of(l, hand) + offset;
   f.extended = l.extended;
   f.fd = l.fd;
   f.brs = l.fd && l.brs;
@@ -58,15 +58,23 @@ int get_gestures(const std::uint8_t* d, DecodedPose& p) {
 
 void check_layout(const Layout& l) {
   const std::uint32_t max_id = l.extended ? 0x1FFFFFFFu : 0x7FFu;
-  if (l.base_id > max_id - (kIdSpan - 1)) {
-    throw std::invalid_argument("CAN base id 0x" +
-                                [&] {
-                                  char buf[16];
-                                  std::snprintf(buf, sizeof buf, "%X", l.base_id);
-                                  return std::string(buf);
-                                }() +
-                                " leaves no room for its 9 ids in " + (l.extended ? "29" : "11") +
-                                " bits");
+  auto hex = [](std::uint32_t v) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "0x%X", v);
+    return std::string(buf);
+  };
+  for (const std::uint32_t base : {l.base_id, l.left_base_id}) {
+    if (base > max_id - (kIdSpan - 1)) {
+      throw std::invalid_argument("CAN base id " + hex(base) + " leaves no room for its 9 ids in " +
+                                  (l.extended ? "29" : "11") + " bits");
+    }
+  }
+  const std::uint32_t gap =
+      l.base_id > l.left_base_id ? l.base_id - l.left_base_id : l.left_base_id - l.base_id;
+  if (gap < kIdSpan) {
+    throw std::invalid_argument("the right hand's ids (base " + hex(l.base_id) +
+                                ") and the left hand's (left_base " + hex(l.left_base_id) +
+                                ") overlap: they need 9 ids each");
   }
 }
 
@@ -93,7 +101,7 @@ FrameSet encode_pose(const Pose& pose, const Layout& l) {
   const auto status = static_cast<std::uint8_t>(pose.status | (clamped ? kStatusClamped : 0));
 
   if (l.fd) {
-    CanFrame f = make_frame(l, kFdPoseOffset, kFdPoseLength);
+    CanFrame f = make_frame(l, pose.hand, kFdPoseOffset, kFdPoseLength);
     for (int j = 0; j < kJoints; ++j) {
       wire::put_le16(f.data, 2 * static_cast<std::size_t>(j),
                      static_cast<std::uint16_t>(cd[static_cast<std::size_t>(j)]));
@@ -112,7 +120,7 @@ FrameSet encode_pose(const Pose& pose, const Layout& l) {
   }
 
   for (int k = 0; k < kFingers; ++k) {
-    CanFrame f = make_frame(l, kFingerOffset + static_cast<std::uint32_t>(k), 8);
+    CanFrame f = make_frame(l, pose.hand, kFingerOffset + static_cast<std::uint32_t>(k), 8);
     for (int j = 0; j < 3; ++j) {
       wire::put_le16(f.data, 2 * static_cast<std::size_t>(j),
                      static_cast<std::uint16_t>(cd[static_cast<std::size_t>(3 * k + j)]));
@@ -122,17 +130,17 @@ FrameSet encode_pose(const Pose& pose, const Layout& l) {
     out.frames[static_cast<std::size_t>(out.count++)] = f;
   }
   if (count > 4) {
-    CanFrame f = make_frame(l, kMixOffset, 8);
+    CanFrame f = make_frame(l, pose.hand, kMixOffset, 8);
     for (int m = 0; m < 4; ++m)
       f.data[static_cast<std::size_t>(m)] = ratio[4 + static_cast<std::size_t>(m)];
     f.data[7] = seq8;
     out.frames[static_cast<std::size_t>(out.count++)] = f;
   }
-  CanFrame g = make_frame(l, kGestureOffset, 8);
+  CanFrame g = make_frame(l, pose.hand, kGestureOffset, 8);
   put_gestures(pose, g.data.data());
   g.data[7] = seq8;
   out.frames[static_cast<std::size_t>(out.count++)] = g;
-  CanFrame s = make_frame(l, kStatusOffset, 8);
+  CanFrame s = make_frame(l, pose.hand, kStatusOffset, 8);
   wire::put_le16(s.data, 0, seq16);
   s.data[2] = status;
   s.data[3] = static_cast<std::uint8_t>(count);
@@ -148,12 +156,11 @@ std::optional<DecodedPose> Decoder::feed(const CanFrame& f, std::string* error) 
     if (error != nullptr) *error = "byte " + std::to_string(offset) + ": " + why;
     return std::nullopt;
   };
-  if (f.extended != layout_.extended || f.id < layout_.base_id ||
-      f.id >= layout_.base_id + kIdSpan) {
+  if (f.extended != layout_.extended || f.id < base_ || f.id >= base_ + kIdSpan) {
     ++stats_.foreign;
     return std::nullopt;
   }
-  const std::uint32_t off = f.id - layout_.base_id;
+  const std::uint32_t off = f.id - base_;
   const std::span<const std::uint8_t> d(f.data.data(), f.len);
   auto angle = [&](std::size_t at, std::int16_t& out) {
     out = static_cast<std::int16_t>(wire::get_le16(d, at));
@@ -172,6 +179,7 @@ std::optional<DecodedPose> Decoder::feed(const CanFrame& f, std::string* error) 
                             std::to_string(kFdPoseLength));
     }
     DecodedPose p;
+    p.hand = hand_;
     p.fd = true;
     for (int j = 0; j < kJoints; ++j) {
       std::int16_t cd = 0;
@@ -223,6 +231,7 @@ std::optional<DecodedPose> Decoder::feed(const CanFrame& f, std::string* error) 
   }
   // The status frame closes a pose.
   DecodedPose p;
+  p.hand = hand_;
   p.seq = wire::get_le16(d, 0);
   p.status = d[2];
   p.motion_count = d[3];

@@ -36,9 +36,10 @@ bool CanSink::reopen_due() {
 }
 
 void CanSink::publish(const Pose& pose) {
-  if (pending_frames() > 0) ++stats_.dropped;
-  pending_ = can::encode_pose(pose, layout_);
-  next_ = 0;
+  Slot& s = slot_[static_cast<int>(pose.hand)];
+  if (s.pending.count - s.next > 0) ++stats_.dropped;
+  s.pending = can::encode_pose(pose, layout_);
+  s.next = 0;
   flush();
 }
 
@@ -48,40 +49,49 @@ void CanSink::poll() {
 
 void CanSink::flush() {
   if (state_ == CanLinkState::gone && !reopen_due()) return;
-  while (pending_frames() > 0) {
-    const int rc = port_->send(pending_.frames[static_cast<std::size_t>(next_)]);
+  for (int k = 0; k < core::kMaxHands; ++k) {
+    Slot& s = slot_[next_hand_];
+    if (s.next < s.pending.count && !flush_slot(s)) return;  // this hand goes first next time
+    next_hand_ = (next_hand_ + 1) % core::kMaxHands;
+  }
+}
+
+bool CanSink::flush_slot(Slot& s) {
+  while (s.next < s.pending.count) {
+    const int rc = port_->send(s.pending.frames[static_cast<std::size_t>(s.next)]);
     if (rc == 0) {
       state_ = CanLinkState::up;
       ++counters_.frames;
-      if (++next_ == pending_.count) ++stats_.sent;
+      if (++s.next == s.pending.count) ++stats_.sent;
       continue;
     }
     counters_.last_error = rc;
     if (rc == ENOBUFS || rc == EAGAIN) {
       ++counters_.queue_full;
-      return;
+      return false;
     }
     if (rc == ENETDOWN) {
       if (state_ != CanLinkState::down) ++counters_.link_down;
       state_ = CanLinkState::down;
-      return;
+      return false;
     }
     if (rc == ENODEV || rc == ENXIO || rc == EBADF) {
       ++stats_.errors;
       mark_gone(rc);
-      return;
+      return false;
     }
     ++stats_.errors;
-    next_ = pending_.count;  // lose this pose: retrying would fail the same way
-    return;
+    s.next = s.pending.count;  // lose this pose: retrying would fail the same way
+    return true;
   }
+  return true;
 }
 
 std::string CanSink::describe() const {
   std::string s = "can -> " + port_->describe();
-  char base[32];
-  std::snprintf(base, sizeof base, " base 0x%X%s%s", layout_.base_id,
-                layout_.extended ? " extended" : "", layout_.fd ? " fd" : "");
+  char base[64];
+  std::snprintf(base, sizeof base, " base 0x%X (left 0x%X)%s%s", layout_.base_id,
+                layout_.left_base_id, layout_.extended ? " extended" : "", layout_.fd ? " fd" : "");
   s += base;
   switch (state_) {
     case CanLinkState::up:

@@ -88,12 +88,39 @@ constexpr std::uint8_t kDescriptor[] = {
     0xC0,              // End Collection
 };
 
+constexpr std::size_t kOneHand = sizeof kDescriptor;
+
+// One hand's collections with that hand's report ids (each Report ID item,
+// 0x85 NN, of the template moved by the left hand's offset).
+void put_hand(std::uint8_t* out, core::Hand hand) {
+  for (std::size_t i = 0; i < kOneHand; ++i) out[i] = kDescriptor[i];
+  if (hand == core::Hand::right) return;
+  for (std::size_t i = 0; i + 1 < kOneHand; ++i)
+    if (kDescriptor[i] == 0x85)
+      out[i + 1] = static_cast<std::uint8_t>(out[i + 1] + kLeftHandIdOffset);
+}
+
+struct Descriptors {
+  std::uint8_t left[kOneHand];
+  std::uint8_t both[2 * kOneHand];
+  Descriptors() {
+    put_hand(left, core::Hand::left);
+    put_hand(both, core::Hand::right);
+    put_hand(both + kOneHand, core::Hand::left);
+  }
+};
+
 }  // namespace
 
-std::span<const std::uint8_t> report_descriptor() { return kDescriptor; }
+std::span<const std::uint8_t> report_descriptor(HandMask hands) {
+  static const Descriptors d;
+  if (hands == kBothHands) return d.both;
+  if (hands == kLeftHand) return d.left;
+  return kDescriptor;
+}
 
-std::optional<std::string> compare_descriptor(std::span<const std::uint8_t> got) {
-  const auto want = report_descriptor();
+std::optional<std::string> compare_descriptor(std::span<const std::uint8_t> got, HandMask hands) {
+  const auto want = report_descriptor(hands);
   const std::size_t n = got.size() < want.size() ? got.size() : want.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (got[i] != want[i]) {
@@ -113,8 +140,10 @@ std::optional<std::string> compare_descriptor(std::span<const std::uint8_t> got)
 std::size_t report_size(std::uint8_t report_id) {
   switch (report_id) {
     case kPoseReportId:
+    case kPoseReportId + kLeftHandIdOffset:
       return kPoseReportSize;
     case kCurlReportId:
+    case kCurlReportId + kLeftHandIdOffset:
       return kCurlReportSize;
     default:
       return 0;
@@ -142,7 +171,7 @@ int five_dt_number(std::uint16_t buttons) {
 PoseReport encode_pose_report(const Pose& pose) {
   PoseReport r{};
   bool clamped = false;
-  r[0] = kPoseReportId;
+  r[0] = pose_report_id(pose.hand);
   for (int j = 0; j < kJoints; ++j) {
     const auto cd = wire::to_centideg(pose.angle_deg[static_cast<std::size_t>(j)], clamped);
     wire::put_le16(r, kPoseAnglesAt + 2 * static_cast<std::size_t>(j),
@@ -165,7 +194,7 @@ PoseReport encode_pose_report(const Pose& pose) {
 
 CurlReport encode_curl_report(const Pose& pose) {
   CurlReport r{};
-  r[0] = kCurlReportId;
+  r[0] = curl_report_id(pose.hand);
   for (int f = 0; f < kFingers; ++f) {
     wire::put_le16(r, 1 + 2 * static_cast<std::size_t>(f), curl_to_int(finger_curl(pose, f)));
   }
@@ -183,8 +212,10 @@ Decoded decode_report(std::span<const std::uint8_t> report) {
                            std::to_string(report.size()) + " bytes, expected " +
                            std::to_string(want)};
   }
-  if (report[0] == kCurlReportId) {
+  const core::Hand hand = report[0] > kCurlReportId ? core::Hand::left : core::Hand::right;
+  if (report[0] == curl_report_id(hand)) {
     DecodedCurl c;
+    c.hand = hand;
     for (int f = 0; f < kFingers; ++f) {
       const std::size_t at = 1 + 2 * static_cast<std::size_t>(f);
       const std::uint16_t v = wire::get_le16(report, at);
@@ -197,6 +228,7 @@ Decoded decode_report(std::span<const std::uint8_t> report) {
     return c;
   }
   DecodedPose p;
+  p.hand = hand;
   for (int j = 0; j < kJoints; ++j) {
     const std::size_t at = kPoseAnglesAt + 2 * static_cast<std::size_t>(j);
     const auto cd = static_cast<std::int16_t>(wire::get_le16(report, at));

@@ -18,21 +18,22 @@ HidSink::HidSink(std::unique_ptr<ReportPort> port, const Clock& clock,
 }
 
 void HidSink::publish(const Pose& pose) {
-  if (pose_report_pending_) {
+  Slot& s = slot_[static_cast<int>(pose.hand)];
+  if (s.pose_pending) {
     ++stats_.dropped;  // the older pose never got its main report out
-  } else if (pending_count_ > 0) {
+  } else if (s.count > 0) {
     ++counters_.curl_replaced;
   }
-  pose_report_ = hid::encode_pose_report(pose);
-  curl_report_ = hid::encode_curl_report(pose);
-  pose_report_pending_ = true;
-  pending_count_ = send_curl_ ? 2 : 1;
+  s.pose = hid::encode_pose_report(pose);
+  s.curl = hid::encode_curl_report(pose);
+  s.pose_pending = true;
+  s.count = send_curl_ ? 2 : 1;
   flush();
 }
 
 void HidSink::poll() {
   if (state_ == HidLinkState::port_gone) try_reopen();
-  if (pending_count_ > 0) flush();
+  if (pending()) flush();
 }
 
 void HidSink::try_reopen() {
@@ -51,26 +52,34 @@ void HidSink::flush() {
     try_reopen();
     if (state_ == HidLinkState::port_gone) return;
   }
-  while (pending_count_ > 0) {
-    const bool is_pose = pose_report_pending_;
-    const int rc = is_pose ? port_->write_report(pose_report_) : port_->write_report(curl_report_);
+  for (int k = 0; k < core::kMaxHands; ++k) {
+    Slot& s = slot_[next_hand_];
+    if (s.count > 0 && !flush_slot(s)) return;  // this hand goes first next time
+    next_hand_ = (next_hand_ + 1) % core::kMaxHands;
+  }
+}
+
+bool HidSink::flush_slot(Slot& s) {
+  while (s.count > 0) {
+    const bool is_pose = s.pose_pending;
+    const int rc = is_pose ? port_->write_report(s.pose) : port_->write_report(s.curl);
     if (rc == 0) {
       state_ = HidLinkState::streaming;
-      --pending_count_;
+      --s.count;
       if (is_pose) {
-        pose_report_pending_ = false;
+        s.pose_pending = false;
         ++stats_.sent;
       }
       continue;
     }
     if (rc == EAGAIN) {
       ++counters_.busy;  // the previous report is still in flight: try again later
-      return;
+      return false;
     }
     if (rc == ESHUTDOWN) {
       if (state_ != HidLinkState::waiting_for_host) ++counters_.host_waits;
       state_ = HidLinkState::waiting_for_host;  // quiet: not an error
-      return;
+      return false;
     }
     ++stats_.errors;
     if (rc == ENODEV || rc == ENOENT || rc == EBADF || rc == ENXIO || rc == ECONNREFUSED ||
@@ -78,13 +87,14 @@ void HidSink::flush() {
       state_ = HidLinkState::port_gone;
       last_reopen_us_ = clock_.now_us();
       reopen_tried_ = true;
-      return;  // keep the newest pose for when the port is back
+      return false;  // keep the newest pose for when the port is back
     }
     // Any other error loses this pose (counted as an error, not a drop).
-    pending_count_ = 0;
-    pose_report_pending_ = false;
-    return;
+    s.count = 0;
+    s.pose_pending = false;
+    return true;
   }
+  return true;
 }
 
 std::string HidSink::describe() const {

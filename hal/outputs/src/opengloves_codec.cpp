@@ -110,8 +110,7 @@ std::string encode_line(const Pose& pose, bool joints) {
 
 std::string info_reply(Hand hand, int firmware_version) {
   return "(ZV)" + std::to_string(firmware_version) + "(ZG)" +
-         std::to_string(kDeviceTypeLucidGloves) + "(ZH)" + std::to_string(static_cast<int>(hand)) +
-         "\n";
+         std::to_string(kDeviceTypeLucidGloves) + "(ZH)" + (hand == Hand::left ? "0" : "1") + "\n";
 }
 
 std::optional<std::map<std::string, int>> parse_line(std::string_view line, std::string& error) {

@@ -102,6 +102,8 @@ int OpenGlovesSink::open_device() {
 }
 
 void OpenGlovesSink::publish(const Pose& pose) {
+  // One port per hand: the driver's port of this hand takes only its poses.
+  if (pose.hand != opt_.hand) return;
   if (have_next_) ++stats_.dropped;
   opengloves::encode_line(pose, line_format(opt_), next_line_);  // reuses the buffer
   if (opt_.seq) {  // the soak's sequence check: (SEQ)N before the newline, no allocation

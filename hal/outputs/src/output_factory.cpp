@@ -22,6 +22,11 @@ can::Layout can_layout(const BoardEntry& e) {
   // 29 bits at most (an extended id); check_layout() refines it for the layout.
   const long base = e.get_int("base", can::kDefaultBaseId, 0, 0x1FFFFFFF);
   l.extended = e.get_bool("extended", false);
+  // The left hand's frames sit 0x10 above the right hand's unless the board
+  // says (below, when that would leave the id width).
+  const long max_id = l.extended ? 0x1FFFFFFF : 0x7FF;
+  const long left_default = base + 0x10 + (can::kIdSpan - 1) <= max_id ? base + 0x10 : base - 0x10;
+  l.left_base_id = static_cast<std::uint32_t>(e.get_int("left_base", left_default, 0, 0x1FFFFFFF));
   l.fd = e.get_bool("fd", false);
   l.brs = e.get_bool("brs", false);
   if (l.brs && !l.fd) e.refuse("brs=yes needs fd=yes");
@@ -34,34 +39,75 @@ can::Layout can_layout(const BoardEntry& e) {
   return l;
 }
 
-// A HID sink that owns its configfs gadget: the gadget goes when the sink goes.
+// The HID sink of a gadget: one HidSink per hand's interface (/dev/hidgN),
+// each pose to its hand's, and the configfs gadget owned when the bridge made
+// it (it goes when the sink goes).
 class GadgetHidSink final : public PoseSink {
  public:
-  GadgetHidSink(std::unique_ptr<UsbHidGadget> gadget, std::unique_ptr<HidSink> sink)
-      : gadget_(std::move(gadget)), sink_(std::move(sink)) {}
+  GadgetHidSink(std::unique_ptr<UsbHidGadget> gadget,
+                std::unique_ptr<HidSink> per_hand[core::kMaxHands])
+      : gadget_(std::move(gadget)) {
+    for (int h = 0; h < core::kMaxHands; ++h) sinks_[h] = std::move(per_hand[h]);
+  }
   ~GadgetHidSink() override {
-    sink_.reset();  // close /dev/hidgN before the gadget is removed
+    for (auto& s : sinks_) s.reset();  // close /dev/hidgN before the gadget is removed
     gadget_.reset();
   }
-  void publish(const Pose& pose) override { sink_->publish(pose); }
-  void poll() override { sink_->poll(); }
-  SinkStats stats() const override { return sink_->stats(); }
+  void publish(const Pose& pose) override {
+    if (auto& s = sinks_[static_cast<int>(pose.hand)]) s->publish(pose);
+  }
+  void poll() override {
+    for (auto& s : sinks_)
+      if (s) s->poll();
+  }
+  SinkStats stats() const override {
+    SinkStats t;
+    for (const auto& s : sinks_) {
+      if (!s) continue;
+      const SinkStats k = s->stats();
+      t.sent += k.sent;
+      t.dropped += k.dropped;
+      t.errors += k.errors;
+    }
+    return t;
+  }
   std::string describe() const override {
-    return sink_->describe() + " [gadget on " + gadget_->udc() + "]";
+    std::string d;
+    for (int h = 0; h < core::kMaxHands; ++h) {
+      if (!sinks_[h]) continue;
+      if (!d.empty()) d += ", ";
+      if (sinks_[0] && sinks_[1]) d += std::string(core::kHandNames[h]) + " ";
+      d += sinks_[h]->describe();
+    }
+    return gadget_ ? d + " [gadget on " + gadget_->udc() + "]" : d;
   }
 
  private:
   std::unique_ptr<UsbHidGadget> gadget_;
-  std::unique_ptr<HidSink> sink_;
+  std::unique_ptr<HidSink> sinks_[core::kMaxHands];
 };
 
-std::unique_ptr<PoseSink> make_hid_gadget(const BoardEntry& e, const Clock& clock) {
-  e.check_keys({"manage", "device", "udc", "vid", "pid", "serial", "name", "configfs", "curl"});
+std::unique_ptr<PoseSink> make_hid_gadget(const BoardEntry& e, const Clock& clock,
+                                          core::HandMask hands) {
+  e.check_keys({"manage", "device", "left_device", "udc", "vid", "pid", "serial", "name",
+                "configfs", "curl"});
   const bool curl = e.get_bool("curl", true);
+  std::unique_ptr<HidSink> sinks[core::kMaxHands];
+  auto sink_on = [&](const std::string& path) {
+    return std::make_unique<HidSink>(make_path_report_port(path, false), clock, 1'000'000, curl);
+  };
   if (!e.get_bool("manage", true)) {
-    // The gadget is made elsewhere (a init script, `glovebridge-gadget up`).
-    auto port = make_path_report_port(e.get_or("device", "/dev/hidg0"), false);
-    return std::make_unique<HidSink>(std::move(port), clock, 1'000'000, curl);
+    // The gadget is made elsewhere (a init script, `glovebridge-gadget up
+    // --hands ...`): a node per hand, in its order (right first).
+    std::string first = e.get_or("device", "/dev/hidg0");
+    if (hands == core::kBothHands) {
+      sinks[0] = sink_on(first);
+      sinks[1] = sink_on(e.get_or("left_device", "/dev/hidg1"));
+    } else {
+      if (e.get("left_device")) e.refuse("left_device= is for a board with two gloves");
+      sinks[hands == core::kLeftHand ? 1 : 0] = sink_on(first);
+    }
+    return std::make_unique<GadgetHidSink>(nullptr, sinks);
   }
   GadgetConfig c;
   c.udc = e.get_or("udc", "");
@@ -70,7 +116,9 @@ std::unique_ptr<PoseSink> make_hid_gadget(const BoardEntry& e, const Clock& cloc
   c.serial = e.get_or("serial", c.serial);
   c.name = e.get_or("name", c.name);
   c.configfs = e.get_or("configfs", c.configfs);
-  if (e.get("device")) e.refuse("device= is only for manage=no (the gadget names its node)");
+  c.hands = hands;
+  if (e.get("device") || e.get("left_device"))
+    e.refuse("device= and left_device= are only for manage=no (the gadget names its nodes)");
   std::unique_ptr<UsbHidGadget> gadget;
   try {
     gadget = std::make_unique<UsbHidGadget>(c);
@@ -79,9 +127,11 @@ std::unique_ptr<PoseSink> make_hid_gadget(const BoardEntry& e, const Clock& cloc
   }
   // devtmpfs creates /dev/hidgN when the function binds; until it exists the
   // sink's port counts as gone and is retried once a second.
-  auto port = make_path_report_port(gadget->device_path(), false);
-  auto sink = std::make_unique<HidSink>(std::move(port), clock, 1'000'000, curl);
-  return std::make_unique<GadgetHidSink>(std::move(gadget), std::move(sink));
+  const auto& paths = gadget->device_paths();
+  std::size_t next = 0;
+  for (int h = 0; h < core::kMaxHands; ++h)
+    if (hands & core::hand_bit(static_cast<core::Hand>(h))) sinks[h] = sink_on(paths.at(next++));
+  return std::make_unique<GadgetHidSink>(std::move(gadget), sinks);
 }
 
 std::unique_ptr<PoseSink> make_hid_file(const BoardEntry& e, const Clock& clock) {
@@ -94,7 +144,7 @@ std::unique_ptr<PoseSink> make_hid_file(const BoardEntry& e, const Clock& clock)
 }
 
 std::unique_ptr<PoseSink> make_can(const BoardEntry& e, const Clock& clock) {
-  e.check_keys({"iface", "base", "extended", "fd", "brs", "fallback-log"});
+  e.check_keys({"iface", "base", "left_base", "extended", "fd", "brs", "fallback-log"});
   const std::string iface = e.require("iface");
   const can::Layout layout = can_layout(e);
   auto port = make_socketcan_port(iface, layout.fd);
@@ -115,7 +165,7 @@ std::unique_ptr<PoseSink> make_can(const BoardEntry& e, const Clock& clock) {
 }
 
 std::unique_ptr<PoseSink> make_can_log(const BoardEntry& e, const Clock& clock) {
-  e.check_keys({"path", "iface", "base", "extended", "fd", "brs"});
+  e.check_keys({"path", "iface", "base", "left_base", "extended", "fd", "brs"});
   const std::string path = e.require("path");
   const can::Layout layout = can_layout(e);
   auto port = make_candump_log_port(path, e.get_or("iface", "can0"), clock);
@@ -125,7 +175,8 @@ std::unique_ptr<PoseSink> make_can_log(const BoardEntry& e, const Clock& clock) 
   return std::make_unique<CanSink>(std::move(port), layout, clock);
 }
 
-std::unique_ptr<PoseSink> make_opengloves(const BoardEntry& e, const Clock& clock) {
+std::unique_ptr<PoseSink> make_opengloves(const BoardEntry& e, const Clock& clock,
+                                          core::HandMask hands) {
   e.check_keys({"device", "pty", "link", "hand", "joints", "seq", "legacy", "baud", "pace"});
   OpenGlovesOptions o;
   o.create_pty = e.get_bool("pty", false);
@@ -141,14 +192,20 @@ std::unique_ptr<PoseSink> make_opengloves(const BoardEntry& e, const Clock& cloc
   if (!is_standard_baud(o.baud))
     e.refuse("baud=" + std::to_string(o.baud) + " is not a standard rate (" +
              standard_bauds(kLowest, kHighest) + ")");
-  const std::string hand = e.get_or("hand", "right");
+  // The port serves one hand: the board's only one unless hand= says.
+  if (hands == core::kBothHands && !e.get("hand"))
+    e.refuse(
+        "two gloves: say which hand this port serves (hand=left or hand=right; one port each)");
+  const std::string hand = e.get_or("hand", hands == core::kLeftHand ? "left" : "right");
   if (hand == "right") {
-    o.hand = opengloves::Hand::right;
+    o.hand = core::Hand::right;
   } else if (hand == "left") {
-    o.hand = opengloves::Hand::left;
+    o.hand = core::Hand::left;
   } else {
     e.refuse("hand=" + hand + " is not left or right");
   }
+  if ((hands & core::hand_bit(o.hand)) == 0)
+    e.refuse("hand=" + hand + ": the board has no " + hand + " glove");
   if (o.create_pty == !o.device.empty()) e.refuse("give exactly one of device= or pty=yes");
   if (!o.create_pty && !o.pty_link.empty()) e.refuse("link= needs pty=yes");
   try {
@@ -160,13 +217,14 @@ std::unique_ptr<PoseSink> make_opengloves(const BoardEntry& e, const Clock& cloc
 
 }  // namespace
 
-std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry, const Clock& clock) {
+std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry, const Clock& clock,
+                                           core::HandMask hands) {
   if (entry.keyword != "sink") return nullptr;
-  if (entry.type == "hid-gadget") return make_hid_gadget(entry, clock);
+  if (entry.type == "hid-gadget") return make_hid_gadget(entry, clock, hands);
   if (entry.type == "hid-file") return make_hid_file(entry, clock);
   if (entry.type == "can") return make_can(entry, clock);
   if (entry.type == "can-log") return make_can_log(entry, clock);
-  if (entry.type == "opengloves") return make_opengloves(entry, clock);
+  if (entry.type == "opengloves") return make_opengloves(entry, clock, hands);
   return nullptr;
 }
 

@@ -42,7 +42,18 @@ bool remove_existing(usbg_state* s, const std::string& name) {
   return true;
 }
 
-std::string create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) {
+// One HID function (interface) per hand, right first: "usb0", "usb1". Each
+// carries its hand's one-glove descriptor, so the host's hid-input makes a
+// joystick per hand (one descriptor with both hands' joystick collections
+// gets only the first one's axes mapped: seen in the qemu guest, abs=1f).
+std::vector<core::Hand> hands_of(core::HandMask m) {
+  std::vector<core::Hand> out;
+  if (m & core::kRightHand) out.push_back(core::Hand::right);
+  if (m & core::kLeftHand) out.push_back(core::Hand::left);
+  return out;
+}
+
+std::vector<std::string> create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) {
   remove_existing(s, c.name);
 
   usbg_gadget_attrs g_attrs{};
@@ -59,22 +70,27 @@ std::string create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) 
   int rc = usbg_create_gadget(s, c.name.c_str(), &g_attrs, &g_strs, &g);
   if (rc != USBG_SUCCESS) fail("cannot create gadget " + c.name, rc);
 
-  // The kernel copies the descriptor when it is written; the library wants a
-  // mutable pointer, so hand it a copy.
-  const auto desc = hid::report_descriptor();
-  std::vector<char> desc_copy(desc.begin(), desc.end());
-  usbg_f_hid_attrs f_attrs{};
-  f_attrs.protocol = 0;  // none (not a boot keyboard or mouse)
-  f_attrs.subclass = 0;  // no boot interface
-  f_attrs.report_length = static_cast<unsigned>(hid::kMaxReportSize);
-  f_attrs.report_desc.desc = desc_copy.data();
-  f_attrs.report_desc.len = static_cast<unsigned>(desc_copy.size());
-
-  usbg_function* f = nullptr;
-  rc = usbg_create_function(g, USBG_F_HID, "usb0", &f_attrs, &f);
-  if (rc != USBG_SUCCESS) {
-    usbg_rm_gadget(g, USBG_RM_RECURSE);
-    fail("cannot create the hid function (is usb_f_hid available?)", rc);
+  const std::vector<core::Hand> hands = hands_of(c.hands ? c.hands : core::kRightHand);
+  std::vector<usbg_function*> functions;
+  for (std::size_t i = 0; i < hands.size(); ++i) {
+    // The kernel copies the descriptor when it is written; the library wants a
+    // mutable pointer, so hand it a copy.
+    const auto desc = hid::report_descriptor(core::hand_bit(hands[i]));
+    std::vector<char> desc_copy(desc.begin(), desc.end());
+    usbg_f_hid_attrs f_attrs{};
+    f_attrs.protocol = 0;  // none (not a boot keyboard or mouse)
+    f_attrs.subclass = 0;  // no boot interface
+    f_attrs.report_length = static_cast<unsigned>(hid::kMaxReportSize);
+    f_attrs.report_desc.desc = desc_copy.data();
+    f_attrs.report_desc.len = static_cast<unsigned>(desc_copy.size());
+    usbg_function* f = nullptr;
+    const std::string instance = "usb" + std::to_string(i);
+    rc = usbg_create_function(g, USBG_F_HID, instance.c_str(), &f_attrs, &f);
+    if (rc != USBG_SUCCESS) {
+      usbg_rm_gadget(g, USBG_RM_RECURSE);
+      fail("cannot create the hid function (is usb_f_hid available?)", rc);
+    }
+    functions.push_back(f);
   }
 
   std::string label = "glovebridge";
@@ -84,7 +100,10 @@ std::string create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) 
   usbg_config_strs c_strs{label.data()};
   usbg_config* cfg = nullptr;
   rc = usbg_create_config(g, 1, "c", &c_attrs, &c_strs, &cfg);
-  if (rc == USBG_SUCCESS) rc = usbg_add_config_function(cfg, "hid.usb0", f);
+  for (std::size_t i = 0; i < functions.size() && rc == USBG_SUCCESS; ++i) {
+    const std::string link = "hid.usb" + std::to_string(i);
+    rc = usbg_add_config_function(cfg, link.c_str(), functions[i]);
+  }
   if (rc != USBG_SUCCESS) {
     usbg_rm_gadget(g, USBG_RM_RECURSE);
     fail("cannot create the configuration", rc);
@@ -104,15 +123,19 @@ std::string create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) 
   }
   udc_name = usbg_get_udc_name(udc);
 
-  dev_t dev{};
-  rc = usbg_f_hid_get_dev(usbg_to_hid_function(f), &dev);
-  if (rc != USBG_SUCCESS) fail("cannot read the hid function's device number", rc);
-  return "/dev/hidg" + std::to_string(minor(dev));
+  std::vector<std::string> paths;
+  for (usbg_function* f : functions) {
+    dev_t dev{};
+    rc = usbg_f_hid_get_dev(usbg_to_hid_function(f), &dev);
+    if (rc != USBG_SUCCESS) fail("cannot read the hid function's device number", rc);
+    paths.push_back("/dev/hidg" + std::to_string(minor(dev)));
+  }
+  return paths;
 }
 
 }  // namespace
 
-std::string gadget_up(const GadgetConfig& config) {
+std::vector<std::string> gadget_up(const GadgetConfig& config) {
   State s = open_state(config);
   std::string udc;
   return create(config, s.get(), udc);
@@ -125,7 +148,7 @@ bool gadget_down(const GadgetConfig& config) {
 
 UsbHidGadget::UsbHidGadget(GadgetConfig config) : config_(std::move(config)) {
   State s = open_state(config_);
-  device_path_ = create(config_, s.get(), udc_);
+  device_paths_ = create(config_, s.get(), udc_);
 }
 
 UsbHidGadget::~UsbHidGadget() {

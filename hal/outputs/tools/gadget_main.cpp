@@ -4,7 +4,8 @@
 //
 //   glovebridge-gadget up [--udc NAME] [--vid 0x1d6b] [--pid 0x0104] [--name glovebridge]
 //   glovebridge-gadget down [--name glovebridge]
-//   glovebridge-gadget descriptor            # print the report descriptor as hex
+//   glovebridge-gadget descriptor            # print the report descriptor as hex (a line per hand)
+//   --hands right|left|both                  # one HID interface per hand (default right)
 //
 // Exit codes: 0 ok, 1 failure (message on stderr), 2 usage; `down` with no gadget is 0.
 #include <cstdio>
@@ -20,7 +21,8 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: glovebridge-gadget up|down|descriptor [--udc NAME] [--vid N] [--pid N]\n"
-               "                          [--name NAME] [--configfs PATH] [--serial S]\n");
+               "                          [--name NAME] [--configfs PATH] [--serial S]\n"
+               "                          [--hands right|left|both]\n");
   return 2;
 }
 
@@ -48,13 +50,15 @@ int main(int argc, char** argv) {
       c.configfs = v;
     } else if (a == "--serial") {
       c.serial = v;
+    } else if (a == "--hands" && (v == "right" || v == "left" || v == "both")) {
+      c.hands = v == "both" ? hid::kBothHands : v == "left" ? hid::kLeftHand : hid::kRightHand;
     } else {
       return usage();
     }
   }
   try {
     if (cmd == "up") {
-      std::printf("%s\n", gadget_up(c).c_str());
+      for (const auto& path : gadget_up(c)) std::printf("%s\n", path.c_str());
       return 0;
     }
     if (cmd == "down") {
@@ -62,8 +66,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd == "descriptor") {
-      for (auto b : hid::report_descriptor()) std::printf("%02x", b);
-      std::printf("\n");
+      // One line per interface (hand), right first.
+      for (const glovebridge::core::HandMask h : {hid::kRightHand, hid::kLeftHand}) {
+        if ((c.hands & h) == 0) continue;
+        for (auto b : hid::report_descriptor(h)) std::printf("%02x", b);
+        std::printf("\n");
+      }
       return 0;
     }
   } catch (const GadgetError& e) {

@@ -126,7 +126,12 @@ std::vector<std::uint8_t> SerialGlovePty::packet(const std::array<std::uint16_t,
     case SerialModel::dg5_pad:
     case SerialModel::dg5_wireless: {
       p.push_back(0x80);
-      for (auto x : v) p.push_back(static_cast<std::uint8_t>(x));
+      // A left DG5 sends its fingers little first (the layout's left_little_first).
+      if (opt_.right_hand) {
+        for (auto x : v) p.push_back(static_cast<std::uint8_t>(x));
+      } else {
+        for (auto x = v.rbegin(); x != v.rend(); ++x) p.push_back(static_cast<std::uint8_t>(*x));
+      }
       p.push_back(128);  // pitch: level
       p.push_back(128);  // roll: level
       p.push_back(checksum(0, 8));

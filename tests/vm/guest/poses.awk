@@ -20,6 +20,8 @@
 #                                                  report 1 = 51 bytes, id, 15 x
 #                                                  int16 LE centidegrees, ..., seq
 #                                                  u16 LE at 49; report 2 = 13 bytes
+#                                                  (-v id=3: the left hand's, reports
+#                                                  3 and 4; the other hand's skipped)
 #   awk -f poses.awk -v from=compare SENT RECEIVED  prints "matched N mismatched M
 #   unknown U torn T" (unknown: received seq not among those sent); angles may
 #   differ by 1 centidegree (float printed with %.2f vs rounded to an integer).
@@ -124,21 +126,28 @@ function le16s(at,    v) {
 END {
   if (from == "hid") {
     at = 0
+    pid = id == "" ? 1 : id + 0
     while (at < nbytes) {
-      if (byte[at] == 1 && at + 51 <= nbytes) {
+      if (byte[at] == pid && at + 51 <= nbytes) {
         out = byte[at + 49] + 256 * byte[at + 50]
         for (j = 0; j < 15; j++) out = out " " le16s(at + 1 + 2 * j)
         print out
         at += 51
-      } else if (byte[at] == 2 && at + 13 <= nbytes) {
+      } else if (byte[at] == pid + 1 && at + 13 <= nbytes) {
         curls++
+        at += 13
+      } else if ((byte[at] == 1 || byte[at] == 3) && at + 51 <= nbytes) {
+        others++  # the other hand's pose report
+        at += 51
+      } else if ((byte[at] == 2 || byte[at] == 4) && at + 13 <= nbytes) {
+        others++
         at += 13
       } else {
         printf "hid: byte %d: report id %d unknown or report cut short\n", at, byte[at] > "/dev/stderr"
         exit 1
       }
     }
-    printf "curl reports %d\n", curls > "/dev/stderr"
+    printf "curl reports %d, other hand's %d\n", curls, others > "/dev/stderr"
   }
   if (from == "compare") printf "matched %d mismatched %d unknown %d\n", matched, mismatched, unknown
   if (from == "dbc" && torn) printf "torn %d\n", torn > "/dev/stderr"

@@ -4,7 +4,8 @@
 //
 //   board NAME
 //   description free text to the end of the line
-//   source TYPE key=value ...      exactly one glove source
+//   source TYPE key=value ...      one glove source per hand (two at most;
+//                                  with two, each says hand=left / hand=right)
 //   sink TYPE key=value ...        any number of pose sinks
 //   gpio ROLE key=value ...        button, led
 //   adc FINGER key=value ...       thumb index middle ring little
@@ -18,6 +19,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "glovebridge/core/hand.hpp"
 
 namespace glovebridge::hal {
 
@@ -66,12 +69,17 @@ struct Board {
   std::string file;
   std::vector<BoardEntry> entries;
 
-  const BoardEntry& source() const;  // the one source entry
+  const BoardEntry& source() const;  // the first source entry (the only one on one-hand boards)
+  std::vector<const BoardEntry*> sources() const;  // one per hand, in file order
   std::vector<const BoardEntry*> all(const std::string& keyword) const;
   const BoardEntry* find(const std::string& keyword, const std::string& type) const;
   // Value of `set key=value`, if any.
   std::optional<std::string> setting(const std::string& key) const;
 };
+
+// A source line's hand: its hand= (left or right, checked by parse_board),
+// right when it has none.
+core::Hand source_hand(const BoardEntry& source);
 
 // Parses board text; `file` is used in messages only.
 Board parse_board(const std::string& text, const std::string& file);

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "glovebridge/core/capacity.hpp"
+#include "glovebridge/core/hand.hpp"
 
 namespace glovebridge::hal {
 
@@ -47,6 +48,9 @@ struct Pose {
   std::uint8_t fingers_closed = 0;
   std::int8_t gesture = -1;
   std::uint8_t buttons = 0;  // ButtonBits
+  // The glove this pose came from: sinks route by it (report ids, CAN base
+  // ids, one OpenGloves port per hand) and JSON names it.
+  core::Hand hand = core::Hand::right;
 };
 
 }  // namespace glovebridge::hal

@@ -24,8 +24,8 @@ enum class SerialChecksum { sum8, xor8 };
 
 struct SerialGloveOptions {
   SerialModel model = SerialModel::dg5;
-  std::string link;  // symlink to create for the slave; "" = none
-  bool right_hand = true;
+  std::string link;        // symlink to create for the slave; "" = none
+  bool right_hand = true;  // a left DG5 sends little..thumb (set_values() stays thumb..little)
   std::string name = "glovebridge-emu";  // goes into the info block (max 15 chars)
   SerialChecksum checksum = SerialChecksum::sum8;
   double rate_hz = 75.0;

@@ -4,6 +4,7 @@
 // delivers them.
 #include <optional>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/inputs/usb_link.hpp"
 
 namespace glovebridge::hal::inputs {
@@ -11,7 +12,10 @@ namespace glovebridge::hal::inputs {
 struct HidrawLinkOptions {
   std::uint16_t vendor = 0x5D70;
   std::optional<std::uint16_t> product;  // any 5DT product when unset
-  std::string device;                    // a fixed node; skips the sysfs lookup
+  // Only this hand's gloves (product id bit 0: left), when set: the two
+  // sources of a two-glove board find their own glove.
+  std::optional<core::Hand> hand;
+  std::string device;  // a fixed node; skips the sysfs lookup
   std::string sysfs_root = "/sys";
   std::string dev_root = "/dev";
 };
@@ -30,6 +34,7 @@ class HidrawLink final : public UsbReportLink {
   std::string describe() const override;
   // The product id of the open glove (from sysfs), if known.
   std::optional<std::uint16_t> product() const { return open_product_; }
+  std::optional<std::uint16_t> open_product() const override { return open_product_; }
 
  private:
   HidrawLinkOptions opt_;

@@ -5,6 +5,7 @@
 // transfers, so each read is bounded by its timeout.
 #include <optional>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/inputs/usb_link.hpp"
 
 struct libusb_context;
@@ -15,6 +16,7 @@ namespace glovebridge::hal::inputs {
 struct LibusbLinkOptions {
   std::uint16_t vendor = 0x5D70;
   std::optional<std::uint16_t> product;
+  std::optional<core::Hand> hand;  // only this hand's gloves (product id bit 0: left)
 };
 
 class LibusbLink final : public UsbReportLink {
@@ -29,6 +31,9 @@ class LibusbLink final : public UsbReportLink {
   bool is_open() const override { return handle_ != nullptr; }
   Status read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len, int timeout_ms) override;
   std::string describe() const override;
+  std::optional<std::uint16_t> open_product() const override {
+    return handle_ ? std::optional<std::uint16_t>(open_product_) : std::nullopt;
+  }
 
  private:
   LibusbLinkOptions opt_;

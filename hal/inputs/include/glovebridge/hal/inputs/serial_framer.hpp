@@ -33,6 +33,10 @@ class SerialFramer {
   bool next(RawFrame& out);
   // Forgets buffered bytes (after a reconnect); the counters stay.
   void clear();
+  // Whether the glove is a left one, when its packets do not say (the info
+  // block, the board): with the layout's left_little_first its fingers are
+  // read little first.
+  void set_left_glove(bool left) { left_glove_ = left; }
 
   const FramerStats& stats() const { return stats_; }
   // What the checksum detection decided, one line for stderr; "" while it has
@@ -58,6 +62,7 @@ class SerialFramer {
   bool matches(const std::vector<std::uint8_t>& prefix, std::size_t avail) const;
 
   PacketLayout layout_;
+  bool left_glove_ = false;
   std::vector<std::uint8_t> buf_;
   std::size_t head_ = 0;
   bool in_sync_ = false;

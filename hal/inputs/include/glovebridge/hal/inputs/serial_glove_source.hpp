@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/glove_source.hpp"
 #include "glovebridge/hal/inputs/serial_framer.hpp"
@@ -36,6 +37,9 @@ struct SerialSourceOptions {
   int silence_ms = 2000;
   int retry_ms = 500;
   int handshake_timeout_ms = 1000;
+  // The board's hand= (nullopt: not said). A glove that says which it is (the
+  // info block, a capability byte) is believed, and a disagreement is said.
+  std::optional<core::Hand> hand;
 };
 
 struct SerialSourceCounters {
@@ -61,7 +65,7 @@ class SerialGloveSource final : public GloveSource {
   const std::optional<Dg5Info>& info() const { return info_; }
   const std::string& last_error() const { return last_error_; }
   std::string why_no_glove() const override { return last_error_; }
-  std::string notice() const override { return framer_.checksum_note(); }
+  std::string notice() const override;
 
  private:
   enum class State { closed, wait_reset, wait_info, streaming };

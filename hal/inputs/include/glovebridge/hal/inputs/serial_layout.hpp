@@ -57,6 +57,13 @@ struct PacketLayout {
   // The wired DG5 protocol: reset with 'A' (answer 'U'), read the 'G' info block,
   // then 'D' to stream (or 'C' per packet).
   bool command_protocol = false;
+  // A left glove of this model sends its fingers little first: the framer puts
+  // them back thumb first when the glove is a left one. Which glove it is: the
+  // `left_mark` value in the `check_at` byte of each packet (the wireless DG5's
+  // capability byte), else the info block of the handshake (the wired DG5),
+  // else the board's hand=. A board can say otherwise (left_order=).
+  bool left_little_first = false;
+  std::optional<std::uint8_t> left_mark;
   bool complete() const { return !header.empty() && length > 0; }
 };
 

@@ -15,6 +15,10 @@ namespace glovebridge::hal::inputs {
 struct UsbSourceOptions {
   int silence_ms = 2000;
   int retry_ms = 500;
+  // A left glove (product id bit 0) whose words run little finger first: the
+  // board's left_order=little-first. VRPN's driver reads both hands' words
+  // alike, so the default is thumb first.
+  bool left_little_first = false;
 };
 
 class UsbGloveSource final : public GloveSource {

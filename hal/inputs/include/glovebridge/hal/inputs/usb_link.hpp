@@ -6,6 +6,7 @@
 // and the counters for both.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace glovebridge::hal::inputs {
@@ -28,6 +29,8 @@ class UsbReportLink {
   virtual Status read_report(std::uint8_t* buf, std::size_t cap, std::size_t& len,
                              int timeout_ms) = 0;
   virtual std::string describe() const = 0;
+  // The product id of the open glove (bit 0: a left glove), when known.
+  virtual std::optional<std::uint16_t> open_product() const { return std::nullopt; }
 };
 
 }  // namespace glovebridge::hal::inputs

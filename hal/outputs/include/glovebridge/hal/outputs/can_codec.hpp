@@ -9,11 +9,14 @@
 //   base+7          gestures: 5DT number, buttons, fingers open, closed; seq8
 //   base+0          status/heartbeat: seq u16, status, motion count, ratios 0..3
 // CAN FD: one 64-byte frame at base+8 carrying the whole pose.
+// Each hand has its own base: `base` for the right hand (the only one of a
+// one-glove board), `left_base` for the left hand, the same frames above it.
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/outputs/can_frame.hpp"
 #include "glovebridge/hal/pose.hpp"
 #include "glovebridge/hal/raw_frame.hpp"
@@ -21,6 +24,7 @@
 namespace glovebridge::hal::outputs::can {
 
 inline constexpr std::uint32_t kDefaultBaseId = 0x300;
+inline constexpr std::uint32_t kDefaultLeftBaseId = 0x310;
 inline constexpr std::uint32_t kStatusOffset = 0;
 inline constexpr std::uint32_t kFingerOffset = 1;  // + finger index 0..4
 inline constexpr std::uint32_t kMixOffset = 6;
@@ -32,13 +36,20 @@ inline constexpr std::size_t kFdGestureAt = 48;  // the gesture bytes in the FD 
 inline constexpr int kMaxFramesPerPose = 8;
 
 struct Layout {
-  std::uint32_t base_id = kDefaultBaseId;
-  bool extended = false;  // 29-bit identifiers
-  bool fd = false;        // one CAN FD frame per pose instead of 6 or 7 classic ones
-  bool brs = false;       // FD: ask for the bit-rate switch
+  std::uint32_t base_id = kDefaultBaseId;  // the right hand's
+  bool extended = false;                   // 29-bit identifiers
+  bool fd = false;   // one CAN FD frame per pose instead of 6 or 7 classic ones
+  bool brs = false;  // FD: ask for the bit-rate switch
+  std::uint32_t left_base_id = kDefaultLeftBaseId;  // the left hand's
 };
 
-// Throws std::invalid_argument when base..base+8 does not fit the id width.
+// The base id of `hand`'s frames.
+constexpr std::uint32_t base_of(const Layout& l, core::Hand hand) {
+  return hand == core::Hand::left ? l.left_base_id : l.base_id;
+}
+
+// Throws std::invalid_argument when base..base+8 (of either hand) does not fit
+// the id width, or the two hands' ids overlap.
 void check_layout(const Layout& layout);
 
 struct FrameSet {
@@ -50,6 +61,7 @@ struct FrameSet {
 FrameSet encode_pose(const Pose& pose, const Layout& layout);
 
 struct DecodedPose {
+  core::Hand hand = core::Hand::right;  // whose base the frames came on
   std::uint16_t seq = 0;
   std::uint8_t status = 0;
   std::uint8_t motion_count = 0;
@@ -69,10 +81,12 @@ struct DecoderStats {
   std::uint64_t foreign = 0;     // frames with ids that are not ours
 };
 
-// Reassembles poses from frames in bus order.
+// Reassembles one hand's poses from frames in bus order (the other hand's
+// frames count as foreign: a two-glove bus takes a decoder per hand).
 class Decoder {
  public:
-  explicit Decoder(Layout layout) : layout_(layout) {}
+  explicit Decoder(Layout layout, core::Hand hand = core::Hand::right)
+      : layout_(layout), hand_(hand), base_(base_of(layout, hand)) {}
   // Returns a pose when `frame` completes one. A malformed frame of ours sets
   // `error` (what was wrong, with the byte offset) and is skipped.
   std::optional<DecodedPose> feed(const CanFrame& frame, std::string* error = nullptr);
@@ -80,6 +94,8 @@ class Decoder {
 
  private:
   Layout layout_;
+  core::Hand hand_;
+  std::uint32_t base_;
   DecoderStats stats_;
   std::array<std::array<std::int16_t, 3>, kFingers> angles_{};
   std::array<std::uint8_t, kFingers> curl_{};

@@ -47,9 +47,20 @@ class CanSink final : public PoseSink {
 
   CanLinkState state() const { return state_; }
   const CanSinkCounters& counters() const { return counters_; }
-  int pending_frames() const { return pending_.count - next_; }
+  int pending_frames() const {
+    return slot_[0].pending.count - slot_[0].next + slot_[1].pending.count - slot_[1].next;
+  }
 
  private:
+  // One hand's newest pose and how much of it is queued. Each hand has its
+  // own, so a two-glove board's hands never replace each other's poses; a
+  // full queue is shared out in turns.
+  struct Slot {
+    can::FrameSet pending;
+    int next = 0;  // index of the first frame of `pending` not yet queued
+  };
+  // Queues `s`'s frames; false when the port took no more.
+  bool flush_slot(Slot& s);
   void flush();
   bool reopen_due();
   void mark_gone(int err);
@@ -58,8 +69,8 @@ class CanSink final : public PoseSink {
   can::Layout layout_;
   const Clock& clock_;
   std::uint64_t reopen_interval_us_;
-  can::FrameSet pending_;
-  int next_ = 0;  // index of the first frame of `pending_` not yet queued
+  Slot slot_[core::kMaxHands];
+  int next_hand_ = 0;  // the hand whose slot goes first
   CanLinkState state_ = CanLinkState::up;
   std::uint64_t gone_since_us_ = 0;
   SinkStats stats_;

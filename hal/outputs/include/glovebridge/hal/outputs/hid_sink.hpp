@@ -10,6 +10,9 @@
 // before enumeration): the sink waits quietly, keeps only the newest pose, and
 // streams again as soon as a write succeeds. A node that vanishes (ENODEV,
 // ENOENT) is reopened at most once per `reopen_interval_us`.
+// Each hand has its own pending slot (a two-glove board's poses go to one
+// node, told apart by report id), and the hands take turns at the node, so a
+// slow host delays both alike and neither replaces the other's pose.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -43,10 +46,19 @@ class HidSink final : public PoseSink {
 
   HidLinkState state() const { return state_; }
   const HidSinkCounters& counters() const { return counters_; }
-  bool pending() const { return pending_count_ > 0; }
+  bool pending() const { return slot_[0].count > 0 || slot_[1].count > 0; }
 
  private:
+  // The unsent reports of a hand's newest pose, in order.
+  struct Slot {
+    hid::PoseReport pose{};
+    hid::CurlReport curl{};
+    int count = 0;  // 0, 1 (curl only, or pose only without curls) or 2
+    bool pose_pending = false;
+  };
   void flush();
+  // Writes `s`'s reports; false when the node took none more (busy, gone).
+  bool flush_slot(Slot& s);
   void try_reopen();
 
   std::unique_ptr<ReportPort> port_;
@@ -54,11 +66,8 @@ class HidSink final : public PoseSink {
   std::uint64_t reopen_interval_us_;
   bool send_curl_;
 
-  // The pending slot: the unsent reports of the newest pose, in order.
-  hid::PoseReport pose_report_{};
-  hid::CurlReport curl_report_{};
-  int pending_count_ = 0;  // 0, 1 (curl only) or 2 (pose + curl) / 1 (pose only)
-  bool pose_report_pending_ = false;
+  Slot slot_[core::kMaxHands];
+  int next_hand_ = 0;  // the hand whose slot goes first
 
   HidLinkState state_ = HidLinkState::streaming;
   std::uint64_t last_reopen_us_ = 0;

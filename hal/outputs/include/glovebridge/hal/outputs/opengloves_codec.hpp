@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/pose.hpp"
 #include "glovebridge/hal/raw_frame.hpp"
 
@@ -25,7 +26,8 @@ namespace glovebridge::hal::outputs::opengloves {
 inline constexpr int kMaxAnalog = 4095;  // the driver's default max_analog_value
 inline constexpr int kFirmwareVersion = 1;
 inline constexpr int kDeviceTypeLucidGloves = 0;
-enum class Hand : int { left = 0, right = 1 };
+// The driver's hand numbers ((ZH) in the info reply): 0 left, 1 right.
+using Hand = core::Hand;
 
 // The four driver joints of each finger, from our three angles: OpenVR bones
 // metacarpal, proximal, middle, distal (thumb: metacarpal, proximal, distal, tip).

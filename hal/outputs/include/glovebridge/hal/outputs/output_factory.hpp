@@ -3,11 +3,13 @@
 // OPENGLOVES.md list every option):
 //   sink hid-gadget [manage=yes] [device=/dev/hidg0] [udc=] [vid=] [pid=] [serial=] [curl=yes]
 //   sink hid-file   path=FILE | socket=PATH [curl=yes]
-//   sink can        iface=can0 [base=0x300] [extended=no] [fd=no] [brs=no] [fallback-log=FILE]
-//   sink can-log    path=FILE [iface=can0] [base=0x300] [extended=no] [fd=no] [brs=no]
-//   sink opengloves device=/dev/ttyGS0 | pty=yes [link=PATH] [hand=right] [joints=yes]
+//   sink can        iface=can0 [base=0x300] [left_base=0x310] [extended=no] [fd=no] [brs=no]
+//                   [fallback-log=FILE]
+//   sink can-log    path=FILE [iface=can0] [base=0x300] [left_base=0x310] [extended=no] ...
+//   sink opengloves device=/dev/ttyGS0 | pty=yes [link=PATH] [hand=the board's] [joints=yes]
 #include <memory>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/pose_sink.hpp"
@@ -17,7 +19,9 @@ namespace glovebridge::hal::outputs {
 // nullptr for a type this factory does not know (the bridge asks several
 // factories); throws BoardError naming entry.where() for a bad option or a
 // device that cannot be set up. The sink keeps `clock` (its rate limits and
-// timestamps), which must outlive it.
-std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry, const Clock& clock);
+// timestamps), which must outlive it. `hands` are the board's gloves: a HID
+// descriptor describes each of them, an OpenGloves port serves one of them.
+std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry, const Clock& clock,
+                                           core::HandMask hands = core::kRightHand);
 
 }  // namespace glovebridge::hal::outputs

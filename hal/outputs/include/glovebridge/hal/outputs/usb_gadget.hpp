@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "glovebridge/hal/outputs/hid_report.hpp"
 
@@ -24,6 +25,9 @@ struct GadgetConfig {
   std::string product = "glovebridge data glove";
   std::string serial = "0001";
   int max_power_ma = 100;
+  // The gloves: one HID function (interface, /dev/hidgN) per hand, right
+  // first, each with its hand's descriptor (report ids 1-2 right, 3-4 left).
+  core::HandMask hands = core::kRightHand;
 };
 
 class GadgetError : public std::runtime_error {
@@ -40,19 +44,21 @@ class UsbHidGadget {
   UsbHidGadget(const UsbHidGadget&) = delete;
   UsbHidGadget& operator=(const UsbHidGadget&) = delete;
 
-  // "/dev/hidgN", from the minor number configfs reports for the function.
-  const std::string& device_path() const { return device_path_; }
+  // "/dev/hidgN" of each hand's function (right first), from the minor
+  // numbers configfs reports.
+  const std::vector<std::string>& device_paths() const { return device_paths_; }
+  const std::string& device_path() const { return device_paths_.front(); }
   const std::string& udc() const { return udc_; }
 
  private:
   GadgetConfig config_;
-  std::string device_path_;
+  std::vector<std::string> device_paths_;
   std::string udc_;
 };
 
 // Creates the gadget without owning it (for `glovebridge-gadget up`); returns the
-// /dev/hidgN path. Throws GadgetError.
-std::string gadget_up(const GadgetConfig& config);
+// /dev/hidgN path of each hand's function. Throws GadgetError.
+std::vector<std::string> gadget_up(const GadgetConfig& config);
 // Unbinds and removes the gadget if it exists. Returns false if there was none.
 bool gadget_down(const GadgetConfig& config);
 
