@@ -13,6 +13,10 @@ namespace glovebridge::bridge {
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
 
 BoardIo::BoardIo(const hal::Board& board) {
+  const auto sources = board.sources();
+  hands_ = sources.size() < 2 ? 1 : 2;
+  for (int h = 0; h < hands_; ++h)
+    hand_names_[h] = core::hand_name(hal::source_hand(*sources[static_cast<std::size_t>(h)]));
   for (const hal::BoardEntry* e : board.all("gpio")) {
     if (e->type == "button") {
       button_ = hal::inputs::make_gpio_button(*e);
@@ -31,45 +35,52 @@ BoardIo::~BoardIo() {
   if (led_) led_->set(false);  // leave the LED dark, the lines are released after
 }
 
-std::optional<model::Calibration> BoardIo::turn(const hal::RawFrame* frame, bool source_ok,
-                                                std::uint64_t now_us) {
-  std::optional<model::Calibration> done;
+BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64_t now_us) {
+  Results done;
+  const char* both = hands_ == 2 ? " (both hands)" : "";
   if (button_) {
     while (auto ev = button_->wait(0)) {
       if (!ev->pressed) continue;
-      if (!flow_) {
-        flow_ = std::make_unique<hal::inputs::CalibrationFlow>();
-        std::cerr << "glovebridge: button pressed: calibration started\n";
+      if (!calibrating()) {
+        for (int h = 0; h < hands_; ++h)
+          flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>();
+        std::cerr << "glovebridge: button pressed: calibration started" << both << "\n";
       } else {
-        std::cerr << "glovebridge: button pressed (calibration step " << flow_->step() << ")\n";
-        flow_->press(ev->t_us);
+        const auto& f = flows_[0] ? flows_[0] : flows_[1];
+        std::cerr << "glovebridge: button pressed (calibration step " << f->step() << ")\n";
+        for (auto& fl : flows_)
+          if (fl) fl->press(ev->t_us);
       }
     }
   }
-  if (flow_) {
-    if (frame) flow_->frame(*frame);
-    flow_->tick(now_us);
-    if (flow_->prompt() != last_prompt_) {
-      last_prompt_ = flow_->prompt();
-      std::cerr << "glovebridge: calibration: " << last_prompt_ << "\n";
+  using Phase = hal::inputs::CalibrationFlow::Phase;
+  for (int h = 0; h < hands_; ++h) {
+    auto& flow = flows_[h];
+    if (!flow) continue;
+    if (frames[static_cast<std::size_t>(h)]) flow->frame(*frames[static_cast<std::size_t>(h)]);
+    flow->tick(now_us);
+    // The flows run in step: the first one's prompt speaks for both.
+    if (flow.get() == (flows_[0] ? flows_[0] : flows_[1]).get() && flow->prompt() != last_prompt_) {
+      last_prompt_ = flow->prompt();
+      std::cerr << "glovebridge: calibration" << both << ": " << last_prompt_ << "\n";
     }
-    using Phase = hal::inputs::CalibrationFlow::Phase;
-    if (flow_->phase() == Phase::done && flow_->result()) {
+    if (flow->phase() == Phase::done && flow->result()) {
       model::Calibration cal;
-      cal.gain = flow_->result()->gain;
-      cal.offset = flow_->result()->offset;
-      done = cal;
-      flow_.reset();
-      last_prompt_.clear();
-    } else if (flow_->phase() == Phase::failed) {
-      std::cerr << "glovebridge: calibration failed, nothing changed: " << flow_->error() << "\n";
-      flow_.reset();
-      last_prompt_.clear();
+      cal.gain = flow->result()->gain;
+      cal.offset = flow->result()->offset;
+      done[static_cast<std::size_t>(h)] = cal;
+      flow.reset();
+    } else if (flow->phase() == Phase::failed) {
+      std::cerr << "glovebridge: " << (hands_ == 2 ? hand_names_[h] + " hand: " : "")
+                << "calibration failed, nothing changed: " << flow->error() << "\n";
+      flow.reset();
     }
   }
+  if (!calibrating()) last_prompt_.clear();
   if (led_) {
-    if (flow_)
-      driver_->show(flow_->led(), flow_->step());
+    const auto& f = flows_[0] ? flows_[0] : flows_[1];
+    if (f)
+      driver_->show(f->led(), f->step());
     else
       driver_->show(source_ok ? hal::inputs::LedPattern::running : hal::inputs::LedPattern::fault);
     driver_->update(now_us);
@@ -84,9 +95,7 @@ BoardIo::BoardIo(const hal::Board& board) {
     throw hal::BoardError(e->where() + ": this build has no GPIO support");
 }
 BoardIo::~BoardIo() = default;
-std::optional<model::Calibration> BoardIo::turn(const hal::RawFrame*, bool, std::uint64_t) {
-  return std::nullopt;
-}
+BoardIo::Results BoardIo::turn(const Frames&, bool, std::uint64_t) { return {}; }
 
 #endif
 

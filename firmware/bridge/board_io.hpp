@@ -4,7 +4,11 @@
 // calibrating step N, capturing, fault); a button press starts the eq. 4
 // calibration flow (hal/inputs/calibration_flow.hpp) and further presses step
 // through it. A finished calibration is handed back to the caller, which applies
-// it and stores it atomically; a failed one changes nothing.
+// it and stores it atomically; a failed one changes nothing. With two gloves
+// one press calibrates both hands together (the user makes each pose with both
+// hands): a flow per hand, driven by the same presses, each fed its own glove's
+// frames, each hand's result its own.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -34,19 +38,23 @@ class BoardIo {
 
   bool has_button() const { return button_ != nullptr; }
   bool has_led() const { return led_ != nullptr; }
-  bool calibrating() const { return flow_ != nullptr; }
+  bool calibrating() const { return flows_[0] != nullptr || flows_[1] != nullptr; }
 
-  // One turn: read the button without waiting, feed the frame (if this turn had
-  // one) to a running calibration, update the LED. Returns a new calibration
-  // when one has just finished.
-  std::optional<model::Calibration> turn(const hal::RawFrame* frame, bool source_ok,
-                                         std::uint64_t now_us);
+  using Frames = std::array<const hal::RawFrame*, 2>;  // per hand, in the board's order
+  using Results = std::array<std::optional<model::Calibration>, 2>;
+  // One turn: read the button without waiting, feed each hand's frame (if this
+  // turn had one) to its running calibration, update the LED. Returns each
+  // hand's new calibration when one has just finished. `source_ok`: every
+  // glove is delivering.
+  Results turn(const Frames& frames, bool source_ok, std::uint64_t now_us);
 
  private:
   std::unique_ptr<hal::inputs::Button> button_;
   std::unique_ptr<hal::inputs::StatusLed> led_;
   std::unique_ptr<hal::inputs::LedDriver> driver_;
-  std::unique_ptr<hal::inputs::CalibrationFlow> flow_;
+  int hands_ = 1;  // the board's gloves, in its order
+  std::string hand_names_[2];
+  std::unique_ptr<hal::inputs::CalibrationFlow> flows_[2];
   std::string last_prompt_;
 };
 

@@ -85,6 +85,8 @@ int main(int argc, char** argv) {
     const hal::Board board = hal::load_board(board_path);
     const auto source_lines = board.sources();
     const bool two_hands = source_lines.size() > 1;
+    // Declared before the hands: their sources and sinks keep a reference.
+    hal::MonotonicClock clock;
     // One HandRun per glove, in the board's order; the first one's model names
     // the motions in the sinks and its glove is the one the button calibrates.
     std::vector<std::unique_ptr<bridge::HandRun>> hands;
@@ -94,7 +96,6 @@ int main(int argc, char** argv) {
           hand, bridge::model_path_for(board, hand, models), method, two_hands));
     }
 
-    hal::MonotonicClock clock;
     bridge::SourceOptions sopt{play, fast, noise};
     std::vector<std::unique_ptr<hal::GloveSource>> sources;
     for (std::size_t i = 0; i < hands.size(); ++i)
@@ -149,7 +150,8 @@ int main(int argc, char** argv) {
         for (auto& h : hands) h->request_reload();
       }
       for (auto& h : hands) h->poll_reload(std::cerr);
-      first.pipe().set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
+      for (auto& h : hands)
+        h->pipe().set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
       if (!hub) {
         if (!first.pipe().turn(timeout_ms)) break;
       } else {
@@ -168,8 +170,16 @@ int main(int argc, char** argv) {
         std::cerr << "glovebridge: every output is closed; stopping\n";
         break;
       }
-      if (auto cal = io.turn(first.pipe().turn_frame(), first.pipe().source_ok(), clock.now_us()))
-        first.apply_calibration(*cal, std::cerr);
+      // The button calibrates every hand at once (board_io.hpp).
+      bridge::BoardIo::Frames turn_frames{};
+      bool all_ok = true;
+      for (std::size_t i = 0; i < hands.size(); ++i) {
+        turn_frames[i] = hands[i]->pipe().turn_frame();
+        all_ok = all_ok && hands[i]->pipe().source_ok();
+      }
+      const auto cals = io.turn(turn_frames, all_ok, clock.now_us());
+      for (std::size_t i = 0; i < hands.size(); ++i)
+        if (cals[i]) hands[i]->apply_calibration(*cals[i], std::cerr);
     }
     notifier.stopping();
     if (stats) {
