@@ -25,7 +25,8 @@ can::Layout can_layout(const BoardEntry& e) {
   // The left hand's frames sit 0x10 above the right hand's unless the board
   // says (below, when that would leave the id width).
   const long max_id = l.extended ? 0x1FFFFFFF : 0x7FF;
-  const long left_default = base + 0x10 + (can::kIdSpan - 1) <= max_id ? base + 0x10 : base - 0x10;
+  const long span = static_cast<long>(can::kIdSpan);
+  const long left_default = base + 0x10 + span - 1 <= max_id ? base + 0x10 : base - 0x10;
   l.left_base_id = static_cast<std::uint32_t>(e.get_int("left_base", left_default, 0, 0x1FFFFFFF));
   l.fd = e.get_bool("fd", false);
   l.brs = e.get_bool("brs", false);
