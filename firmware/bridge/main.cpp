@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     // Declared before the hands: their sources and sinks keep a reference.
     hal::MonotonicClock clock;
     // One HandRun per glove, in the board's order; the first one's model names
-    // the motions in the sinks and its glove is the one the button calibrates.
+    // the motions in the sinks, and its glove is the one the views draw.
     std::vector<std::unique_ptr<bridge::HandRun>> hands;
     for (const hal::BoardEntry* line : source_lines) {
       const core::Hand hand = hal::source_hand(*line);
