@@ -22,8 +22,8 @@
 namespace glovebridge::bridge {
 namespace {
 
-// The live view and the web view draw one hand: on a two-glove board, the
-// first source line's (the others' poses are not theirs to show).
+// The live view draws one hand: on a two-glove board, the first source line's
+// (the other's poses are not its to show). The web view draws both.
 class OneHandSink final : public hal::PoseSink {
  public:
   OneHandSink(std::unique_ptr<hal::PoseSink> inner, core::Hand hand)
@@ -114,7 +114,7 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
     if (e->type == "web") {
 #ifdef GLOVEBRIDGE_HAVE_WEB
       have_web = true;
-      sinks.push_back(first_hand_only(board, web_sink(board, names, web_options(*e), web)));
+      sinks.push_back(web_sink(board, names, web_options(*e), web));
       continue;
 #else
       throw hal::BoardError(e->where() +
@@ -143,7 +143,7 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
   }
   if (view == View::web && !have_web) {
 #ifdef GLOVEBRIDGE_HAVE_WEB
-    sinks.push_back(first_hand_only(board, web_sink(board, names, WebServerOptions{}, web)));
+    sinks.push_back(web_sink(board, names, WebServerOptions{}, web));
 #else
     (void)have_web;
     throw std::runtime_error(

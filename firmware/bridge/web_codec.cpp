@@ -48,7 +48,7 @@ std::string web_meta_json(const std::string& title, const std::vector<std::strin
 std::string web_frame_json(const hal::Pose& p) {
   std::string s;
   s.reserve(256);
-  s += "{\"seq\":" + std::to_string(p.seq) + ",\"t\":";
+  s += "{\"seq\":" + std::to_string(p.seq) + ",\"hand\":\"" + core::hand_name(p.hand) + "\",\"t\":";
   hal::append_fixed(s, static_cast<double>(p.t_us) / 1e6, 4);
   s += ",\"a\":[";
   for (int j = 0; j < hal::kJoints; ++j) {

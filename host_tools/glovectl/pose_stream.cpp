@@ -191,6 +191,13 @@ hal::Pose parse_pose_line(const std::string& line, const std::vector<std::string
     p.t_us = static_cast<std::uint64_t>(j["t"].get<double>() * 1e6);
   if (j.contains("status") && j["status"].is_number_unsigned())
     p.status = static_cast<std::uint8_t>(j["status"].get<unsigned>());
+  // A two-glove bridge's lines say their hand (absent: the right hand).
+  if (j.contains("hand")) {
+    if (j["hand"] == "left")
+      p.hand = core::Hand::left;
+    else if (j["hand"] != "right")
+      throw std::runtime_error("\"hand\" is not \"left\" or \"right\"");
+  }
   if (!j.contains("angles")) throw std::runtime_error("no \"angles\"");
   const json& a = j["angles"];
   if (a.is_array()) {

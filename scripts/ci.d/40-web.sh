@@ -3,7 +3,8 @@
 # headless, driven by puppeteer-core (web/test/browser.test.mjs): the page loads
 # with no console error, an open hand and a fist differ in a screenshot of the
 # hand, >= 90 % of a 75 Hz stream's frames reach the page over 10 s, the page
-# reconnects after a server restart. Then three.js's own BVHLoader reads a
+# reconnects after a server restart, a two-glove board's hands are both drawn.
+# Then three.js's own BVHLoader reads a
 # glovectl record --bvh file (web/test/bvh.test.mjs) when that test exists.
 # TIME BOUND: 180 s for the browser test, 60 s for the BVH test, enforced
 # with timeout (about 50 s on the 2-core CI machine, busy).

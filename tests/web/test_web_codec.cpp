@@ -26,6 +26,9 @@ TEST(WebCodec, FrameCarriesThePose) {
   ASSERT_EQ(j["r"].size(), 3u);
   EXPECT_NEAR(j["r"][0].get<double>(), 0.5, 1e-4);
   EXPECT_EQ(j["s"], 9);
+  EXPECT_EQ(j["hand"], "right");
+  p.hand = core::Hand::left;  // a two-glove board's other hand: the page draws it apart
+  EXPECT_EQ(nlohmann::json::parse(web_frame_json(p))["hand"], "left");
 }
 
 TEST(WebCodec, MetaNamesJointsAndMotionsAndEscapes) {

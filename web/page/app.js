@@ -1,6 +1,9 @@
 // The glovebridge web view: frames arrive as server-sent events (/events);
 // the hand, the mix and the status are drawn from the newest one on each
-// animation frame, the plot keeps all of them. EventSource reconnects by
+// animation frame, the plot keeps all of them. A two-glove board's frames say
+// their hand: the first hand named is drawn in #hand with the panels and the
+// plot, the other one beside it in #hand2 (the left hand mirrored, on the
+// left). EventSource reconnects by
 // itself (the server asks for a 1 s retry), so a restarted glovebridge is
 // picked up without a reload. window.glovebridge holds counters the
 // real-browser test reads (web/test/).
@@ -12,13 +15,39 @@ const STATUS = [
   ['default model', false],
 ];
 const $ = (id) => document.getElementById(id);
-const stats = { frames: 0, seqs: [], opens: 0, errors: 0, metas: 0, last: null, recognised: '' };
+const stats = {
+  frames: 0, seqs: [], opens: 0, errors: 0, metas: 0, last: null, recognised: '',
+  hands: [], handFrames: {}, otherLast: null,
+};
 window.glovebridge = stats;
 
 const hand = new Hand($('hand'));
 const plot = new Plot($('plot'));
 let meta = { joints: [], motions: [], title: 'glovebridge' };
 let newest = null, dirty = false;
+// hand name -> { view, newest, dirty }; the first one is `hand` above.
+const drawn = new Map();
+function viewOf(name) {
+  let d = drawn.get(name);
+  if (d) return d;
+  if (drawn.size === 0) {
+    hand.setMirrored(name === 'left');
+    d = { view: hand };
+  } else {
+    document.querySelector('main').classList.add('two');
+    const box = $('hand2');
+    box.hidden = false;
+    box.style.order = name === 'left' ? '-1' : '1';
+    box.setAttribute('aria-label', `the ${name} hand`);
+    d = { view: new Hand(box, name === 'left') };
+    hand.resize();
+  }
+  d.newest = null;
+  d.dirty = false;
+  drawn.set(name, d);
+  stats.hands = [...drawn.keys()];
+  return d;
+}
 
 function buildPanels() {
   $('title').textContent = meta.title;
@@ -38,6 +67,12 @@ function buildPanels() {
 
 function draw() {
   requestAnimationFrame(draw);
+  for (const d of drawn.values()) {
+    if (d.view === hand || !d.dirty) continue;
+    d.dirty = false;
+    d.view.setAngles(d.newest.a);
+    d.view.render();
+  }
   if (!dirty || !newest) return;
   dirty = false;
   const f = newest;
@@ -74,6 +109,15 @@ function connect() {
   es.addEventListener('meta', (e) => { stats.metas++; meta = JSON.parse(e.data); buildPanels(); });
   es.onmessage = (e) => {
     const f = JSON.parse(e.data);
+    const name = f.hand ?? 'right';
+    stats.handFrames[name] = (stats.handFrames[name] ?? 0) + 1;
+    const d = viewOf(name);
+    if (d.view !== hand) {  // the other hand: drawn, not in the panels or the plot
+      d.newest = f;
+      d.dirty = true;
+      stats.otherLast = f;
+      return;
+    }
     stats.frames++;
     stats.seqs.push(f.seq);
     if (stats.seqs.length > 20000) stats.seqs.splice(0, 10000);

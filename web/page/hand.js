@@ -25,7 +25,9 @@ function segment(length, radius, material) {
 }
 
 export class Hand {
-  constructor(container) {
+  // mirrored: a left hand (the right hand's model reflected across its
+  // middle finger: the thumb on the other side).
+  constructor(container, mirrored = false) {
     this.container = container;
     const w = container.clientWidth, h = container.clientHeight;
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -45,6 +47,7 @@ export class Hand {
     const nail = new THREE.MeshStandardMaterial({ color: 0xc98f73, roughness: 0.6 });
     this.root = new THREE.Group();
     this.root.rotation.x = -0.25;
+    this.setMirrored(mirrored);
     this.scene.add(this.root);
     const palm = new THREE.Mesh(new THREE.BoxGeometry(7.6, 8.5, 2.4), skin);
     palm.position.y = 0;
@@ -91,6 +94,18 @@ export class Hand {
       if (kind === 'cmc') group.quaternion.setFromAxisAngle(CMC_AXIS, -a[j] * DEG);
       else group.rotation.x = -a[j] * DEG;  // towards the palm (-z)
     }
+  }
+
+  // A left hand is the right one reflected (three.js flips the faces' winding
+  // for a negative scale, so it still renders outside in).
+  setMirrored(m) { this.root.scale.x = m ? -1 : 1; }
+
+  // After the container changed size (a second hand joined the page).
+  resize() {
+    const w = this.container.clientWidth, h = this.container.clientHeight;
+    this.renderer.setSize(w, h);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
   }
 
   render() { this.renderer.render(this.scene, this.camera); }

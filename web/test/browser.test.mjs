@@ -5,7 +5,8 @@
 // Checks (issue 13): the page loads with no console error; an open hand and a
 // fist differ clearly in a screenshot of the hand's region; >= 90 % of a
 // 75 Hz stream's frames reach the page over 10 s (frame numbers counted in the
-// page); the page reconnects by itself after the server restarts.
+// page); the page reconnects by itself after the server restarts; a two-glove
+// board's hands are both drawn.
 // Debian's chromium draws WebGL headless only through ANGLE's SwiftShader
 // (--use-angle=swiftshader --enable-unsafe-swiftshader).
 import { spawn, spawnSync } from 'node:child_process';
@@ -216,6 +217,34 @@ try {
     const { frames, opens, errors, metas } = window.glovebridge;
     return { frames, opens, errors, metas };
   })));
+  await stop(bridge);
+
+  // 4. Two gloves (boards/sim-two-hands.board): both hands drawn, the left one
+  // mirrored beside the right, each from its own frames.
+  // The last server's stream was just cut: its error may come late.
+  phase = 'down: two hands start';
+  const [opensTwo, rightBefore] = await page.evaluate(
+    () => [window.glovebridge.opens, window.glovebridge.handFrames.right ?? 0]);
+  bridge = start(glovebridge, ['--board', path.join(top, 'boards/sim-two-hands.board'), '--view',
+    'web', '--listen', `127.0.0.1:${port}`]);
+  check(await waitListening(bridge), 'glovebridge --view web serves a two-glove board');
+  const both = await until(page, (o, r) => {
+    const s = window.glovebridge;
+    return s.opens > o && s.hands.length === 2 && (s.handFrames.left ?? 0) > 50 &&
+      (s.handFrames.right ?? 0) > r + 50;
+  }, 30000, opensTwo, rightBefore);
+  phase = 'two hands';
+  const shown = await page.evaluate(() => {
+    const c = document.querySelector('#hand2 canvas');
+    return { hands: window.glovebridge.hands, frames: window.glovebridge.handFrames,
+      second: c ? c.offsetWidth * c.offsetHeight : 0,
+      otherHand: window.glovebridge.otherLast && window.glovebridge.otherLast.hand };
+  });
+  console.log('     two gloves:', JSON.stringify(shown));
+  check(both && shown.second > 0 && shown.otherHand !== (await page.evaluate(() => window.glovebridge.last.hand)),
+    'a two-glove board draws both hands, each from its own frames');
+  await page.screenshot({ path: path.join(out, 'two-hands.png') });
+  phase = 'down: two hands ends';
   await stop(bridge);
 } finally {
   await browser.close();
