@@ -25,6 +25,7 @@ namespace {
 
 struct RecordArgs {
   std::string from = "json", file = "-", out, bvh, model, motion = "recorded", reader;
+  std::string hand = "right";  // a two-glove stream: the hand recorded (one CSV is one hand)
   double rate = 75.0;
   long frames = 0;
 };
@@ -35,7 +36,13 @@ int run_record(const RecordArgs& a) {
   const auto stream = open_pose_stream(pose_stream_options(a.from, a.file, false, a.reader), spec);
   std::vector<RecordedFrame> frames;
   std::uint64_t t0 = 0;
+  const core::Hand hand = a.hand == "left" ? core::Hand::left : core::Hand::right;
+  std::uint64_t other_hand = 0;
   while (const auto p = stream->next()) {
+    if (p->hand != hand) {
+      ++other_hand;  // the other glove's poses of a two-glove bridge
+      continue;
+    }
     RecordedFrame f;
     if (frames.empty()) t0 = p->t_us;
     // Time from the poses' own stamps when they have them, else the rate.
@@ -53,9 +60,13 @@ int run_record(const RecordArgs& a) {
     return kExitBadInput;
   }
   if (frames.empty()) {
-    std::cerr << "glovectl record: no pose in the input: nothing written\n";
+    std::cerr << "glovectl record: no pose of the " << a.hand << " hand in the input"
+              << (other_hand ? " (" + std::to_string(other_hand) + " of the other: --hand)" : "")
+              << ": nothing written\n";
     return kExitBadInput;
   }
+  if (other_hand)
+    std::cerr << "glovectl record: " << other_hand << " poses of the other hand left out\n";
   files::write_file_atomically(a.out, joint_csv_text(frames, a.motion));
   if (!a.bvh.empty()) files::write_file_atomically(a.bvh, bvh_text(frames, a.rate));
   std::cerr << "glovectl record: " << frames.size() << " frames to " << a.out
@@ -79,6 +90,10 @@ void add_record_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "joint CSV to write")->required();
   cmd->add_option("--bvh", a->bvh, "also write BVH motion here");
   cmd->add_option("--motion", a->motion, "the motion column's label (default: recorded)");
+  cmd->add_option("--hand", a->hand,
+                  "a two-glove stream: the hand to record (default right; the other's poses are "
+                  "left out)")
+      ->check(CLI::IsMember({"right", "left"}));
   cmd->add_option("--rate", a->rate,
                   "the glove's rate in Hz: BVH frame time, and times for poses without one")
       ->check(CLI::PositiveNumber);
