@@ -205,6 +205,7 @@ TEST(HidrawSource, TwoGlovesEachSourceFindsItsOwnHand) {
     UsbSourceOptions so;
     so.retry_ms = 100;
     so.left_little_first = little_first;
+    so.hand = hand;  // as the factory sets both from the board's hand=
     return std::make_unique<UsbGloveSource>(std::make_unique<HidrawLink>(o), so, &clock);
   };
   auto right = make(glovebridge::core::Hand::right, false);
@@ -216,10 +217,30 @@ TEST(HidrawSource, TwoGlovesEachSourceFindsItsOwnHand) {
   tree.send("hidraw1", make_usb_report({500, 400, 300, 200, 100}));  // little first
   ASSERT_EQ(left->read(f, 100), ReadResult::frame);
   EXPECT_EQ(f.counts, (std::array<std::uint16_t, 5>{100, 200, 300, 400, 500}));
+  EXPECT_EQ(left->notice(), "") << "the glove is the hand the source says";
   tree.plug("hidraw2", 0x5D70, 0x0010, "5DT right");
   clock.advance_us(150000);
   tree.send("hidraw2", make_usb_report({1, 2, 3, 4, 5}));
   ASSERT_EQ(right->read(f, 100), ReadResult::frame);
   EXPECT_EQ(f.counts, (std::array<std::uint16_t, 5>{1, 2, 3, 4, 5}));  // a right glove: as sent
   EXPECT_NE(right->describe().find("hidraw2"), std::string::npos);
+}
+
+TEST(HidrawSource, AGloveOfTheOtherHandIsSaidOnce) {
+  // A one-glove board without hand=: its source is the right hand's; a left
+  // glove is read, and the mismatch said (the bridge prints notice() once).
+  TempDir dir;
+  FakeHidrawTree tree(dir.path());
+  ManualClock clock;
+  tree.plug("hidraw1", 0x5D70, 0x0011, "5DT left");
+  HidrawLinkOptions o;
+  o.sysfs_root = tree.sysfs_root();
+  o.dev_root = tree.dev_root();
+  UsbGloveSource src(std::make_unique<HidrawLink>(o), UsbSourceOptions{}, &clock);
+  tree.send("hidraw1", make_usb_report({1, 2, 3, 4, 5}));
+  RawFrame f;
+  ASSERT_EQ(src.read(f, 100), ReadResult::frame);
+  EXPECT_EQ(src.notice(),
+            "the glove is a left-hand one (product id 0x0011) but this source is the right "
+            "hand's: its poses go out as the right hand's (say hand=left on the source line)");
 }

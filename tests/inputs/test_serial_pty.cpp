@@ -101,6 +101,11 @@ TEST(SerialPty, Dg5HandshakeThenStream) {
   ASSERT_TRUE(src.info());
   EXPECT_EQ(src.info()->name, "unit-glove");
   EXPECT_FALSE(src.info()->right_hand);
+  // The board did not say hand=left: told once (the bridge prints notice()).
+  EXPECT_NE(src.notice().find("the glove says it is a left glove but this source is the right "
+                              "hand's"),
+            std::string::npos)
+      << src.notice();
   EXPECT_TRUE(src.info()->pitch_roll);
   EXPECT_EQ(src.info()->version_major, 1);
   EXPECT_EQ(src.info()->version_minor, 2);

@@ -216,11 +216,15 @@ ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
 
 std::string SerialGloveSource::notice() const {
   std::string n = framer_.checksum_note();
-  if (info_ && opt_.hand && (*opt_.hand == core::Hand::left) == info_->right_hand) {
+  // The board's hand (right when hand= is not said) against the glove's own.
+  const core::Hand board = opt_.hand.value_or(core::Hand::right);
+  if (info_ && (board == core::Hand::left) == info_->right_hand) {
+    const char* glove = info_->right_hand ? "right" : "left";
     if (!n.empty()) n += "; ";
-    n += std::string("the board says hand=") + core::hand_name(*opt_.hand) +
-         " but the glove says it is a " + (info_->right_hand ? "right" : "left") +
-         " glove: its fingers are read as the glove says";
+    n += std::string("the glove says it is a ") + glove + " glove but this source is the " +
+         core::hand_name(board) +
+         " hand's: its fingers are read as the glove says, its poses go out as the " +
+         core::hand_name(board) + " hand's (say hand=" + glove + " on the source line)";
   }
   return n;
 }

@@ -55,6 +55,7 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
   so.silence_ms = positive_ms(e, "silence_ms", so.silence_ms);
   so.retry_ms = positive_ms(e, "retry_ms", so.retry_ms);
   so.left_little_first = left_little_first(e, false);
+  so.hand = source_hand(e);
   // hand=: only that hand's gloves (the product id's bit 0), so the two sources
   // of a two-glove board each find their own; a product= of the other hand is
   // a contradiction.

@@ -3,6 +3,7 @@
 #include <poll.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <span>
 
 #include "glovebridge/hal/inputs/fivedt_usb.hpp"
@@ -80,6 +81,18 @@ ReadResult UsbGloveSource::read(RawFrame& out, int timeout_ms) {
     }
     return ReadResult::timeout;
   }
+}
+
+std::string UsbGloveSource::notice() const {
+  const auto pid = link_->is_open() ? link_->open_product() : std::nullopt;
+  if (!pid || decode_product_id(*pid).left_hand == (opt_.hand == core::Hand::left)) return {};
+  const char* glove = decode_product_id(*pid).left_hand ? "left" : "right";
+  char id[8];
+  std::snprintf(id, sizeof id, "0x%04x", *pid);
+  return std::string("the glove is a ") + glove + "-hand one (product id " + id +
+         ") but this source is the " + core::hand_name(opt_.hand) +
+         " hand's: its poses go out as the " + core::hand_name(opt_.hand) +
+         " hand's (say hand=" + glove + " on the source line)";
 }
 
 std::string UsbGloveSource::describe() const { return "5DT USB glove via " + link_->describe(); }

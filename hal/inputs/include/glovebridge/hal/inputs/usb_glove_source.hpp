@@ -6,6 +6,7 @@
 // A node that opens but never reports is closed and retried without a loss.
 #include <memory>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/glove_source.hpp"
 #include "glovebridge/hal/inputs/usb_link.hpp"
@@ -19,6 +20,9 @@ struct UsbSourceOptions {
   // board's left_order=little-first. VRPN's driver reads both hands' words
   // alike, so the default is thumb first.
   bool left_little_first = false;
+  // The board's hand for this glove (hand=, right when not said): a glove whose
+  // product id says the other hand is told once on stderr (notice()).
+  core::Hand hand = core::Hand::right;
 };
 
 class UsbGloveSource final : public GloveSource {
@@ -33,6 +37,7 @@ class UsbGloveSource final : public GloveSource {
   // Why the last connection attempt failed ("" when connected), for logs.
   const std::string& last_error() const { return last_error_; }
   std::string why_no_glove() const override { return last_error_; }
+  std::string notice() const override;
   std::uint64_t clamped_reports() const { return clamped_; }
 
  private:
