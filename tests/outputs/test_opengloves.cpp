@@ -354,7 +354,8 @@ TEST(OutputFactory, UnknownTypesAndBadOptions) {
   EXPECT_EQ(msg("opengloves pty=yes hand=middle"),
             "test.board:3: sink opengloves: hand=middle is not left or right");
   EXPECT_EQ(msg("opengloves pty=yes hand=left"),
-            "test.board:3: sink opengloves: hand=left: the board has no left glove");
+            "test.board:3: sink opengloves: hand=left: the board has no left glove (a source line "
+            "says hand=left for one)");
   try {
     make_output_sink(sink_line("opengloves pty=yes"), factory_clock(), core::kBothHands);
     ADD_FAILURE() << "a two-glove port without hand= was taken";

@@ -206,7 +206,8 @@ std::unique_ptr<PoseSink> make_opengloves(const BoardEntry& e, const Clock& cloc
     e.refuse("hand=" + hand + " is not left or right");
   }
   if ((hands & core::hand_bit(o.hand)) == 0)
-    e.refuse("hand=" + hand + ": the board has no " + hand + " glove");
+    e.refuse("hand=" + hand + ": the board has no " + hand +
+             " glove (a source line says hand=" + hand + " for one)");
   if (o.create_pty == !o.device.empty()) e.refuse("give exactly one of device= or pty=yes");
   if (!o.create_pty && !o.pty_link.empty()) e.refuse("link= needs pty=yes");
   try {
