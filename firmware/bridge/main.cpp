@@ -85,8 +85,10 @@ int main(int argc, char** argv) {
     const hal::Board board = hal::load_board(board_path);
     const auto source_lines = board.sources();
     const bool two_hands = source_lines.size() > 1;
-    // Declared before the hands: their sources and sinks keep a reference.
+    // Declared before the hands: their sources and sinks keep a reference to
+    // the clock, and a two-glove board's sources are the hub's queues.
     hal::MonotonicClock clock;
+    std::unique_ptr<bridge::SourceHub> hub;
     // One HandRun per glove, in the board's order; the first one's model names
     // the motions in the sinks, and its glove is the one the views draw.
     std::vector<std::unique_ptr<bridge::HandRun>> hands;
@@ -103,7 +105,6 @@ int main(int argc, char** argv) {
           bridge::make_source(board, *source_lines[i], hands[i]->running(), clock, sopt));
     // Two gloves: each is read on its own thread (source_hub.hpp), so one that
     // is unplugged never holds up the other. One glove: read in the loop.
-    std::unique_ptr<bridge::SourceHub> hub;
     if (two_hands) {
       hub = std::make_unique<bridge::SourceHub>(std::move(sources));
       for (std::size_t i = 0; i < hands.size(); ++i) hands[i]->start(hub->take_source(i));

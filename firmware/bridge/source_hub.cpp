@@ -14,6 +14,7 @@ class SourceHub::QueuedSource final : public hal::GloveSource {
       hub_.queued_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
                             [&] { return hand_.count > 0 || hand_.ended; });
     }
+    if (hand_.count == 0 && hand_.error) std::rethrow_exception(hand_.error);
     if (hand_.count == 0) return hand_.ended ? hal::ReadResult::ended : hal::ReadResult::timeout;
     const Item& item = hand_.queue[static_cast<std::size_t>(hand_.head)];
     const hal::ReadResult r = item.result;
@@ -81,7 +82,7 @@ bool SourceHub::wait(int timeout_ms) {
   std::unique_lock<std::mutex> lock(mutex_);
   auto any = [&] {
     for (const auto& h : hands_)
-      if (h->count > 0) return true;
+      if (h->count > 0 || h->error) return true;
     return false;
   };
   return queued_.wait_for(lock, std::chrono::milliseconds(timeout_ms), any);
@@ -97,7 +98,18 @@ void SourceHub::run(Hand& h) {
   hal::RawFrame frame;
   hal::ReadResult last = hal::ReadResult::timeout;
   for (;;) {
-    const hal::ReadResult r = h.inner->read(frame, kReadTimeoutMs);
+    hal::ReadResult r = hal::ReadResult::timeout;
+    try {
+      r = h.inner->read(frame, kReadTimeoutMs);
+    } catch (...) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        h.error = std::current_exception();
+        h.ended = true;
+      }
+      queued_.notify_all();
+      return;
+    }
     std::unique_lock<std::mutex> lock(mutex_);
     h.stats = h.inner->stats();
     // The texts change when the glove comes or goes, not from frame to frame:

@@ -12,6 +12,7 @@
 #include <array>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -50,7 +51,10 @@ class SourceHub {
     std::unique_ptr<hal::GloveSource> inner;
     std::array<Item, kQueue> queue{};
     int head = 0, count = 0;
-    bool ended = false;  // the thread saw `ended` and stopped
+    bool ended = false;  // the thread saw `ended` (or an exception) and stopped
+    // What the source threw on its thread: rethrown by its read() once the
+    // results before it are taken, as the one-glove loop would have seen it.
+    std::exception_ptr error;
     hal::SourceStats stats{};
     std::string describe, why_no_glove, notice;
     std::thread thread;

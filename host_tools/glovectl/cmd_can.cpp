@@ -149,7 +149,7 @@ void add_can_command(CLI::App& app) {
   cmd->add_option("--iface", args->iface, "SocketCAN interface to listen on (default: stdin)");
   cmd->add_option("--base", args->base, "the right hand's base identifier (default 0x300)");
   cmd->add_option("--left-base", args->left_base,
-                  "the left hand's base identifier (default: --base + 0x10)");
+                  "the left hand's base identifier (default: --base + 0x10, as the sink's)");
   cmd->add_option("--hand", args->hand, "whose frames to decode (a two-glove bus: one run each)")
       ->check(CLI::IsMember({"right", "left"}));
   cmd->add_flag("--extended", args->extended, "29-bit identifiers");
@@ -161,7 +161,8 @@ void add_can_command(CLI::App& app) {
   cmd->callback([args] {
     hal::outputs::can::Layout layout;
     layout.base_id = args->base;
-    layout.left_base_id = args->left_base.value_or(args->base + 0x10);
+    layout.left_base_id =
+        args->left_base.value_or(hal::outputs::can::default_left_base(args->base, args->extended));
     layout.extended = args->extended;
     try {
       hal::outputs::can::check_layout(layout);

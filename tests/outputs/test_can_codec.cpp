@@ -174,6 +174,13 @@ TEST(CanCodec, EachHandHasItsOwnBase) {
   EXPECT_THROW(can::check_layout(overlap), std::invalid_argument);
   overlap.left_base_id = 0x309;
   EXPECT_NO_THROW(can::check_layout(overlap));
+  // The default left base: above the right hand's, below it at the top of the ids.
+  EXPECT_EQ(can::default_left_base(0x300, false), 0x310u);
+  EXPECT_EQ(can::default_left_base(0x7E7, false), 0x7F7u);
+  EXPECT_EQ(can::default_left_base(0x7F0, false), 0x7E0u);
+  EXPECT_EQ(can::default_left_base(0x7F0, true), 0x800u);
+  can::Layout top{0x7F0, false, false, false, can::default_left_base(0x7F0, false)};
+  EXPECT_NO_THROW(can::check_layout(top));
 }
 
 TEST(CanCodec, LayoutMustFitTheIdWidth) {

@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <iterator>
+#include <span>
 #include <vector>
 
 #include "glovebridge/hal/board.hpp"
@@ -122,6 +124,38 @@ TEST(HidSink, TwoHandsOnABusyPortNeitherReplacesTheOther) {
   for (const auto& p : left) EXPECT_EQ(p.seq % 2, 1u);
   for (const auto& p : right) EXPECT_EQ(p.seq % 2, 0u);
   EXPECT_EQ(sink.stats().sent + sink.stats().dropped, total);
+}
+
+TEST(HidSink, AFasterHandDoesNotStarveTheOther) {
+  // A slow host (one report taken every other publish) and a right hand that
+  // publishes three times as often: the left hand still gets its turns.
+  Pair pair;
+  ManualClock clock;
+  HidSink sink(make_fd_report_port(pair.writer, "socketpair"), clock);
+  for (std::uint32_t n = 0; n < 2000; ++n) sink.publish(testing::make_pose(n));  // fill the queue
+  pair.drain();
+  sink.poll();
+  std::vector<hid::DecodedPose> got;
+  std::uint8_t buf[256];
+  for (std::uint32_t n = 0; n < 400; ++n) {
+    Pose p = testing::make_pose(10000 + n);
+    p.hand = n % 4 == 3 ? core::Hand::left : core::Hand::right;
+    sink.publish(p);
+    // The host takes one report every other publish: slower than the right
+    // hand alone makes them.
+    const ssize_t k = n % 2 ? ::read(pair.reader, buf, sizeof buf) : 0;
+    if (k > 0) {
+      const auto d =
+          hid::decode_report(std::span<const std::uint8_t>(buf, static_cast<std::size_t>(k)));
+      if (const auto* q = std::get_if<hid::DecodedPose>(&d)) got.push_back(*q);
+    }
+  }
+  EXPECT_GT(sink.counters().busy, 0u) << "the socketpair never filled: the test proves nothing";
+  int left = 0, right = 0;
+  for (const auto& p : got) (p.hand == core::Hand::left ? left : right)++;
+  std::cout << "slow host: " << right << " right and " << left << " left poses out\n";
+  EXPECT_GE(left, 20) << "the left hand was starved (" << right << " right poses out)";
+  EXPECT_GE(right, 20);
 }
 
 TEST(HidSink, WaitsQuietlyWithoutAHostAndResumes) {

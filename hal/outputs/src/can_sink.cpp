@@ -51,7 +51,14 @@ void CanSink::flush() {
   if (state_ == CanLinkState::gone && !reopen_due()) return;
   for (int k = 0; k < core::kMaxHands; ++k) {
     Slot& s = slot_[next_hand_];
-    if (s.next < s.pending.count && !flush_slot(s)) return;  // this hand goes first next time
+    const int before = s.next;
+    if (s.next < s.pending.count && !flush_slot(s)) {
+      // The queue is full. A hand that got a frame out passes the turn on, so
+      // a hand that publishes faster than the bus drains cannot starve the
+      // other; one that got nothing out keeps it.
+      if (s.next != before) next_hand_ = (next_hand_ + 1) % core::kMaxHands;
+      return;
+    }
     next_hand_ = (next_hand_ + 1) % core::kMaxHands;
   }
 }

@@ -54,7 +54,14 @@ void HidSink::flush() {
   }
   for (int k = 0; k < core::kMaxHands; ++k) {
     Slot& s = slot_[next_hand_];
-    if (s.count > 0 && !flush_slot(s)) return;  // this hand goes first next time
+    const int before = s.count;
+    if (before > 0 && !flush_slot(s)) {
+      // The node is full. A hand that got a report out passes the turn on, so
+      // a hand that publishes faster than the node drains cannot starve the
+      // other; one that got nothing out keeps it.
+      if (s.count != before) next_hand_ = (next_hand_ + 1) % core::kMaxHands;
+      return;
+    }
     next_hand_ = (next_hand_ + 1) % core::kMaxHands;
   }
 }

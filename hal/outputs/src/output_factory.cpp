@@ -22,12 +22,10 @@ can::Layout can_layout(const BoardEntry& e) {
   // 29 bits at most (an extended id); check_layout() refines it for the layout.
   const long base = e.get_int("base", can::kDefaultBaseId, 0, 0x1FFFFFFF);
   l.extended = e.get_bool("extended", false);
-  // The left hand's frames sit 0x10 above the right hand's unless the board
-  // says (below, when that would leave the id width).
-  const long max_id = l.extended ? 0x1FFFFFFF : 0x7FF;
-  const long span = static_cast<long>(can::kIdSpan);
-  const long left_default = base + 0x10 + span - 1 <= max_id ? base + 0x10 : base - 0x10;
-  l.left_base_id = static_cast<std::uint32_t>(e.get_int("left_base", left_default, 0, 0x1FFFFFFF));
+  // The left hand's frames: where the board says, else next to the right hand's.
+  const auto left_default = can::default_left_base(static_cast<std::uint32_t>(base), l.extended);
+  l.left_base_id = static_cast<std::uint32_t>(
+      e.get_int("left_base", static_cast<long>(left_default), 0, 0x1FFFFFFF));
   l.fd = e.get_bool("fd", false);
   l.brs = e.get_bool("brs", false);
   if (l.brs && !l.fd) e.refuse("brs=yes needs fd=yes");

@@ -48,6 +48,13 @@ constexpr std::uint32_t base_of(const Layout& l, core::Hand hand) {
   return hand == core::Hand::left ? l.left_base_id : l.base_id;
 }
 
+// The left hand's base when the board does not say: 0x10 above the right
+// hand's, or 0x10 below it when that would leave the id width.
+constexpr std::uint32_t default_left_base(std::uint32_t base, bool extended) {
+  const std::uint32_t max_id = extended ? 0x1FFFFFFFu : 0x7FFu;
+  return base <= max_id - 0x10 - (kIdSpan - 1) ? base + 0x10 : base - 0x10;
+}
+
 // Throws std::invalid_argument when base..base+8 (of either hand) does not fit
 // the id width, or the two hands' ids overlap.
 void check_layout(const Layout& layout);
