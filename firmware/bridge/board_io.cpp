@@ -46,8 +46,7 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
           flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>();
         std::cerr << "glovebridge: button pressed: calibration started" << both << "\n";
       } else {
-        const auto& f = flows_[0] ? flows_[0] : flows_[1];
-        std::cerr << "glovebridge: button pressed (calibration step " << f->step() << ")\n";
+        std::cerr << "glovebridge: button pressed (calibration step " << lead()->step() << ")\n";
         for (auto& fl : flows_)
           if (fl) fl->press(ev->t_us);
       }
@@ -59,8 +58,7 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
     if (!flow) continue;
     if (frames[static_cast<std::size_t>(h)]) flow->frame(*frames[static_cast<std::size_t>(h)]);
     flow->tick(now_us);
-    // The flows run in step: the first one's prompt speaks for both.
-    if (flow.get() == (flows_[0] ? flows_[0] : flows_[1]).get() && flow->prompt() != last_prompt_) {
+    if (flow.get() == lead() && flow->prompt() != last_prompt_) {
       last_prompt_ = flow->prompt();
       std::cerr << "glovebridge: calibration" << both << ": " << last_prompt_ << "\n";
     }
@@ -78,8 +76,7 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
   }
   if (!calibrating()) last_prompt_.clear();
   if (led_) {
-    const auto& f = flows_[0] ? flows_[0] : flows_[1];
-    if (f)
+    if (const auto* f = lead())
       driver_->show(f->led(), f->step());
     else
       driver_->show(source_ok ? hal::inputs::LedPattern::running : hal::inputs::LedPattern::fault);

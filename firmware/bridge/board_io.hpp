@@ -55,6 +55,10 @@ class BoardIo {
   int hands_ = 1;  // the board's gloves, in its order
   std::string hand_names_[2];
   std::unique_ptr<hal::inputs::CalibrationFlow> flows_[2];
+  // The flows run in step: the first running one speaks (prompts, LED) for all.
+  hal::inputs::CalibrationFlow* lead() const {
+    return flows_[0] ? flows_[0].get() : flows_[1].get();
+  }
   std::string last_prompt_;
 };
 

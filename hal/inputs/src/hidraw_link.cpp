@@ -23,11 +23,9 @@ bool HidrawLink::open(std::string& why) {
   if (path.empty()) {
     auto nodes = find_hidraw(opt_.sysfs_root, opt_.dev_root, opt_.vendor, opt_.product);
     if (opt_.hand) {
-      const bool left = *opt_.hand == core::Hand::left;
       const std::size_t all = nodes.size();
-      std::erase_if(nodes, [&](const HidrawNode& n) {
-        return decode_product_id(n.product).left_hand != left;
-      });
+      std::erase_if(nodes,
+                    [&](const HidrawNode& n) { return product_hand(n.product) != *opt_.hand; });
       if (nodes.empty() && all > 0) {
         why = "no " + std::string(core::hand_name(*opt_.hand)) +
               "-hand 5DT glove (only the other hand's is plugged in)";

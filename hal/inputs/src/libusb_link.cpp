@@ -71,8 +71,7 @@ bool LibusbLink::open(std::string& why) {
     libusb_device_descriptor d{};
     if (libusb_get_device_descriptor(list[i], &d) != 0) continue;
     if (d.idVendor != opt_.vendor || (opt_.product && d.idProduct != *opt_.product)) continue;
-    if (opt_.hand &&
-        (decode_product_id(d.idProduct).left_hand != (*opt_.hand == core::Hand::left))) {
+    if (opt_.hand && product_hand(d.idProduct) != *opt_.hand) {
       why = "no " + std::string(core::hand_name(*opt_.hand)) + "-hand glove (" + hex4(d.idVendor) +
             ":" + hex4(d.idProduct) + " is the other hand's)";
       continue;

@@ -61,9 +61,9 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
   // a contradiction.
   const auto hand = said_hand(e);
   const auto product = usb_id(e, "product");
-  if (hand && product && decode_product_id(*product).left_hand != (*hand == core::Hand::left))
+  if (hand && product && product_hand(*product) != *hand)
     e.refuse("product=" + e.require("product") + " is a " +
-             (decode_product_id(*product).left_hand ? "left" : "right") + "-hand glove, not " +
+             core::hand_name(product_hand(*product)) + "-hand glove, not " +
              core::hand_name(*hand));
   if (hidraw) {
     e.check_keys({"vendor", "product", "device", "sysfs", "dev", "silence_ms", "retry_ms",

@@ -57,7 +57,7 @@ ReadResult UsbGloveSource::read(RawFrame& out, int timeout_ms) {
         ++clamped_;
       if (opt_.left_little_first) {
         const auto pid = link_->open_product();
-        if (pid && decode_product_id(*pid).left_hand)
+        if (pid && product_hand(*pid) == core::Hand::left)
           std::reverse(out.counts.begin(), out.counts.end());
       }
       out.t_us = t;
@@ -85,8 +85,8 @@ ReadResult UsbGloveSource::read(RawFrame& out, int timeout_ms) {
 
 std::string UsbGloveSource::notice() const {
   const auto pid = link_->is_open() ? link_->open_product() : std::nullopt;
-  if (!pid || decode_product_id(*pid).left_hand == (opt_.hand == core::Hand::left)) return {};
-  const char* glove = decode_product_id(*pid).left_hand ? "left" : "right";
+  if (!pid || product_hand(*pid) == opt_.hand) return {};
+  const char* glove = core::hand_name(product_hand(*pid));
   char id[8];
   std::snprintf(id, sizeof id, "0x%04x", *pid);
   return std::string("the glove is a ") + glove + "-hand one (product id " + id +

@@ -90,14 +90,19 @@ constexpr std::uint8_t kDescriptor[] = {
 
 constexpr std::size_t kOneHand = sizeof kDescriptor;
 
-// One hand's collections with that hand's report ids (each Report ID item,
-// 0x85 NN, of the template moved by the left hand's offset).
+// One hand's collections with that hand's report ids: the template item by
+// item (a short item's prefix says its data size: 0, 1, 2 or 4 bytes), each
+// Report ID item (0x85 NN) moved by the left hand's offset, so a data byte
+// that happens to be 0x85 is never taken for one.
 void put_hand(std::uint8_t* out, core::Hand hand) {
   for (std::size_t i = 0; i < kOneHand; ++i) out[i] = kDescriptor[i];
   if (hand == core::Hand::right) return;
-  for (std::size_t i = 0; i + 1 < kOneHand; ++i)
+  for (std::size_t i = 0; i < kOneHand;) {
+    const std::size_t size = (kDescriptor[i] & 3u) == 3u ? 4 : kDescriptor[i] & 3u;
     if (kDescriptor[i] == 0x85)
       out[i + 1] = static_cast<std::uint8_t>(out[i + 1] + kLeftHandIdOffset);
+    i += 1 + size;
+  }
 }
 
 struct Descriptors {

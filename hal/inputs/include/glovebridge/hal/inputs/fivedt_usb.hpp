@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/raw_frame.hpp"
 
 namespace glovebridge::hal::inputs {
@@ -30,6 +31,10 @@ struct UsbGloveId {
 };
 
 UsbGloveId decode_product_id(std::uint16_t product_id);
+// The hand a product id names (bit 0): what hand= filters and checks compare.
+inline core::Hand product_hand(std::uint16_t product_id) {
+  return decode_product_id(product_id).left_hand ? core::Hand::left : core::Hand::right;
+}
 // "right hand, 5 sensors, wired" for logs.
 std::string describe(const UsbGloveId& id);
 
