@@ -1,8 +1,11 @@
 #include "json_sink.hpp"
 
+#include <unistd.h>
+
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <string>
 
 #include "glovebridge/hal/number_text.hpp"
 #include "glovebridge/model/model_spec.hpp"
@@ -10,86 +13,140 @@
 namespace glovebridge::bridge {
 namespace {
 
-// The keys of every line, quoted and with their colon, made once: appending one
-// string a key costs a fraction of a quote, a name (strlen) and a colon apart.
-struct JsonKeys {
-  std::array<std::string, hal::kJoints> joint;
-  std::array<std::string, model::kFingers> finger;
+// Constant text of a line: the keys, quoted and with their colon (and the comma
+// before every key but an object's first), stored padded so that each is
+// copied by one fixed-size move, whose length the compiler knows.
+constexpr std::size_t kKeyRoom = 24;
+struct Key {
+  char text[kKeyRoom]{};
+  std::size_t len = 0;
 };
+struct JsonKeys {
+  std::array<Key, hal::kJoints> joint;
+  std::array<Key, model::kFingers> finger;
+};
+
+Key make_key(bool comma, const char* name) {
+  Key k;
+  std::string t = std::string(comma ? "," : "") + "\"" + name + "\":";
+  if (t.size() > kKeyRoom) t = "\"?\":";  // no joint or finger name is this long
+  std::memcpy(k.text, t.data(), t.size());
+  k.len = t.size();
+  return k;
+}
 
 const JsonKeys& json_keys() {
   static const JsonKeys keys = [] {
     JsonKeys k;
-    for (int j = 0; j < hal::kJoints; ++j)
-      k.joint[j] = std::string("\"") + model::kJointNames[j] + "\":";
-    for (int f = 0; f < model::kFingers; ++f)
-      k.finger[f] = std::string("\"") + model::kFingerNames[f] + "\":";
+    for (int j = 0; j < hal::kJoints; ++j) k.joint[j] = make_key(j > 0, model::kJointNames[j]);
+    for (int f = 0; f < model::kFingers; ++f) k.finger[f] = make_key(f > 0, model::kFingerNames[f]);
     return k;
   }();
   return keys;
 }
 
+char* put_key(char* out, const Key& k) {
+  std::memcpy(out, k.text, kKeyRoom);
+  return out + k.len;
+}
+
+// A literal, copied with its length known at compile time.
+template <std::size_t N>
+char* put(char* out, const char (&text)[N]) {
+  std::memcpy(out, text, N - 1);
+  return out + (N - 1);
+}
+
+char* put_bool(char* out, bool v) { return v ? put(out, "true") : put(out, "false"); }
+
+// The largest line for these motion names: the constant text (about 400
+// characters) and every number at its largest (hal::kNumberRoom).
+std::size_t line_room(const std::vector<std::string>& motions, int motion_count) {
+  std::size_t room = 512 + (hal::kJoints + 2 * model::kFingers + 2) * (kKeyRoom + hal::kNumberRoom);
+  for (int m = 0; m < motion_count; ++m) {
+    const std::size_t name = m < static_cast<int>(motions.size()) ? motions[m].size() : 8;
+    room += name + 8 + hal::kNumberRoom;
+  }
+  return room;
+}
+
 }  // namespace
 
-void append_pose_json(std::string& s, const hal::Pose& p, const std::vector<std::string>& motions) {
-  s += "{\"seq\":";
-  hal::append_unsigned(s, p.seq);
-  s += ",\"t\":";
-  hal::append_fixed(s, static_cast<double>(p.t_us) / 1e6, 6);
-  s += p.hand == core::Hand::left ? ",\"hand\":\"left\"" : ",\"hand\":\"right\"";
+std::size_t pose_json_room(const std::vector<std::string>& motions) {
+  return line_room(motions, hal::kMaxMotionsOut);
+}
+
+// The line is written straight into the caller's buffer: building it by
+// std::string appends, a call and a copy per piece, was a third of a whole
+// bridge frame (docs/PERFORMANCE.md, the whole frame).
+char* write_pose_json(char* out, const hal::Pose& p, const std::vector<std::string>& motions) {
+  out = put(out, "{\"seq\":");
+  out = hal::write_unsigned(out, p.seq);
+  out = put(out, ",\"t\":");
+  out = hal::write_fixed(out, static_cast<double>(p.t_us) / 1e6, 6);
+  out =
+      p.hand == core::Hand::left ? put(out, ",\"hand\":\"left\"") : put(out, ",\"hand\":\"right\"");
   const JsonKeys& keys = json_keys();
-  s += ",\"angles\":{";
+  out = put(out, ",\"angles\":{");
   for (int j = 0; j < hal::kJoints; ++j) {
-    if (j) s += ',';
-    s += keys.joint[j];
-    hal::append_fixed(s, p.angle_deg[j], 2);
+    out = put_key(out, keys.joint[j]);
+    out = hal::write_fixed(out, p.angle_deg[j], 2);
   }
-  s += "},\"ratios\":{";
-  for (int m = 0; m < p.motion_count; ++m) {
-    if (m) s += ',';
-    s += '"';
+  out = put(out, "},\"ratios\":{");
+  const int motion_count =
+      p.motion_count < hal::kMaxMotionsOut ? p.motion_count : hal::kMaxMotionsOut;
+  for (int m = 0; m < motion_count; ++m) {
+    if (m) *out++ = ',';
+    *out++ = '"';
     if (m < static_cast<int>(motions.size())) {
-      s += motions[m];
+      std::memcpy(out, motions[m].data(), motions[m].size());
+      out += motions[m].size();
     } else {
-      s += "motion";
-      hal::append_unsigned(s, static_cast<unsigned>(m));
+      out = put(out, "motion");
+      out = hal::write_unsigned(out, static_cast<unsigned>(m));
     }
-    s += "\":";
-    hal::append_fixed(s, p.ratio[m], 4);
+    out = put(out, "\":");
+    out = hal::write_fixed(out, p.ratio[m], 4);
   }
   // Gestures (docs/GESTURES.md): finger curls 0..1 from the open hand, each
   // finger's state, the 5DT number, OpenGloves' grab / pinch / trigger.
-  s += "},\"curl\":{";
+  out = put(out, "},\"curl\":{");
   for (int f = 0; f < model::kFingers; ++f) {
-    if (f) s += ',';
-    s += keys.finger[f];
+    out = put_key(out, keys.finger[f]);
     const auto c = [&](int k) { return static_cast<double>(p.joint_curl[3 * f + k]); };
-    hal::append_fixed(s, (c(0) + c(1) + c(2)) / 3, 4);
+    out = hal::write_fixed(out, (c(0) + c(1) + c(2)) / 3, 4);
   }
-  s += "},\"fingers\":{";
+  out = put(out, "},\"fingers\":{");
   for (int f = 0; f < model::kFingers; ++f) {
-    if (f) s += ',';
-    s += keys.finger[f];
-    s += (p.fingers_open >> f & 1u)     ? "\"open\""
-         : (p.fingers_closed >> f & 1u) ? "\"closed\""
-                                        : "\"between\"";
+    out = put_key(out, keys.finger[f]);
+    out = (p.fingers_open >> f & 1u)     ? put(out, "\"open\"")
+          : (p.fingers_closed >> f & 1u) ? put(out, "\"closed\"")
+                                         : put(out, "\"between\"");
   }
-  s += "},\"gesture\":";
+  out = put(out, "},\"gesture\":");
   if (p.gesture < 0) {
-    s += '-';
-    hal::append_unsigned(s, static_cast<unsigned>(-p.gesture));
+    *out++ = '-';
+    out = hal::write_unsigned(out, static_cast<unsigned>(-p.gesture));
   } else {
-    hal::append_unsigned(s, static_cast<unsigned>(p.gesture));
+    out = hal::write_unsigned(out, static_cast<unsigned>(p.gesture));
   }
-  s += ",\"grab\":";
-  s += p.buttons & hal::kButtonGrab ? "true" : "false";
-  s += ",\"pinch\":";
-  s += p.buttons & hal::kButtonPinch ? "true" : "false";
-  s += ",\"trigger\":";
-  s += p.buttons & hal::kButtonTrigger ? "true" : "false";
-  s += ",\"status\":";
-  hal::append_unsigned(s, p.status);
-  s += '}';
+  out = put(out, ",\"grab\":");
+  out = put_bool(out, p.buttons & hal::kButtonGrab);
+  out = put(out, ",\"pinch\":");
+  out = put_bool(out, p.buttons & hal::kButtonPinch);
+  out = put(out, ",\"trigger\":");
+  out = put_bool(out, p.buttons & hal::kButtonTrigger);
+  out = put(out, ",\"status\":");
+  out = hal::write_unsigned(out, p.status);
+  *out++ = '}';
+  return out;
+}
+
+void append_pose_json(std::string& s, const hal::Pose& p, const std::vector<std::string>& motions) {
+  const std::size_t at = s.size();
+  s.resize(at + line_room(motions, p.motion_count));
+  char* const end = write_pose_json(s.data() + at, p, motions);
+  s.resize(static_cast<std::size_t>(end - s.data()));
 }
 
 std::string pose_json(const hal::Pose& p, const std::vector<std::string>& motions) {
@@ -99,10 +156,11 @@ std::string pose_json(const hal::Pose& p, const std::vector<std::string>& motion
 }
 
 JsonLinesSink::JsonLinesSink(std::FILE* out, std::vector<std::string> motion_names)
-    : out_(out), motions_(std::move(motion_names)) {
-  // A line is about 400 bytes with four motions; the buffer only grows, so
-  // after the first long line no pose allocates.
-  line_.reserve(1024);
+    : out_(out), fd_(::fileno(out)), motions_(std::move(motion_names)) {
+  std::fflush(out_);  // anything already buffered goes first
+  // Room for the longest line these motion names can make (and its newline),
+  // allocated once: no pose allocates.
+  line_.resize(pose_json_room(motions_) + 1);
 }
 
 bool output_gone(std::FILE* out, int err, const char* what) {
@@ -118,14 +176,26 @@ void JsonLinesSink::publish(const hal::Pose& pose) {
     ++stats_.dropped;
     return;
   }
-  line_.clear();  // keeps its capacity: the steady state allocates nothing
-  append_pose_json(line_, pose, motions_);
-  line_ += '\n';
-  errno = 0;
-  if (std::fwrite(line_.data(), 1, line_.size(), out_) != line_.size() || std::fflush(out_) != 0) {
-    ++stats_.errors;
-    closed_ = output_gone(out_, errno, "JSON sink");
-    return;
+  char* end = write_pose_json(line_.data(), pose, motions_);
+  *end++ = '\n';
+  // One write(2) of the whole line, not stdio: each line was flushed at once
+  // anyway, and fwrite's copy into its buffer and the flush cost more than
+  // the line's 25 numbers (docs/PERFORMANCE.md, the whole frame). Nothing
+  // else writes this stream through stdio (the live view replaces this sink).
+  const char* p = line_.data();
+  auto left = static_cast<std::size_t>(end - p);
+  while (left > 0) {
+    const ssize_t w = ::write(fd_, p, left);
+    if (w > 0) {
+      p += w;
+      left -= static_cast<std::size_t>(w);
+    } else if (w < 0 && errno == EINTR) {
+      continue;
+    } else {
+      ++stats_.errors;
+      closed_ = output_gone(out_, w < 0 ? errno : EIO, "JSON sink");
+      return;
+    }
   }
   ++stats_.sent;
 }

@@ -23,8 +23,9 @@ class JsonLinesSink final : public hal::PoseSink {
 
  private:
   std::FILE* out_;
+  int fd_;  // out_'s descriptor: the lines are written to it directly
   std::vector<std::string> motions_;
-  std::string line_;  // the line being written, reused (its capacity is kept)
+  std::vector<char> line_;  // room for the longest line, allocated once
   hal::SinkStats stats_;
   bool closed_ = false;
 };
@@ -38,6 +39,11 @@ bool output_gone(std::FILE* out, int err, const char* what);
 // Formats one pose as a JSON object (no newline) at the end of `out`; the sink
 // reuses one buffer, so a pose allocates nothing once it is large enough.
 void append_pose_json(std::string& out, const hal::Pose& pose,
+                      const std::vector<std::string>& motion_names);
+// The same written at `out`, which has room for pose_json_room(motion_names)
+// characters; returns the end. The sink's way: no string, no allocation.
+std::size_t pose_json_room(const std::vector<std::string>& motion_names);
+char* write_pose_json(char* out, const hal::Pose& pose,
                       const std::vector<std::string>& motion_names);
 // The same as a new string; for tests and other callers.
 std::string pose_json(const hal::Pose& pose, const std::vector<std::string>& motion_names);

@@ -4,7 +4,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBUSBGX REQUIRED IMPORTED_TARGET libusbgx)
 
 add_library(glovebridge_hal_outputs STATIC
-  src/finger_curl.cpp
   src/hid_report.cpp
   src/report_port.cpp
   src/hid_sink.cpp

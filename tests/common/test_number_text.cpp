@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "glovebridge/hal/number_text.hpp"
 
@@ -89,4 +90,21 @@ TEST(NumberText, EqualsToCharsOnEveryKindOfValue) {
   EXPECT_EQ(fixed(1e20, 2), by_to_chars(1e20, 2));  // beyond the integer path
   EXPECT_EQ(fixed(2.5, 12), by_to_chars(2.5, 12));  // more decimals than it takes
   EXPECT_GT(compared, 2'000'000);
+}
+
+TEST(NumberText, UnsignedAsToCharsWritesIt) {
+  std::vector<unsigned long long> values = {0, 9, 10, 99, 100, 18446744073709551615ull};
+  for (unsigned long long p = 1; p <= 1'000'000'000'000'000'000ull; p *= 10)
+    for (unsigned long long v : {p - 1, p, p + 1}) values.push_back(v);
+  std::mt19937_64 rng(20261223);
+  for (int i = 0; i < 100000; ++i) values.push_back(rng() >> (rng() % 64));
+  for (const unsigned long long v : values) {
+    char want[24], got[glovebridge::hal::kNumberRoom];
+    const auto w = std::to_chars(want, want + sizeof want, v);
+    const char* end = glovebridge::hal::write_unsigned(got, v);
+    ASSERT_EQ(std::string(static_cast<const char*>(got), end), std::string(want, w.ptr)) << v;
+    std::string s = "x";
+    glovebridge::hal::append_unsigned(s, v);
+    ASSERT_EQ(s, "x" + std::string(want, w.ptr)) << v;
+  }
 }

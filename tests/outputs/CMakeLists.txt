@@ -1,6 +1,7 @@
 # tests/outputs: the sinks' encoders, write policies and simulator stand-ins.
 add_executable(outputs_tests
   test_finger_curl.cpp
+  test_wire_units.cpp
   test_hid_report.cpp
   test_hid_sink.cpp
   test_can_codec.cpp

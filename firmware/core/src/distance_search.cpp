@@ -74,14 +74,19 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
     order[i] = static_cast<std::uint8_t>(c);
   }
   std::int64_t best = INT64_MAX;
-  std::int64_t best_root = INT32_MAX;  // floor(sqrt(best)), so sqrt(best) < best_root + 1
-  std::int64_t best_at_root = INT64_MAX;
+  // An integer at or above sqrt(best) for the chunks' ball test: the root
+  // table's start, without a division (sqrt_table_start: at most 1.6 % above
+  // the root). The exact floor root is taken once, at the end: a root per
+  // improvement was most of the search on targets without a 64-bit divide
+  // (armhf, Cortex-M4: docs/PERFORMANCE.md, issue 17).
+  std::int64_t best_above = INT32_MAX;
+  std::int64_t best_at_above = INT64_MAX;
   std::array<std::int64_t, kChunkPoints + 1> w2;
   for (int i = 0; i < chunks; ++i) {
     const int c = order[i];
     // Every point or segment of the chunk is at least |P - centre| - radius away;
     // skip the chunk when that cannot beat sqrt(best).
-    const std::int64_t reach = best_root + 1 + m.chunk_radius[c];
+    const std::int64_t reach = best_above + m.chunk_radius[c];
     if (best != INT64_MAX && centre_d2[c] >= reach * reach) continue;
     const int first = c * kChunkPoints;
     const int end = first + kChunkPoints < n ? first + kChunkPoints : n;
@@ -104,12 +109,12 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
         if (d2 < best) best = d2;
       }
     }
-    if (best != best_at_root) {  // the root is only needed again when best moved
-      best_root = isqrt64(static_cast<std::uint64_t>(best));
-      best_at_root = best;
+    if (best != best_at_above) {  // the bound is only needed again when best moved
+      best_above = static_cast<std::int64_t>(sqrt_table_start(static_cast<std::uint64_t>(best)));
+      best_at_above = best;
     }
   }
-  root = best_root;
+  root = isqrt64_near(static_cast<std::uint64_t>(best));
   return best;
 }
 

@@ -35,7 +35,8 @@ bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) 
       for (int j = 0; j < kJoints; ++j) {
         std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
         for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * x[f];
-        for (int f = 0; f < kFingers; ++f) a += std::int64_t{m.square[p][j][f].raw} * sq[f];
+        if (m.map_squares)  // adding zeros would change nothing: skipped when all are
+          for (int f = 0; f < kFingers; ++f) a += std::int64_t{m.square[p][j][f].raw} * sq[f];
         acc[j] += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
       }
     }

@@ -107,6 +107,12 @@ CompileResult compile(const ModelSpec& spec) {
                            ": its map has square terms, which this build of the core leaves out "
                            "(GLOVEBRIDGE_MAP_SQUARES=0)");
   }
+  if constexpr (core::kMapSquares) {
+    m.map_squares = false;
+    for (const auto& motion : m.square)
+      for (const auto& joint : motion)
+        for (const core::Q16 q : joint) m.map_squares = m.map_squares || q.raw != 0;
+  }
   for (int j = 0; j < kJoints; ++j) {
     m.angle_min[j] = qz.q16(spec.angle_min[j], 4096.0, std::string("range min ") + kJointNames[j]);
     m.angle_max[j] = qz.q16(spec.angle_max[j], 4096.0, std::string("range max ") + kJointNames[j]);

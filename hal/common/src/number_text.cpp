@@ -10,8 +10,16 @@ namespace glovebridge::hal {
 namespace {
 
 constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
-constexpr std::uint64_t kPow10Int[] = {1,       10,        100,        1'000,       10'000,
-                                       100'000, 1'000'000, 10'000'000, 100'000'000, 1'000'000'000};
+// 10^0 to 10^19 (the largest power of ten below 2^64).
+constexpr auto kPow10Int = [] {
+  std::array<std::uint64_t, 20> t{};
+  std::uint64_t v = 1;
+  for (auto& e : t) {
+    e = v;
+    v *= 10;
+  }
+  return t;
+}();
 
 // "00" to "99": two digits per division halve the loop of a number's digits.
 constexpr auto kTwoDigits = [] {
@@ -23,6 +31,59 @@ constexpr auto kTwoDigits = [] {
   return t;
 }();
 
+// Two digits of v < 100 ending just before p.
+inline char* put_two(char* p, std::uint32_t v) {
+  p -= 2;
+  std::memcpy(p, &kTwoDigits[2 * v], 2);
+  return p;
+}
+
+// v's digits ending just before end, four per step while v >= 10^4 (one
+// division by 10^4, a multiply, and two two-digit table reads: half the
+// instructions of a division by 100 per pair), at least min_digits of them.
+inline char* digits_before(char* end, std::uint64_t v, int min_digits) {
+  char* p = end;
+  while (v >= 10000) {
+    const std::uint64_t q = v / 10000;
+    const auto r = static_cast<std::uint32_t>(v - q * 10000);
+    v = q;
+    p = put_two(p, r % 100);
+    p = put_two(p, r / 100);
+  }
+  const auto w = static_cast<std::uint32_t>(v);
+  if (w >= 100) {
+    p = put_two(p, w % 100);
+    if (w >= 1000) {
+      p = put_two(p, w / 100);
+    } else {
+      *--p = static_cast<char>('0' + w / 100);
+    }
+  } else if (w >= 10) {
+    p = put_two(p, w);
+  } else {
+    *--p = static_cast<char>('0' + w);
+  }
+  while (end - p < min_digits) *--p = '0';
+  return p;
+}
+
+// Decimal digits of n written left to right at out, exactly `count` of them
+// (n < 10^count; zero-padded on the left); returns the end.
+inline char* put_digits(char* out, std::uint64_t n, int count) {
+  digits_before(out + count, n, count);
+  return out + count;
+}
+
+// Number of decimal digits of n (1 for 0).
+inline int digit_count(std::uint64_t n) {
+  // The frame's numbers are mostly below 10^4: tested first, without the table.
+  if (n < 100) return n < 10 ? 1 : 2;
+  if (n < 10000) return n < 1000 ? 3 : 4;
+  int k = 5;
+  while (k < 20 && n >= kPow10Int[static_cast<std::size_t>(k)]) ++k;
+  return k;
+}
+
 // The frame's numbers (angles with 2 decimals, ratios and curls with 4, times
 // with 6) by integer arithmetic: |v| * 10^decimals is rounded to an integer n
 // and n's digits are written with the point put back. That is exactly what
@@ -31,67 +92,82 @@ constexpr auto kTwoDigits = [] {
 // within x * 2^-53 of the exact product, so when x's fraction is further than
 // x * 2^-52 from 0.5 both round to the same n. Otherwise (a tie or nearly one,
 // or |x| >= 1e15), nullptr: the caller uses std::to_chars, a tenth of whose cost
-// this is (docs/PERFORMANCE.md, the whole frame).
-char* fixed_by_integers(char* buf, double v, int decimals) {
-  if (decimals < 0 || decimals > 9) return nullptr;
-  const double x = std::fabs(v) * kPow10[decimals];
+// this is (docs/PERFORMANCE.md, the whole frame). Written left to right at out
+// (room for kNumberRoom characters): the digit count is known before the first.
+template <int D>
+char* fixed_by_integers(char* out, double v) {
+  constexpr std::uint64_t kScale = kPow10Int[D];  // a constant: n / kScale is a multiply
+  const double x = std::fabs(v) * kPow10[D];
   if (!(x < 1e15)) return nullptr;
-  const double whole = std::floor(x);
-  const double frac = x - whole;  // exact: x < 2^53
+  // x < 2^53: the conversion truncates, which for x >= 0 is the floor, and
+  // the fraction is exact. (std::floor is a libm call on baseline x86-64.)
+  const auto whole = static_cast<std::int64_t>(x);
+  const double frac = x - static_cast<double>(whole);
   if (std::fabs(frac - 0.5) <= x * 0x1p-52) return nullptr;
   const std::uint64_t n = static_cast<std::uint64_t>(whole) + (frac > 0.5 ? 1 : 0);
-  // Right to left in a scratch area: fraction digits, the point, the integer part.
-  char tmp[32];
-  char* const end = tmp + sizeof tmp;
-  char* p = end;
-  if (decimals > 0) {
-    p = put_digits_before(p, n % kPow10Int[decimals], decimals);
-    *--p = '.';
+  char* p = out;
+  if (std::signbit(v)) *p++ = '-';  // as printf and to_chars: "-0.00" for -0.001
+  const std::uint64_t ip = n / kScale;
+  p = put_digits(p, ip, digit_count(ip));
+  if constexpr (D > 0) {
+    *p++ = '.';
+    p = put_digits(p, n - ip * kScale, D);
   }
-  p = put_digits_before(p, n / kPow10Int[decimals], 1);
-  if (std::signbit(v)) *--p = '-';  // as printf and to_chars: "-0.00" for -0.001
-  const auto len = static_cast<std::size_t>(end - p);
-  std::memcpy(buf, p, len);
-  return buf + len;
+  return p;
+}
+
+char* fixed_by_integers(char* out, double v, int decimals) {
+  switch (decimals) {
+    case 0:
+      return fixed_by_integers<0>(out, v);
+    case 1:
+      return fixed_by_integers<1>(out, v);
+    case 2:
+      return fixed_by_integers<2>(out, v);
+    case 3:
+      return fixed_by_integers<3>(out, v);
+    case 4:
+      return fixed_by_integers<4>(out, v);
+    case 5:
+      return fixed_by_integers<5>(out, v);
+    case 6:
+      return fixed_by_integers<6>(out, v);
+    case 7:
+      return fixed_by_integers<7>(out, v);
+    case 8:
+      return fixed_by_integers<8>(out, v);
+    case 9:
+      return fixed_by_integers<9>(out, v);
+    default:
+      return nullptr;
+  }
 }
 
 }  // namespace
 
 char* put_digits_before(char* end, unsigned long long v, int min_digits) {
-  char* p = end;
-  while (v >= 100) {
-    const auto two = static_cast<std::size_t>(v % 100) * 2;
-    v /= 100;
-    *--p = kTwoDigits[two + 1];
-    *--p = kTwoDigits[two];
-  }
-  if (v >= 10) {
-    *--p = kTwoDigits[static_cast<std::size_t>(v) * 2 + 1];
-    *--p = kTwoDigits[static_cast<std::size_t>(v) * 2];
-  } else {
-    *--p = static_cast<char>('0' + v);
-  }
-  while (end - p < min_digits) *--p = '0';
-  return p;
+  return digits_before(end, v, min_digits);
 }
 
-void append_fixed(std::string& s, double v, int decimals, int width) {
+char* write_fixed(char* out, double v, int decimals) {
   if (!std::isfinite(v)) v = 0;
-  // 64 characters hold any double below 1e40 with up to 20 decimals; a longer
-  // one (none of ours) is written as 0 rather than cut.
-  char buf[64];
-  char* end = fixed_by_integers(buf, v, decimals);
-  if (end == nullptr) {
-    // std::to_chars gives printf("%.*f")'s digits (both exact) at a tenth of
-    // printf's cost: glibc's printf_fp was half of a whole bridge frame's
-    // instructions (docs/PERFORMANCE.md).
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-    end = r.ptr;
-    if (r.ec != std::errc()) {
-      buf[0] = '0';
-      end = buf + 1;
-    }
-  }
+  if (char* end = fixed_by_integers(out, v, decimals)) return end;
+  // std::to_chars gives printf("%.*f")'s digits (both exact) at a tenth of
+  // printf's cost: glibc's printf_fp was half of a whole bridge frame's
+  // instructions (docs/PERFORMANCE.md). kNumberRoom holds any double below
+  // 1e40 with up to 20 decimals; a longer one (none of ours) is written as 0
+  // rather than cut.
+  const auto r = std::to_chars(out, out + kNumberRoom, v, std::chars_format::fixed, decimals);
+  if (r.ec == std::errc()) return r.ptr;
+  *out = '0';
+  return out + 1;
+}
+
+char* write_unsigned(char* out, unsigned long long v) { return put_digits(out, v, digit_count(v)); }
+
+void append_fixed(std::string& s, double v, int decimals, int width) {
+  char buf[kNumberRoom];
+  char* const end = write_fixed(buf, v, decimals);
   const int len = static_cast<int>(end - buf);
   if (width > len) s.append(static_cast<std::size_t>(width - len), ' ');
   s.append(buf, end);
@@ -99,8 +175,7 @@ void append_fixed(std::string& s, double v, int decimals, int width) {
 
 void append_unsigned(std::string& s, unsigned long long v) {
   char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  s.append(buf, r.ptr);
+  s.append(buf, write_unsigned(buf, v));
 }
 
 }  // namespace glovebridge::hal

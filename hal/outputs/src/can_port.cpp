@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 #include "glovebridge/hal/outputs/candump.hpp"
 
@@ -140,7 +141,7 @@ class CandumpLogPort final : public CanPort {
  public:
   CandumpLogPort(std::string path, std::string iface, const Clock& clock)
       : path_(std::move(path)), iface_(std::move(iface)), clock_(clock) {
-    line_.reserve(256);  // the longest line (CAN FD, 64 bytes) is about 170
+    line_.resize(candump_room(iface_.size()) + 1);  // the longest line and its newline
   }
   ~CandumpLogPort() override {
     if (fd_ >= 0) ::close(fd_);
@@ -155,18 +156,18 @@ class CandumpLogPort final : public CanPort {
       if (const int rc = open(); rc != 0) return rc;
     }
     // One write per line with O_APPEND: concurrent readers never see half a line.
-    line_.clear();  // keeps its capacity
-    append_candump(line_, clock_.now_us(), iface_, frame);
-    line_ += '\n';
-    const ssize_t w = ::write(fd_, line_.data(), line_.size());
-    if (w == static_cast<ssize_t>(line_.size())) return 0;
+    char* end = write_candump(line_.data(), clock_.now_us(), iface_, frame);
+    *end++ = '\n';
+    const auto len = end - line_.data();
+    const ssize_t w = ::write(fd_, line_.data(), static_cast<std::size_t>(len));
+    if (w == len) return 0;
     return w < 0 ? errno : EIO;
   }
   std::string describe() const override { return "candump log " + path_ + " (" + iface_ + ")"; }
 
  private:
   std::string path_, iface_;
-  std::string line_;  // the line being written, reused
+  std::vector<char> line_;  // room for the longest line, allocated once
   const Clock& clock_;
   int fd_ = -1;
 };

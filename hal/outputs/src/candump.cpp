@@ -1,6 +1,7 @@
 #include "glovebridge/hal/outputs/candump.hpp"
 
 #include <cstdio>
+#include <cstring>
 
 #include "glovebridge/hal/number_text.hpp"
 
@@ -21,42 +22,52 @@ bool fail(std::string& error, std::size_t column, const std::string& why) {
 
 }  // namespace
 
-void append_candump(std::string& s, std::uint64_t t_us, std::string_view iface,
-                    const CanFrame& frame) {
-  // "(%010llu.%06llu) IFACE %03X#" (or %08X), then the data in hex, written out
-  // into a stack buffer and appended in three pieces: snprintf was most of the
-  // CAN log's cost per frame, and then a push_back per character most of what
-  // was left (docs/PERFORMANCE.md, the whole frame).
+char* write_candump(char* out, std::uint64_t t_us, std::string_view iface, const CanFrame& frame) {
+  // "(%010llu.%06llu) IFACE %03X#" (or %08X), then the data in hex, written
+  // straight into the caller's buffer: snprintf was most of the CAN log's cost
+  // per frame, and then a string append per piece most of what was left
+  // (docs/PERFORMANCE.md, the whole frame).
   static constexpr char kHex[] = "0123456789ABCDEF";
-  char head[40];  // "(" + up to 20 digits + "." + 6 + ") "
-  char* h = head + sizeof head;
-  *--h = ' ';
-  *--h = ')';
-  h = put_digits_before(h, t_us % 1000000, 6);
-  *--h = '.';
-  h = put_digits_before(h, t_us / 1000000, 10);
-  *--h = '(';
-  s.append(h, static_cast<std::size_t>(head + sizeof head - h));
-  s += iface;
+  *out++ = '(';
+  const std::uint64_t sec = t_us / 1000000;
+  // Ten digits (zero-padded), more for a time past them (sec < 2^64 / 10^6,
+  // at most 14 digits), written right to left from the end the count gives.
+  int sec_digits = 10;
+  for (std::uint64_t limit = 10'000'000'000ull; sec >= limit; limit *= 10) ++sec_digits;
+  put_digits_before(out + sec_digits, sec, sec_digits);
+  out += sec_digits;
+  *out++ = '.';
+  put_digits_before(out + 6, t_us % 1000000, 6);
+  out += 6;
+  *out++ = ')';
+  *out++ = ' ';
+  std::memcpy(out, iface.data(), iface.size());
+  out += iface.size();
   // " ID#" or " ID##B", then two hex digits a byte (at most 64 bytes).
-  char tail[1 + 8 + 3 + 2 * 64];
-  char* t = tail;
-  *t++ = ' ';
+  *out++ = ' ';
   const std::uint32_t id = frame.extended ? frame.id & 0x1FFFFFFFu : frame.id & 0x7FFu;
   for (int shift = frame.extended ? 28 : 8; shift >= 0; shift -= 4)
-    *t++ = kHex[(id >> shift) & 0xF];
-  *t++ = '#';
+    *out++ = kHex[(id >> shift) & 0xF];
+  *out++ = '#';
   if (frame.fd) {
-    *t++ = '#';
-    *t++ = kHex[frame.brs ? 1 : 0];  // CANFD_BRS = 0x01
+    *out++ = '#';
+    *out++ = kHex[frame.brs ? 1 : 0];  // CANFD_BRS = 0x01
   }
   const int len = frame.len > 64 ? 64 : frame.len;
   for (int i = 0; i < len; ++i) {
     const std::uint8_t b = frame.data[static_cast<std::size_t>(i)];
-    *t++ = kHex[b >> 4];
-    *t++ = kHex[b & 0xF];
+    *out++ = kHex[b >> 4];
+    *out++ = kHex[b & 0xF];
   }
-  s.append(tail, static_cast<std::size_t>(t - tail));
+  return out;
+}
+
+void append_candump(std::string& s, std::uint64_t t_us, std::string_view iface,
+                    const CanFrame& frame) {
+  const std::size_t at = s.size();
+  s.resize(at + candump_room(iface.size()));
+  char* const end = write_candump(s.data() + at, t_us, iface, frame);
+  s.resize(static_cast<std::size_t>(end - s.data()));
 }
 
 std::string format_candump(const CandumpRecord& r) {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "glovebridge/hal/number_text.hpp"
 #include "glovebridge/hal/outputs/finger_curl.hpp"
 
 namespace glovebridge::hal::outputs::opengloves {
@@ -59,9 +60,11 @@ void encode_line(const Pose& pose, const LineFormat& format, std::string& s) {
   }
   // The line is built in a stack buffer and assigned in one piece (a push_back
   // per character was most of the sink's cost); max_line_length bounds it.
-  char buf[5 * 5 + 20 * 9 + 5 + 3 + 1];
+  char buf[5 * 5 + 20 * 9 + 5 + 3 + 1 + hal::kNumberRoom];  // write_unsigned's room at the end
   char* p = buf;
-  const auto put_int = [&p](unsigned v) { p = std::to_chars(p, p + 5, v).ptr; };  // <= 65535
+  // <= 65535; hal's digit writer (four digits per step) rather than
+  // std::to_chars: 25 numbers a line, a third of the sink's cost.
+  const auto put_int = [&p](unsigned v) { p = hal::write_unsigned(p, v); };
   for (int f = 0; f < kFingers; ++f) {
     const char key = static_cast<char>('A' + f);
     *p++ = key;

@@ -155,6 +155,11 @@ struct Model {
   // microcontroller's, short of flash), where model::compile refuses a model
   // that has them.
   std::array<SquareTerms, kMapSquares ? kMaxMotions : 0> square{};
+  // False when every square term is zero (model::compile says so; a model
+  // population fits, as the shipped one, has none): the joint maps then skip
+  // the five products of zeros per joint and motion. True (the default) is
+  // always right, only slower.
+  bool map_squares = true;
   std::array<Q16, kJoints> angle_min{};  // anatomical range, degrees
   std::array<Q16, kJoints> angle_max{};
   MixFilter mix{};

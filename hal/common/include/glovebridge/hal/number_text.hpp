@@ -15,6 +15,13 @@ void append_fixed(std::string& s, double v, int decimals, int width = 0);
 // v in decimal, no padding (sequence numbers, counts, status bits).
 void append_unsigned(std::string& s, unsigned long long v);
 
+// For lines built in the caller's own buffer (the bridge's JSON lines): the
+// same characters as append_fixed / append_unsigned without padding, written at
+// `out`, which must have room for kNumberRoom characters; returns the end.
+inline constexpr int kNumberRoom = 64;
+char* write_fixed(char* out, double v, int decimals);
+char* write_unsigned(char* out, unsigned long long v);
+
 // For a line built right to left in the caller's own buffer (the candump
 // timestamp): writes v's decimal digits so that they end just before `end`, at
 // least `min_digits` of them (zero-padded on the left, at most 20 without it),

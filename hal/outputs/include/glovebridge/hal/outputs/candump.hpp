@@ -5,6 +5,7 @@
 //   (1436509052.249713) vcan0 12345678#1122         classic, 29-bit id (8 hex digits)
 //   (1436509052.249713) vcan0 123##1112233          CAN FD: '##', flags nibble, data
 // (can-utils lib.c, sprint_canframe / parse_canframe).
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -24,6 +25,12 @@ std::string format_candump(const CandumpRecord& record);
 // allocates nothing once it is large enough.
 void append_candump(std::string& out, std::uint64_t t_us, std::string_view iface,
                     const CanFrame& frame);
+// The same written at `out`, which has room for candump_room(iface.size())
+// characters; returns the end. The log port's way: no string, no allocation.
+constexpr std::size_t candump_room(std::size_t iface_size) {
+  return 1 + 20 + 1 + 6 + 2 + iface_size + 1 + 8 + 3 + 2 * 64;
+}
+char* write_candump(char* out, std::uint64_t t_us, std::string_view iface, const CanFrame& frame);
 
 // Parses one line (without its newline). On failure returns false and sets
 // `error` to "column N: problem". Remote frames ("R") are refused: glovebridge

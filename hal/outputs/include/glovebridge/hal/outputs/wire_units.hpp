@@ -13,6 +13,17 @@ inline constexpr int kCentidegMax = 18000;   // +-180.00 degrees
 inline constexpr int kRatioScale = 10000;    // HID: ratio 1.0 = 10000
 inline constexpr int kRatioByteScale = 200;  // CAN: ratio 1.0 = 200 (0.5 % steps)
 
+// std::lround (half away from zero) for a float inside int's range, without
+// libm's call (two to a pose's every angle and ratio, on HID and CAN: 1,200
+// instructions a frame, docs/PERFORMANCE.md). The truncation t is exact, and so
+// is v - t: for |v| < 2^23 both have v's exponent or less, and a larger float is
+// an integer (v - t = 0).
+inline int round_half_away(float v) {
+  const int t = static_cast<int>(v);
+  const float frac = v - static_cast<float>(t);
+  return t + (frac >= 0.5f ? 1 : 0) - (frac <= -0.5f ? 1 : 0);
+}
+
 // Rounds `v` to the nearest integer within [lo, hi]; NaN becomes 0. Sets
 // `clamped` when the value had to be changed by more than rounding.
 inline int saturate_round(float v, int lo, int hi, bool& clamped) {
@@ -28,7 +39,7 @@ inline int saturate_round(float v, int lo, int hi, bool& clamped) {
     clamped = true;
     return hi;
   }
-  return static_cast<int>(std::lround(v));
+  return round_half_away(v);
 }
 
 inline std::int16_t to_centideg(float deg, bool& clamped) {
