@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "glovebridge/core/distance_search.hpp"
 #include "glovebridge/core/int_math.hpp"
@@ -42,16 +43,17 @@ std::uint32_t exhaustive(const core::Motion& m, const core::Sensors& s, MixDista
   for (int k = 0; how == MixDistance::polyline && k + 1 < n; ++k) {
     const std::int64_t len = m.segment_length[k];
     if (len == 0) continue;
-    std::int64_t w[core::kFingers], dot = 0;
+    std::int64_t w[core::kFingers], e[core::kFingers], dot = 0;
     for (int f = 0; f < core::kFingers; ++f) {
       w[f] = std::int64_t{s[f].raw} - m.point[k][f].raw;
-      dot += w[f] * m.segment[k][f];
+      e[f] = std::int64_t{m.point[k + 1][f].raw} - m.point[k][f].raw;
+      dot += w[f] * e[f];
     }
     if (dot <= 0 || dot / len >= len) continue;
     const std::int64_t t = ((dot / len) << 24) / len;
     std::int64_t d2 = 0;
     for (int f = 0; f < core::kFingers; ++f) {
-      const std::int64_t r = w[f] - core::round_shift(m.segment[k][f] * t, 24);
+      const std::int64_t r = w[f] - core::round_shift(e[f] * t, 24);
       d2 += r * r;
     }
     best = std::min(best, d2);
@@ -478,5 +480,47 @@ TEST(IntMath, IsqrtNearIsTheFloorRootEverywhere) {
   }
   std::mt19937_64 rng(31);
   for (int i = 0; i < 300000; ++i) v.push_back(rng() >> (rng() % 64));
-  for (const std::uint64_t x : v) ASSERT_EQ(core::isqrt64_near(x), core::isqrt64(x)) << x;
+  for (const std::uint64_t x : v) {
+    ASSERT_EQ(core::isqrt64_near(x), core::isqrt64(x)) << x;
+    // The digit-by-digit root of the targets without a divider (armhf).
+    ASSERT_EQ(core::isqrt64_bits(x), core::isqrt64(x)) << x;
+  }
+}
+
+// The segment search's division by a stored reciprocal (armhf, Cortex-M4)
+// must give the quotient n / d exactly, as the 64-bit division elsewhere.
+TEST(IntMath, DivisionByReciprocalIsExact) {
+  std::mt19937_64 rng(20261223);
+  long compared = 0;
+  auto check = [&](std::uint64_t n, std::uint32_t d) {
+    ASSERT_EQ(core::divide_by_reciprocal(n, d, core::reciprocal32(d)), n / d) << n << " / " << d;
+    ++compared;
+  };
+  std::vector<std::uint32_t> divisors = {1, 2, 3, 5, 7, 0xFFFFFFFFu, 0x80000000u, 0x7FFFFFFFu};
+  for (int b = 1; b < 32; ++b)
+    for (const std::uint32_t d : {(1u << b) - 1, 1u << b, (1u << b) + 1}) divisors.push_back(d);
+  for (int i = 0; i < 20000; ++i)
+    divisors.push_back(static_cast<std::uint32_t>(rng() >> (32 + rng() % 32)) | 1u);
+  for (const std::uint32_t d : divisors) {
+    const std::uint64_t top = std::uint64_t{d} << 32;  // n < d 2^32
+    for (const std::uint64_t n :
+         {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, top - 1, top - d, top / 2 + 1})
+      check(n, d);
+    for (int j = 0; j < 20; ++j) check(rng() % top, d);
+    // The search's own: a projection below d^2 and t's numerator below d 2^24.
+    const std::uint64_t sq = std::uint64_t{d} * d;
+    if (d < (1u << 29)) {
+      for (int j = 0; j < 20; ++j) check(rng() % sq, d);
+      check(sq - 1, d);
+      check((std::uint64_t{d} << 24) - 1, d);
+    }
+    // Multiples and their neighbours, where a low estimate shows.
+    for (int j = 0; j < 10; ++j) {
+      const std::uint64_t q = rng() % (std::uint64_t{1} << 32);
+      const std::uint64_t n = q * d;
+      for (const std::uint64_t v : {n, n - 1, n + 1})
+        if (v < top) check(v, d);
+    }
+  }
+  EXPECT_GT(compared, 1'000'000);
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "glovebridge/core/int_math.hpp"
 #include "glovebridge/model/compile.hpp"
 #include "test_models.hpp"
 
@@ -52,13 +53,16 @@ TEST(Compile, SegmentsArePrecomputedFromThePoints) {
   const auto res = model::compile(spec);
   ASSERT_TRUE(res.ok());
   const auto& m = res.model.motion[0];
+  EXPECT_EQ(m.narrow, 1);  // every point inside the sensor limit
   for (int k = 0; k < 4; ++k) {
     double len2 = 0;
     for (int f = 0; f < 5; ++f) {
-      EXPECT_EQ(m.segment[k][f], m.point[k + 1][f].raw - m.point[k][f].raw);
       len2 += std::pow(core::to_double(m.point[k + 1][f]) - core::to_double(m.point[k][f]), 2);
     }
     EXPECT_NEAR(m.segment_length[k] / 65536.0, std::sqrt(len2), 2e-5);
+    // The reciprocal the 32-bit targets divide by (core/int_math.hpp).
+    EXPECT_EQ(m.segment_inverse[k],
+              core::reciprocal32(static_cast<std::uint32_t>(m.segment_length[k])));
   }
   EXPECT_EQ(m.segment_length[4], 0);
 }

@@ -33,6 +33,26 @@ struct CoarseS {
 // the int16 lanes), and then the search runs without the coarse pass.
 bool coarse_sensors(const Sensors& s, CoarseS& sc);
 
+// coarse_sensors in plain C++, for the backends without a vector version of it.
+inline bool coarse_sensors_scalar(const Sensors& s, CoarseS& sc) {
+  constexpr std::int32_t kLimit = kSensorLimitDeg << 16, kHalf = 1 << (kCoarseShift - 1);
+  std::int16_t q[kFingers]{};
+  for (int f = 0; f < kFingers; ++f) {
+    const std::int32_t v = s[f].raw;
+    if (v > kLimit || v < -kLimit) return false;
+    q[f] = static_cast<std::int16_t>((v + kHalf) >> kCoarseShift);
+  }
+  for (int j = 0; j < 4; ++j) {
+    sc.lane[2 * j] = q[0];
+    sc.lane[2 * j + 1] = q[1];
+    sc.lane[8 + 2 * j] = q[2];
+    sc.lane[8 + 2 * j + 1] = q[3];
+    sc.lane[16 + 2 * j] = q[4];
+    sc.lane[16 + 2 * j + 1] = 0;
+  }
+  return true;
+}
+
 // w[k] = coarse squared distance to point k for k < lanes (INT32_MAX from n
 // on, so that no lane past the points is ever a candidate); returns the least.
 // lanes is n rounded up to a multiple of 16; w holds at least lanes values.

@@ -13,15 +13,25 @@ namespace {
 constexpr std::int32_t raw_of(std::int32_t v) { return v; }
 constexpr std::int32_t raw_of(Q16 v) { return v.raw; }
 
+// The coordinate differences of the search. `Narrow` (int32): S inside the
+// sensor limit (+-2^25 raw) and every point of the motion within +-2^30
+// (Motion::narrow), so a difference is below 2^31 and each product is one 32 x
+// 32 -> 64 multiply, which is what 32-bit ARM has (about a third of the
+// search's instructions there, docs/PERFORMANCE.md, issue 17). `Wide` (int64):
+// any S, for the few callers that pass one beyond the limit.
+using Narrow = std::int32_t;
+using Wide = std::int64_t;
+
 // Squared distance from s to a point in Q16 degrees (a trajectory point or a
-// chunk centre), Q32 deg^2. Coordinates are inside +-512 deg (+-2^25), so a
-// difference is below 2^26 and the 5-D sum below 2^55: int64 holds it.
-template <typename Coord>
+// chunk centre), Q32 deg^2. Narrow: a difference below 2^31, its square below
+// 2^62; the search's own (inside the limit) below 2^26 and the 5-D sum below
+// 2^55.
+template <typename Diff, typename Coord>
 std::int64_t d2_to(const std::array<Coord, kFingers>& q, const Sensors& s) {
   std::int64_t d2 = 0;
   for (int f = 0; f < kFingers; ++f) {
-    const std::int64_t w = std::int64_t{s[f].raw} - raw_of(q[f]);
-    d2 += w * w;
+    const Diff w = static_cast<Diff>(s[f].raw) - raw_of(q[f]);
+    d2 += std::int64_t{w} * w;
   }
   return d2;
 }
@@ -29,25 +39,36 @@ std::int64_t d2_to(const std::array<Coord, kFingers>& q, const Sensors& s) {
 // Squared distance to the inside of segment k when the foot of the
 // perpendicular from s falls strictly inside it; INT64_MAX otherwise (then an
 // end point is nearest, and the point distances cover it).
+template <typename Diff>
 std::int64_t d2_inside_segment(const Motion& m, int k, const Sensors& s) {
   const std::int64_t len = m.segment_length[k];
   if (len == 0) return INT64_MAX;  // repeated point, or k is the last point
-  std::array<std::int64_t, kFingers> w{};
-  std::int64_t dot = 0;  // (P - A_k) . (A_k+1 - A_k), Q32
+  std::array<Diff, kFingers> w{};
+  std::array<std::int32_t, kFingers> e{};  // the segment A_k+1 - A_k, Q16 (not stored: flash)
+  std::int64_t dot = 0;                    // (P - A_k) . e, Q32
   for (int f = 0; f < kFingers; ++f) {
-    w[f] = std::int64_t{s[f].raw} - m.point[k][f].raw;
-    dot += w[f] * m.segment[k][f];
+    w[f] = static_cast<Diff>(s[f].raw) - m.point[k][f].raw;
+    e[f] = m.point[k + 1][f].raw - m.point[k][f].raw;
+    dot += std::int64_t{w[f]} * e[f];
   }
-  if (dot <= 0) return INT64_MAX;       // projection before A_k
-  const std::int64_t proj = dot / len;  // projection length, Q16
-  if (proj >= len) return INT64_MAX;    // beyond A_k+1
-  // The foot A_k + t e with t = proj / |e| in Q24, and the distance to it
-  // summed directly: |w|^2 - proj^2 would cancel badly close to the
-  // trajectory, where the mix is decided.
+  if (dot <= 0) return INT64_MAX;          // projection before A_k
+  if (dot >= len * len) return INT64_MAX;  // beyond A_k+1: floor(dot / len) >= len
+    // The projection length proj = floor(dot / len) (Q16, below len < 2^27) and
+    // the foot A_k + t e with t = floor(proj 2^24 / len), Q24; the distance to
+    // the foot is summed directly: |w|^2 - proj^2 would cancel badly close to
+    // the trajectory, where the mix is decided.
+#if GLOVEBRIDGE_DIVIDE_BY_RECIPROCAL
+  const auto d = static_cast<std::uint32_t>(len);
+  const std::uint32_t inv = m.segment_inverse[k];
+  const std::int64_t proj = divide_by_reciprocal(static_cast<std::uint64_t>(dot), d, inv);
+  const std::int64_t t = divide_by_reciprocal(static_cast<std::uint64_t>(proj) << 24, d, inv);
+#else
+  const std::int64_t proj = dot / len;
   const std::int64_t t = (proj << 24) / len;
+#endif
   std::int64_t d2 = 0;
   for (int f = 0; f < kFingers; ++f) {
-    const std::int64_t r = w[f] - round_shift(m.segment[k][f] * t, 24);
+    const std::int64_t r = std::int64_t{w[f]} - round_shift(e[f] * t, 24);
     d2 += r * r;
   }
   return d2;
@@ -57,6 +78,7 @@ std::int64_t d2_inside_segment(const Motion& m, int k, const Sensors& s) {
 // chunks nearest first, skipping a chunk whose bounding ball cannot hold a
 // nearer point and a segment whose lower bound cannot win. Returns the exact
 // smallest squared distance, and its floor root in `root`.
+template <typename Diff>
 std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, std::int64_t& root) {
   const int n = m.point_count;
   const int chunks = (n + kChunkPoints - 1) / kChunkPoints;
@@ -65,7 +87,7 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
   std::array<std::int64_t, kMaxChunks> centre_d2;
   std::array<std::uint8_t, kMaxChunks> order;
   for (int c = 0; c < chunks; ++c) {
-    centre_d2[c] = d2_to(m.chunk_centre[c], s);
+    centre_d2[c] = d2_to<Diff>(m.chunk_centre[c], s);
     int i = c;  // insertion sort by distance
     while (i > 0 && centre_d2[order[i - 1]] > centre_d2[c]) {
       order[i] = order[i - 1];
@@ -78,25 +100,29 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
   // table's start, without a division (sqrt_table_start: at most 1.6 % above
   // the root). The exact floor root is taken once, at the end: a root per
   // improvement was most of the search on targets without a 64-bit divide
-  // (armhf, Cortex-M4: docs/PERFORMANCE.md, issue 17).
+  // (armhf: docs/PERFORMANCE.md, issue 17).
   std::int64_t best_above = INT32_MAX;
   std::int64_t best_at_above = INT64_MAX;
   std::array<std::int64_t, kChunkPoints + 1> w2;
   for (int i = 0; i < chunks; ++i) {
     const int c = order[i];
-    // Every point or segment of the chunk is at least |P - centre| - radius away;
-    // skip the chunk when that cannot beat sqrt(best).
-    const std::int64_t reach = best_above + m.chunk_radius[c];
-    if (best != INT64_MAX && centre_d2[c] >= reach * reach) continue;
+    // Every point or segment of the chunk is at least |P - centre| - radius r
+    // away; skip the chunk when that cannot beat sqrt(best), i.e. when
+    // |P - centre|^2 >= (sqrt(best) + r)^2 = best + 2 r sqrt(best) + r^2. With
+    // `best_above` for sqrt(best) only the middle term is over by its 1.6 %,
+    // so the test skips nearly every chunk an exact root would. (Below 2^58:
+    // best < 2^55, r and the root below 2^28.)
+    const std::int64_t r = m.chunk_radius[c];
+    if (best != INT64_MAX && centre_d2[c] >= best + (2 * best_above + r) * r) continue;
     const int first = c * kChunkPoints;
     const int end = first + kChunkPoints < n ? first + kChunkPoints : n;
     for (int k = first; k < end; ++k) {
-      w2[k - first] = d2_to(m.point[k], s);
+      w2[k - first] = d2_to<Diff>(m.point[k], s);
       if (w2[k - first] < best) best = w2[k - first];
     }
     if (how == MixDistance::polyline) {
       // The last segment's far end is the next chunk's first point.
-      if (end < n) w2[end - first] = d2_to(m.point[end], s);
+      if (end < n) w2[end - first] = d2_to<Diff>(m.point[end], s);
       const int seg_end = end < n ? end : n - 1;
       for (int k = first; k < seg_end; ++k) {
         // |P - F|^2 = w2_k - proj^2 = w2_k+1 - (|e| - proj)^2 >= max(w2) - |e|^2
@@ -105,7 +131,7 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
         const std::int64_t far =
             w2[k - first] > w2[k + 1 - first] ? w2[k - first] : w2[k + 1 - first];
         if (far - len1 * len1 >= best) continue;
-        const std::int64_t d2 = d2_inside_segment(m, k, s);
+        const std::int64_t d2 = d2_inside_segment<Diff>(m, k, s);
         if (d2 < best) best = d2;
       }
     }
@@ -114,7 +140,7 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
       best_at_above = best;
     }
   }
-  root = isqrt64_near(static_cast<std::uint64_t>(best));
+  root = isqrt64_search(static_cast<std::uint64_t>(best));
   return best;
 }
 
@@ -146,13 +172,13 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const detail::Coar
   std::int64_t best = INT64_MAX;
   for (int i = 0; i < words; ++i)
     for (std::uint64_t b = point[i]; b != 0; b &= b - 1) {
-      const std::int64_t d2 = d2_to(m.point[64 * i + std::countr_zero(b)], s);
+      const std::int64_t d2 = d2_to<Narrow>(m.point[64 * i + std::countr_zero(b)], s);
       best = d2 < best ? d2 : best;
     }
   if (how == MixDistance::polyline) {
     for (int i = 0; i < words; ++i) {
       for (std::uint64_t b = both[i]; b != 0; b &= b - 1) {
-        const std::int64_t d2 = d2_inside_segment(m, 64 * i + std::countr_zero(b), s);
+        const std::int64_t d2 = d2_inside_segment<Narrow>(m, 64 * i + std::countr_zero(b), s);
         best = d2 < best ? d2 : best;
       }
     }
@@ -161,6 +187,14 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const detail::Coar
 }
 
 #endif  // GLOVEBRIDGE_COARSE_SEARCH
+
+// S inside the sensor limit, as normalise() gives it.
+bool inside_limit(const Sensors& s) {
+  constexpr std::int32_t kLimit = kSensorLimitDeg << 16;
+  bool inside = true;
+  for (const Q16 v : s) inside = inside && v.raw <= kLimit && v.raw >= -kLimit;
+  return inside;
+}
 
 }  // namespace
 
@@ -171,11 +205,15 @@ std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance 
   detail::CoarseS sc;
   if (m.coarse_count == n && detail::coarse_sensors(s, sc)) {
     // sqrt of Q32 deg^2 is Q16 deg; below 2^28 for any two points inside the limit.
-    return isqrt64_near(static_cast<std::uint64_t>(coarse_search(m, s, sc, how)));
+    return isqrt64_search(static_cast<std::uint64_t>(coarse_search(m, s, sc, how)));
   }
 #endif
   std::int64_t root = 0;
-  chunk_search(m, s, how, root);
+  if (m.narrow && inside_limit(s)) {
+    chunk_search<Narrow>(m, s, how, root);
+  } else {
+    chunk_search<Wide>(m, s, how, root);
+  }
   return static_cast<std::uint32_t>(root);
 }
 

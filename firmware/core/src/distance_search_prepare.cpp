@@ -54,17 +54,21 @@ void prepare_coarse(Motion&) {}
 
 void prepare_segments(Motion& m) {
   for (int k = 0; k < kMaxPoints; ++k) {
-    m.segment[k] = {};
     m.segment_length[k] = 0;
+    m.segment_inverse[k] = 0;
     if (k + 1 >= m.point_count) continue;
     std::int64_t len2 = 0;
     for (int f = 0; f < kFingers; ++f) {
       const std::int32_t e = m.point[k + 1][f].raw - m.point[k][f].raw;
-      m.segment[k][f] = e;
       len2 += std::int64_t{e} * e;
     }
     m.segment_length[k] = static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(len2)));
+    m.segment_inverse[k] = reciprocal32(static_cast<std::uint32_t>(m.segment_length[k]));
   }
+  m.narrow = 1;
+  for (int k = 0; k < m.point_count; ++k)
+    for (const Q16 v : m.point[k])
+      if (v.raw > (1 << 30) || v.raw < -(1 << 30)) m.narrow = 0;
   for (int c = 0; c < kMaxChunks; ++c) {
     m.chunk_centre[c] = {};
     m.chunk_radius[c] = 0;

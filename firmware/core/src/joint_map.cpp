@@ -1,5 +1,7 @@
 #include "glovebridge/core/joint_map.hpp"
 
+#include <type_traits>
+
 namespace glovebridge::core {
 
 // One motion's map at one joint, in Q16 degrees: bias Q16 << 16 and w Q16 *
@@ -29,16 +31,26 @@ bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) 
       sq[f] = static_cast<std::int32_t>((std::int64_t{x[f]} * x[f] + kDiv / 2) / kDiv);
     }
     std::array<std::int64_t, kJoints> acc{};
-    for (int p = 0; p < m.motion_count; ++p) {
-      if (r[p].raw == 0) continue;
-      const JointMap& map = m.map[p];
-      for (int j = 0; j < kJoints; ++j) {
-        std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
-        for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * x[f];
-        if (m.map_squares)  // adding zeros would change nothing: skipped when all are
-          for (int f = 0; f < kFingers; ++f) a += std::int64_t{m.square[p][j][f].raw} * sq[f];
-        acc[j] += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
+    // A model without square terms (Model::map_squares false: the shipped
+    // one) runs the same sums without the five products of zeros; the loop is
+    // chosen once, not tested per joint, so that each stays straight code.
+    const auto blend = [&](auto with_squares) __attribute__((always_inline)) {
+      for (int p = 0; p < m.motion_count; ++p) {
+        if (r[p].raw == 0) continue;
+        const JointMap& map = m.map[p];
+        for (int j = 0; j < kJoints; ++j) {
+          std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
+          for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * x[f];
+          if constexpr (decltype(with_squares)::value)
+            for (int f = 0; f < kFingers; ++f) a += std::int64_t{m.square[p][j][f].raw} * sq[f];
+          acc[j] += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
+        }
       }
+    };
+    if (m.map_squares) {
+      blend(std::true_type{});
+    } else {
+      blend(std::false_type{});
     }
     for (int j = 0; j < kJoints; ++j) finish(j, acc[j]);
   } else {

@@ -142,13 +142,14 @@ int run(int argc, char** argv) {
   for (int p = 0; p < m.motion_count; ++p) {
     const core::Motion& mo = m.motion[p];
     std::printf("  m.motion[%d].point_count = %d;\n", p, mo.point_count);
+    std::printf("  m.motion[%d].narrow = %d;\n", p, mo.narrow);
     for (int k = 0; k < mo.point_count; ++k) {
       std::snprintf(lhs, sizeof lhs, "m.motion[%d].point[%d]", p, k);
       print_set(lhs, mo.point[k]);
-      std::snprintf(lhs, sizeof lhs, "m.motion[%d].segment[%d]", p, k);
-      print_set(lhs, mo.segment[k]);
       std::printf("  m.motion[%d].segment_length[%d] = %ld;\n", p, k,
                   static_cast<long>(mo.segment_length[k]));
+      std::printf("  m.motion[%d].segment_inverse[%d] = %luu;\n", p, k,
+                  static_cast<unsigned long>(mo.segment_inverse[k]));
     }
     const int chunks = (mo.point_count + core::kChunkPoints - 1) / core::kChunkPoints;
     for (int c = 0; c < chunks; ++c) {

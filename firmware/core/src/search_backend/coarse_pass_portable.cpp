@@ -7,24 +7,7 @@
 
 namespace glovebridge::core::detail {
 
-bool coarse_sensors(const Sensors& s, CoarseS& sc) {
-  constexpr std::int32_t kLimit = kSensorLimitDeg << 16, kHalf = 1 << (kCoarseShift - 1);
-  std::array<std::int16_t, kFingers> q{};
-  for (int f = 0; f < kFingers; ++f) {
-    const std::int32_t v = s[f].raw;
-    if (v > kLimit || v < -kLimit) return false;
-    q[f] = static_cast<std::int16_t>((v + kHalf) >> kCoarseShift);
-  }
-  for (int j = 0; j < 4; ++j) {
-    sc.lane[2 * j] = q[0];
-    sc.lane[2 * j + 1] = q[1];
-    sc.lane[8 + 2 * j] = q[2];
-    sc.lane[8 + 2 * j + 1] = q[3];
-    sc.lane[16 + 2 * j] = q[4];
-    sc.lane[16 + 2 * j + 1] = 0;
-  }
-  return true;
-}
+bool coarse_sensors(const Sensors& s, CoarseS& sc) { return coarse_sensors_scalar(s, sc); }
 
 std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lanes,
                               std::int32_t* w) {

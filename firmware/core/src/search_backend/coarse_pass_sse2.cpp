@@ -3,7 +3,7 @@
 // squares and sums two fingers of four points at once. Same results as
 // coarse_pass_portable.cpp. firmware/core/CMakeLists.txt builds this file on
 // x86-64 only.
-#include "../coarse_pass.hpp"
+#include "vector_pass.hpp"
 
 #if !defined(__SSE2__) || !(defined(__GNUC__) || defined(__clang__))
 #error "coarse_pass_sse2.cpp needs SSE2 and GCC or Clang: build coarse_pass_portable.cpp instead"
@@ -13,19 +13,9 @@
 
 namespace glovebridge::core::detail {
 
-namespace {
-
-using V8s = std::int16_t __attribute__((vector_size(16)));
-using V4i = std::int32_t __attribute__((vector_size(16)));
-
-template <typename V, typename T>
-V load(const T* p) {
-  V v;
-  __builtin_memcpy(&v, p, sizeof v);
-  return v;
-}
-
-}  // namespace
+using vector_pass::load;
+using vector_pass::V4i;
+using vector_pass::V8s;
 
 bool coarse_sensors(const Sensors& s, CoarseS& sc) {
   constexpr std::int32_t kLimit = kSensorLimitDeg << 16, kHalf = 1 << (kCoarseShift - 1);
@@ -49,33 +39,9 @@ bool coarse_sensors(const Sensors& s, CoarseS& sc) {
 
 std::int32_t coarse_distances(const Motion& m, const CoarseS& sc, int n, int lanes,
                               std::int32_t* w) {
-  const V8s s01 = load<V8s>(sc.lane.data()), s23 = load<V8s>(sc.lane.data() + 8),
-            s4 = load<V8s>(sc.lane.data() + 16);
-  const V4i none = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MAX};
-  V4i lo = none;
-  const auto group = [&](int g) {
-    const std::int16_t* c = m.coarse[g].data();
-    const V8s d01 = s01 - load<V8s>(c), d23 = s23 - load<V8s>(c + 8), d4 = s4 - load<V8s>(c + 16);
-    return __builtin_ia32_pmaddwd128(d01, d01) + __builtin_ia32_pmaddwd128(d23, d23) +
-           __builtin_ia32_pmaddwd128(d4, d4);
-  };
-  const auto keep = [&](int g, V4i v) {
-    __builtin_memcpy(w + 4 * g, &v, sizeof v);
-    const V4i less = v < lo;
-    lo = (v & less) | (lo & ~less);
-  };
-  int g = 0;
-  for (; g < n / 4; ++g) keep(g, group(g));
-  // The group with the last points, and any after it: lanes past the points
-  // become INT32_MAX (v >= 0, so v | INT32_MAX is INT32_MAX).
-  const V4i count = {n, n, n, n};
-  for (; g < lanes / 4; ++g) {
-    const V4i index = {4 * g, 4 * g + 1, 4 * g + 2, 4 * g + 3};
-    keep(g, group(g) | ((index >= count) & none));
-  }
-  std::int32_t least = lo[0];
-  for (int j = 1; j < 4; ++j) least = lo[j] < least ? lo[j] : least;
-  return least;
+  // pmaddwd: the squares of eight int16 lanes summed in pairs, in one instruction.
+  return vector_pass::distances(m, sc, n, lanes, w,
+                                [](V8s d) { return __builtin_ia32_pmaddwd128(d, d); });
 }
 
 void candidate_masks(const std::int32_t* w, const std::int32_t* reach, int lanes, std::int32_t t,

@@ -11,7 +11,7 @@
 
 namespace glovebridge::core {
 
-// Fills Motion::segment, segment_length, the chunk balls and the coarse points
+// Fills Motion::segment_length and segment_inverse, narrow, the chunk balls and the coarse points
 // from the points. Call after the points change; model::compile() does.
 void prepare_segments(Motion& m);
 

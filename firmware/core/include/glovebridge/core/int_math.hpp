@@ -76,4 +76,69 @@ constexpr std::uint32_t isqrt64_near(std::uint64_t v) {
   return static_cast<std::uint32_t>(x * x > v ? x - 1 : x);
 }
 
+// floor(sqrt(v)) digit by digit (two bits of v per step, no division): for
+// targets without any hardware divider (armhf's ARMv7-A baseline), where each
+// of isqrt64_near's three 64-bit divisions is a libgcc call of about 290
+// instructions and these 28 or so steps of shifts and subtractions cost less.
+constexpr std::uint32_t isqrt64_bits(std::uint64_t v) {
+  if (v == 0) return 0;
+  std::uint64_t rem = v, root = 0;
+  std::uint64_t bit = std::uint64_t{1} << ((bit_length(v) - 1) & ~1);  // largest 4^k <= v
+  while (bit != 0) {
+    if (rem >= root + bit) {
+      rem -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
+    }
+    bit >>= 2;
+  }
+  return static_cast<std::uint32_t>(root);
+}
+
+// The distance search's exact floor root: by digits where nothing divides in
+// hardware (not even 32 bits: the Cortex-M4 does, and its libgcc's 64-bit
+// division uses it), else from the table with three divisions. The same
+// result either way. Chosen by measurement (docs/PERFORMANCE.md, issue 17).
+#ifndef GLOVEBRIDGE_SQRT_BY_DIGITS
+#if defined(__x86_64__) || defined(__aarch64__) || defined(__ARM_FEATURE_IDIV)
+#define GLOVEBRIDGE_SQRT_BY_DIGITS 0
+#else
+#define GLOVEBRIDGE_SQRT_BY_DIGITS 1
+#endif
+#endif
+constexpr std::uint32_t isqrt64_search(std::uint64_t v) {
+#if GLOVEBRIDGE_SQRT_BY_DIGITS
+  return isqrt64_bits(v);
+#else
+  return isqrt64_near(v);
+#endif
+}
+
+// Division by a stored reciprocal, for targets whose 64-bit division is a
+// library call (armhf's and the Cortex-M4's libgcc: about a hundred
+// instructions each): two 32 x 32 -> 64 multiplies and a correction, with the
+// same exact quotient. For d of b bits, r = reciprocal32(d) =
+// floor((2^(31 + b) - 1) / d), in (2^31, 2^32). With k = 31 + b, r < 2^k / d,
+// so q = floor(n r / 2^k) is never above floor(n / d); and r > 2^k / d - 2, so
+// it is below by less than 1 + 2 n / 2^k: at most one for the search's n < d^2
+// and n < d 2^24 (d < 2^29), a few for any n < d 2^32. The loop adds what is
+// missing: exact for every n < d 2^32.
+constexpr std::uint32_t reciprocal32(std::uint32_t d) {
+  if (d == 0) return 0;
+  const int b = bit_length(d);
+  return static_cast<std::uint32_t>(((std::uint64_t{1} << (31 + b)) - 1) / d);
+}
+
+// floor(n / d) for d >= 1 and n < d * 2^32, with r = reciprocal32(d).
+constexpr std::uint32_t divide_by_reciprocal(std::uint64_t n, std::uint32_t d, std::uint32_t r) {
+  const int b = bit_length(d);
+  // n r / 2^32 = (n_hi r) + (n_lo r) / 2^32, summed without losing a carry.
+  const std::uint64_t lo = (n & 0xFFFFFFFFu) * r;
+  const std::uint64_t hi = (n >> 32) * r;
+  std::uint64_t q = (hi + (lo >> 32)) >> (b - 1);
+  while ((q + 1) * d <= n) ++q;  // (q + 1) d <= n < 2^64
+  return static_cast<std::uint32_t>(q);
+}
+
 }  // namespace glovebridge::core

@@ -39,20 +39,35 @@ struct Cubic {
 inline constexpr int kChunkPoints = 8;
 inline constexpr int kMaxChunks = (kMaxPoints + kChunkPoints - 1) / kChunkPoints;
 
-// The distance search's coarse first pass (distance_search.cpp) pays where a
-// vector multiply-add backs it: SSE2 on x86-64, where it takes the paper
-// 3 x 32 step from 5,575 to 3,696 instructions. Elsewhere it is left out (with
-// its fields here, code and flash) and the search uses the chunk balls alone,
-// with the same results: chosen by measurement (docs/PERFORMANCE.md, issue 17),
-// on aarch64 the pass (plain C++ loops, no NEON code) took the step from 4,371
-// up to 6,301 instructions. A build may set GLOVEBRIDGE_COARSE_SEARCH to 0 or 1
-// either way. Its backend (the file with the pass's loops) is chosen by
-// firmware/core/CMakeLists.txt.
+// The distance search's coarse first pass (distance_search.cpp) pays where
+// vector instructions back it: SSE2 on x86-64 (the paper 3 x 32 step from 5,575
+// to 3,696 instructions when it came) and NEON on aarch64 (generic vectors,
+// coarse_pass_vector.cpp: 4,191 to about 3,500; its plain C++ loops had made
+// it dearer, 6,301). Elsewhere (armhf without NEON, the Cortex-M4) it is left
+// out, with its fields here, code and flash, and the search uses the chunk
+// balls alone, with the same results: chosen by measurement
+// (docs/PERFORMANCE.md, issue 17). A build may set GLOVEBRIDGE_COARSE_SEARCH to
+// 0 or 1 either way. Its backend (the file with the pass's loops) is chosen
+// by firmware/core/CMakeLists.txt.
 #ifndef GLOVEBRIDGE_COARSE_SEARCH
-#if defined(__SSE2__)
+#if defined(__SSE2__) || defined(__aarch64__)
 #define GLOVEBRIDGE_COARSE_SEARCH 1
 #else
 #define GLOVEBRIDGE_COARSE_SEARCH 0
+#endif
+#endif
+
+// Whether the distance search divides by the segments' stored reciprocals
+// (exact, the same results) instead of by a 64-bit division: where that
+// division is a library call. Chosen by measurement (docs/PERFORMANCE.md,
+// issue 17): on armhf and the Cortex-M4 the reciprocals take a 3 x 32 paper
+// step from about 15,300 and 14,200 instructions down (see there); x86-64
+// and aarch64 divide in one instruction and keep it.
+#ifndef GLOVEBRIDGE_DIVIDE_BY_RECIPROCAL
+#if defined(__x86_64__) || defined(__aarch64__)
+#define GLOVEBRIDGE_DIVIDE_BY_RECIPROCAL 0
+#else
+#define GLOVEBRIDGE_DIVIDE_BY_RECIPROCAL 1
 #endif
 #endif
 
@@ -65,9 +80,18 @@ inline constexpr int kCoarseLanes = (kMaxPoints + 15) / 16 * 16;
 struct Motion {
   std::uint8_t point_count = 0;
   std::array<std::array<Q16, kFingers>, kMaxPoints> point{};  // trajectory T_p in S-space
-  // Derived by prepare_segments() (distance_search.hpp): segment k runs from point k to point k+1.
-  std::array<std::array<std::int32_t, kFingers>, kMaxPoints> segment{};  // Q16 deg
-  std::array<std::int32_t, kMaxPoints> segment_length{};                 // Q16 deg
+  // Derived by prepare_segments() (distance_search.hpp): segment k runs from
+  // point k to point k+1; its floor length (its vector is the points'
+  // difference, not stored: 2,560 bytes of the microcontroller's flash).
+  std::array<std::int32_t, kMaxPoints> segment_length{};  // Q16 deg
+  // reciprocal32(segment_length) (int_math.hpp): the search divides by the
+  // length through it where a 64-bit division is a library call (armhf,
+  // Cortex-M4; GLOVEBRIDGE_DIVIDE_BY_RECIPROCAL), with the same quotients.
+  std::array<std::uint32_t, kMaxPoints> segment_inverse{};
+  // Derived too: 1 when every point is within +-2^30 raw (16,384 degrees; a
+  // compiled model's are inside the sensor limit), so that the search's
+  // differences to an S inside the limit fit int32.
+  std::uint8_t narrow = 0;
   // Derived too: chunk c holds points [8c, 8c + 8) and the segments leaving
   // them; its ball (centre, radius in Q16 deg, radius rounded up) contains all
   // of them, including the first point of the next chunk.
