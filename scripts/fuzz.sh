@@ -39,7 +39,7 @@ srcs=(firmware/model/src/model_file.cpp firmware/files/src/atomic_file.cpp
   hal/common/src/*.cpp
   # The inputs the board check builds (source_factory.cpp makes every source type).
   $(ls hal/inputs/src/*.cpp | grep -v -E '/(calibration_fit|calibration_flow|capture)\.cpp$')
-  hal/outputs/src/candump.cpp hal/outputs/src/opengloves_codec.cpp hal/outputs/src/finger_curl.cpp
+  hal/outputs/src/candump.cpp hal/outputs/src/opengloves_codec.cpp
   host_tools/fitting/src/sensor_recording.cpp host_tools/fitting/src/dataset.cpp
   firmware/bridge/web_server.cpp)
 
