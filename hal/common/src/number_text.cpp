@@ -174,7 +174,7 @@ void append_fixed(std::string& s, double v, int decimals, int width) {
 }
 
 void append_unsigned(std::string& s, unsigned long long v) {
-  char buf[24];
+  char buf[kNumberRoom];
   s.append(buf, write_unsigned(buf, v));
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "glovebridge/hal/outputs/wire_units.hpp"
 #include "glovebridge/hal/pose.hpp"
 #include "glovebridge/hal/raw_frame.hpp"
 
@@ -32,13 +33,9 @@ inline float finger_curl(const Pose& pose, int finger) {
 // A curl in [0, 1] as an integer on 0..max (OpenGloves and the joystick use 4095).
 inline std::uint16_t curl_to_int(float curl, std::uint16_t max = kMaxCount) {
   if (std::isnan(curl)) return 0;
+  // x in 0..65535, rounded as std::lround does, without libm's call.
   const float x = std::clamp(curl, 0.0f, 1.0f) * static_cast<float>(max);
-  // std::lround (half away from zero) without libm's call, 25 of them a frame:
-  // x is in 0..65535, so the truncation is its floor and x - floor is exact
-  // (both have the same exponent or the difference is below x's ulp), and a
-  // fraction of at least one half rounds up, exactly as lround does.
-  const auto whole = static_cast<std::uint32_t>(x);
-  return static_cast<std::uint16_t>(whole + (x - static_cast<float>(whole) >= 0.5f ? 1u : 0u));
+  return static_cast<std::uint16_t>(wire::round_half_away(x));
 }
 
 }  // namespace glovebridge::hal::outputs
