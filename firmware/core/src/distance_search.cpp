@@ -76,10 +76,10 @@ std::int64_t d2_inside_segment(const Motion& m, int k, const Sensors& s) {
 
 // The search without the coarse pass, for motions without coarse points: the
 // chunks nearest first, skipping a chunk whose bounding ball cannot hold a
-// nearer point and a segment whose lower bound cannot win. Returns the exact
-// smallest squared distance, and its floor root in `root`.
+// nearer point and a segment whose lower bound cannot win. Returns the floor
+// root of the exact smallest squared distance (Q16 degrees).
 template <typename Diff>
-std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, std::int64_t& root) {
+std::uint32_t chunk_search(const Motion& m, const Sensors& s, MixDistance how) {
   const int n = m.point_count;
   const int chunks = (n + kChunkPoints - 1) / kChunkPoints;
   // Visit the chunks nearest first, so the best distance found early lets the
@@ -110,8 +110,8 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
     // away; skip the chunk when that cannot beat sqrt(best), i.e. when
     // |P - centre|^2 >= (sqrt(best) + r)^2 = best + 2 r sqrt(best) + r^2. With
     // `best_above` for sqrt(best) only the middle term is over by its 1.6 %,
-    // so the test skips nearly every chunk an exact root would. (Below 2^58:
-    // best < 2^55, r and the root below 2^28.)
+    // so the test skips nearly every chunk an exact root would. (Below 2^58
+    // for S inside the limit: best < 2^55, r and the root below 2^28.)
     const std::int64_t r = m.chunk_radius[c];
     if (best != INT64_MAX && centre_d2[c] >= best + (2 * best_above + r) * r) continue;
     const int first = c * kChunkPoints;
@@ -140,8 +140,7 @@ std::int64_t chunk_search(const Motion& m, const Sensors& s, MixDistance how, st
       best_at_above = best;
     }
   }
-  root = isqrt64_search(static_cast<std::uint64_t>(best));
-  return best;
+  return isqrt64_search(static_cast<std::uint64_t>(best));
 }
 
 #if GLOVEBRIDGE_COARSE_SEARCH
@@ -208,13 +207,8 @@ std::uint32_t distance_to_motion(const Motion& m, const Sensors& s, MixDistance 
     return isqrt64_search(static_cast<std::uint64_t>(coarse_search(m, s, sc, how)));
   }
 #endif
-  std::int64_t root = 0;
-  if (m.narrow && inside_limit(s)) {
-    chunk_search<Narrow>(m, s, how, root);
-  } else {
-    chunk_search<Wide>(m, s, how, root);
-  }
-  return static_cast<std::uint32_t>(root);
+  return m.narrow && inside_limit(s) ? chunk_search<Narrow>(m, s, how)
+                                     : chunk_search<Wide>(m, s, how);
 }
 
 }  // namespace glovebridge::core
