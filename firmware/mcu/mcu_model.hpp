@@ -10,6 +10,7 @@
 
 // The core was compiled with the capacities written in mcu_capacity.hpp.
 static_assert(glovebridge::core::kMaxMotions == GLOVEBRIDGE_MCU_MAX_MOTIONS);
+static_assert(glovebridge::core::kMaxMaps == GLOVEBRIDGE_MCU_MAX_MAPS);
 static_assert(glovebridge::core::kMaxPoints == GLOVEBRIDGE_MCU_MAX_POINTS);
 static_assert(glovebridge::core::kMapSquares == (GLOVEBRIDGE_MCU_MAP_SQUARES != 0));
 static_assert(glovebridge::core::kPaperMethods == (GLOVEBRIDGE_MCU_PAPER_METHODS != 0));

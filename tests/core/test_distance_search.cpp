@@ -8,6 +8,7 @@
 // capacity, at exact hits, at the limits and beyond them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -441,10 +442,40 @@ TEST(IntMath, SqrtAboveIsJustAboveTheRoot) {
   std::mt19937 rng(13);
   for (int i = 0; i < 200000; ++i) v.push_back(rng() >> (rng() % 32));
   for (const std::uint32_t x : v) {
-    const std::uint64_t above = core::sqrt_above32(x), root = core::isqrt64(x);
+    const std::uint64_t above = core::sqrt_above32<8>(x), root = core::isqrt64(x);
     ASSERT_GT(above * above, x) << x;  // strictly above sqrt(x)
     ASSERT_LE(above, root + 2 + root / 5000) << x;
+    // The microcontroller's 64-entry table (GLOVEBRIDGE_SQRT_TABLE_BITS 6).
+    const std::uint64_t above6 = core::sqrt_above32<6>(x);
+    ASSERT_GT(above6 * above6, x) << x;
+    ASSERT_LE(above6, root + 2 + root / 900) << x;
   }
+}
+
+// The table start is above the root, by the ratios int_math.hpp states, for
+// both table sizes a build may have.
+template <int Bits>
+void expect_table_start_bounds(double small_ratio, double ratio_from_2_16) {
+  std::mt19937_64 rng(Bits);
+  std::vector<std::uint64_t> v = {~0ull, ~0ull - 1, 1ull << 63};
+  for (std::uint64_t x = 1; x < 70000; ++x) v.push_back(x);
+  for (int i = 0; i < 300000; ++i) v.push_back(rng() >> (rng() % 64));
+  for (const std::uint64_t x : v) {
+    const std::uint64_t s = core::sqrt_table_start<Bits>(x);
+    const double root = std::sqrt(static_cast<double>(x));
+    ASSERT_GE(static_cast<unsigned __int128>(s) * s, x) << x;  // at or above sqrt(x)
+    if (x >= (1u << Bits)) {
+      ASSERT_LE(s, small_ratio * root) << x;
+    }
+    if (x >= 65536) {
+      ASSERT_LE(s, ratio_from_2_16 * root) << x;
+    }
+  }
+}
+
+TEST(IntMath, TableStartIsCloseAboveTheRoot) {
+  expect_table_start_bounds<8>(1.063, 1.013);
+  expect_table_start_bounds<6>(1.125, 1.037);
 }
 
 TEST(IntMath, IsqrtFromAnyStartAboveTheRoot) {
@@ -481,7 +512,8 @@ TEST(IntMath, IsqrtNearIsTheFloorRootEverywhere) {
   std::mt19937_64 rng(31);
   for (int i = 0; i < 300000; ++i) v.push_back(rng() >> (rng() % 64));
   for (const std::uint64_t x : v) {
-    ASSERT_EQ(core::isqrt64_near(x), core::isqrt64(x)) << x;
+    ASSERT_EQ(core::isqrt64_near<8>(x), core::isqrt64(x)) << x;
+    ASSERT_EQ(core::isqrt64_near<6>(x), core::isqrt64(x)) << x;  // the microcontroller's table
     // The digit-by-digit root of the targets without a divider (armhf).
     ASSERT_EQ(core::isqrt64_bits(x), core::isqrt64(x)) << x;
   }

@@ -97,10 +97,11 @@ std::uint32_t chunk_search(const Motion& m, const Sensors& s, MixDistance how) {
   }
   std::int64_t best = INT64_MAX;
   // An integer at or above sqrt(best) for the chunks' ball test: the root
-  // table's start, without a division (sqrt_table_start: at most 1.6 % above
-  // the root). The exact floor root is taken once, at the end: a root per
-  // improvement was most of the search on targets without a 64-bit divide
-  // (armhf: docs/PERFORMANCE.md, issue 17).
+  // table's start, without a division (sqrt_table_start: at most 1.3 % above
+  // the root with the 8-bit table, 3.7 % with the microcontroller's 6). The
+  // exact floor root is taken once, at the end: a root per improvement was
+  // most of the search on targets without a 64-bit divide (armhf:
+  // docs/PERFORMANCE.md, issue 17).
   std::int64_t best_above = INT32_MAX;
   std::int64_t best_at_above = INT64_MAX;
   std::array<std::int64_t, kChunkPoints + 1> w2;
@@ -109,7 +110,7 @@ std::uint32_t chunk_search(const Motion& m, const Sensors& s, MixDistance how) {
     // Every point or segment of the chunk is at least |P - centre| - radius r
     // away; skip the chunk when that cannot beat sqrt(best), i.e. when
     // |P - centre|^2 >= (sqrt(best) + r)^2 = best + 2 r sqrt(best) + r^2. With
-    // `best_above` for sqrt(best) only the middle term is over by its 1.6 %,
+    // `best_above` for sqrt(best) only the middle term is over by its 1.3 %,
     // so the test skips nearly every chunk an exact root would. (Below 2^58
     // for S inside the limit: best < 2^55, r and the root below 2^28.)
     const std::int64_t r = m.chunk_radius[c];

@@ -11,6 +11,11 @@ namespace glovebridge::core {
 // bit for bit (firmware/mcu's check).
 bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) {
   bool held = false;
+  // The motions' ratios summed per map (a key motion's variants share its
+  // map): sum_p r_p v_map(p) = sum_i (sum of r_p over map i's motions) v_i, in
+  // integers, so sharing a map changes no bit of the result. Q16, summing to 1.
+  std::array<std::int32_t, kMaxMaps> rm{};
+  for (int p = 0; p < m.motion_count; ++p) rm[m.map_of[p]] += r[p].raw;
   auto finish = [&](int j, std::int64_t acc) {
     // acc: ratio Q16 * angle Q16 summed over the motions, Q32. The ratios sum
     // to 1, so acc / 2^16 lies between the motions' angles.
@@ -35,15 +40,15 @@ bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) 
     // one) runs the same sums without the five products of zeros; the loop is
     // chosen once, not tested per joint, so that each stays straight code.
     const auto blend = [&](auto with_squares) __attribute__((always_inline)) {
-      for (int p = 0; p < m.motion_count; ++p) {
-        if (r[p].raw == 0) continue;
-        const JointMap& map = m.map[p];
+      for (int i = 0; i < m.map_count; ++i) {
+        if (rm[i] == 0) continue;
+        const JointMap& map = m.map[i];
         for (int j = 0; j < kJoints; ++j) {
           std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
           for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * x[f];
           if constexpr (decltype(with_squares)::value)
-            for (int f = 0; f < kFingers; ++f) a += std::int64_t{m.square[p][j][f].raw} * sq[f];
-          acc[j] += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
+            for (int f = 0; f < kFingers; ++f) a += std::int64_t{m.square[i][j][f].raw} * sq[f];
+          acc[j] += std::int64_t{rm[i]} * saturate32(round_shift(a, 16));
         }
       }
     };
@@ -58,12 +63,12 @@ bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) 
     // smaller code and stack.
     for (int j = 0; j < kJoints; ++j) {
       std::int64_t acc = 0;
-      for (int p = 0; p < m.motion_count; ++p) {
-        if (r[p].raw == 0) continue;
-        const JointMap& map = m.map[p];
+      for (int i = 0; i < m.map_count; ++i) {
+        if (rm[i] == 0) continue;
+        const JointMap& map = m.map[i];
         std::int64_t a = std::int64_t{map.bias[j].raw} << 16;
         for (int f = 0; f < kFingers; ++f) a += std::int64_t{map.w[j][f].raw} * s[f].raw;
-        acc += std::int64_t{r[p].raw} * saturate32(round_shift(a, 16));
+        acc += std::int64_t{rm[i]} * saturate32(round_shift(a, 16));
       }
       finish(j, acc);
     }

@@ -4,6 +4,7 @@
 // glovebridge::mcu::kModel, built by a constexpr function so that it is
 // constant-initialised (constinit) and lands in flash, and kCases: inputs with
 // the outputs this host's core computes for them, for the MCU build to match.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -22,14 +23,17 @@ using namespace glovebridge;
 // The capacities the MCU build is compiled with (firmware/mcu/mcu_capacity.hpp).
 constexpr int kMcuMotions = GLOVEBRIDGE_MCU_MAX_MOTIONS;
 constexpr int kMcuPoints = GLOVEBRIDGE_MCU_MAX_POINTS;
+constexpr int kMcuMaps = GLOVEBRIDGE_MCU_MAX_MAPS;
 constexpr bool kMcuPaper = GLOVEBRIDGE_MCU_PAPER_METHODS != 0;
 constexpr int kCaseCount = 40;  // must match mcu_model.hpp
 
-// Prints "  set(lhs, {r0, r1, ...});" for an array of Fixed or of raw integers.
+// Prints "  set(lhs, {r0, r1, ...});" for an array of Fixed or of raw integers,
+// its first `count` entries (all by default: per-motion arrays are sized by
+// the host core's capacity and print only the MCU's).
 template <typename Array>
-void print_set(const char* lhs, const Array& a) {
+void print_set(const char* lhs, const Array& a, std::size_t count = SIZE_MAX) {
   std::printf("  set(%s, {", lhs);
-  for (std::size_t i = 0; i < a.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(count, a.size()); ++i) {
     long v;
     if constexpr (requires { a[i].raw; })
       v = static_cast<long>(a[i].raw);
@@ -87,6 +91,11 @@ int run(int argc, char** argv) {
   if (m.motion_count > kMcuMotions) {
     std::fprintf(stderr, "mcu_model_gen: %d motions, the MCU build holds %d\n", m.motion_count,
                  kMcuMotions);
+    return 1;
+  }
+  if (m.map_count > kMcuMaps) {
+    std::fprintf(stderr, "mcu_model_gen: %d joint maps, the MCU build holds %d\n", m.map_count,
+                 kMcuMaps);
     return 1;
   }
   for (int p = 0; p < m.motion_count; ++p)
@@ -178,8 +187,11 @@ int run(int argc, char** argv) {
     print_set("m.base_c", m.base_c);
     print_set("m.base_d", m.base_d);
   }
-  // The natural method's parts.
-  for (int p = 0; p < m.motion_count; ++p)
+  // The natural method's parts: each distinct map once, and which one each
+  // motion blends (a key motion's variants share one).
+  std::printf("  m.map_count = %d;\n", m.map_count);
+  for (int p = 0; p < m.motion_count; ++p) std::printf("  m.map_of[%d] = %d;\n", p, m.map_of[p]);
+  for (int p = 0; p < m.map_count; ++p)
     for (int j = 0; j < core::kJoints; ++j) {
       std::snprintf(lhs, sizeof lhs, "m.map[%d].w[%d]", p, j);
       print_set(lhs, m.map[p].w[j]);
@@ -194,7 +206,8 @@ int run(int argc, char** argv) {
     print_set("m.mix.open", m.mix.open);
     std::printf("  m.mix.reset_d2 = %lld;\n", static_cast<long long>(m.mix.reset_d2));
   }
-  if (m.mix.restart[0] != 0) print_set("m.mix.restart", m.mix.restart);  // variants only
+  if (m.mix.restart[0] != 0)  // variants only
+    print_set("m.mix.restart", m.mix.restart, static_cast<std::size_t>(kMcuMotions));
   std::printf("  m.smooth.enabled = %s;\n", m.smooth.enabled ? "true" : "false");
   std::printf("  m.smooth.rate_hz = %u;\n", static_cast<unsigned>(m.smooth.rate_hz));
   std::printf("  m.smooth.min_cutoff_hz = Q16::from_raw(%ld);\n",

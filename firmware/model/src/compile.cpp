@@ -36,6 +36,35 @@ struct Quantiser {
   }
 };
 
+// Motion p blends `map` (with `square`): the same map as an earlier motion's
+// (a variant of the same key motion, equal bit for bit once quantised) is
+// stored once, so the variants cost no map of their own. The blend sums
+// ratio x (the map's rounded value) per motion, which is the same sum per map.
+void add_map(core::Model& m, std::size_t p, const core::JointMap& map,
+             const core::SquareTerms& square, std::vector<std::string>& errors,
+             const std::string& name) {
+  const auto same = [&](int i) {
+    if (map.w != m.map[i].w || map.bias != m.map[i].bias) return false;
+    if constexpr (core::kMapSquares) return square == m.square[i];
+    return true;
+  };
+  for (int i = 0; i < m.map_count; ++i)
+    if (same(i)) {
+      m.map_of[p] = static_cast<std::uint8_t>(i);
+      return;
+    }
+  if (m.map_count == core::kMaxMaps) {
+    errors.push_back("motion " + name + ": a joint map of its own would be map " +
+                     std::to_string(m.map_count + 1) + ", and this build of the core holds " +
+                     std::to_string(core::kMaxMaps) + " (GLOVEBRIDGE_MAX_MAPS)");
+    return;
+  }
+  m.map_of[p] = m.map_count;
+  m.map[m.map_count] = map;
+  if constexpr (core::kMapSquares) m.square[m.map_count] = square;
+  ++m.map_count;
+}
+
 }  // namespace
 
 double q16_to_deg(std::int32_t q) { return std::ldexp(static_cast<double>(q), -16); }
@@ -93,24 +122,26 @@ CompileResult compile(const ModelSpec& spec) {
     }
     // The natural method's map: |w| <= 64 keeps every product inside the
     // accumulator's budget (core/src/joint_map.cpp).
+    core::JointMap map{};
+    core::SquareTerms square{};
     for (int j = 0; j < kJoints; ++j) {
       const std::string what = "motion " + src.name + " map " + kJointNames[j];
-      m.map[p].bias[j] = qz.q16(src.map.bias[j], 4096.0, what + " bias");
+      map.bias[j] = qz.q16(src.map.bias[j], 4096.0, what + " bias");
       for (int f = 0; f < kFingers; ++f)
-        m.map[p].w[j][f] = qz.q16(src.map.w[j][f], 64.0, what + " w " + kFingerNames[f]);
-      if constexpr (core::kMapSquares)
-        for (int f = 0; f < kFingers; ++f)
-          m.square[p][j][f] = qz.q16(src.map.w2[j][f], 1024.0, what + " q " + kFingerNames[f]);
+        map.w[j][f] = qz.q16(src.map.w[j][f], 64.0, what + " w " + kFingerNames[f]);
+      for (int f = 0; f < kFingers; ++f)
+        square[j][f] = qz.q16(src.map.w2[j][f], 1024.0, what + " q " + kFingerNames[f]);
     }
     if (!core::kMapSquares && src.map.has_squares())
       res.errors.push_back("motion " + src.name +
                            ": its map has square terms, which this build of the core leaves out "
                            "(GLOVEBRIDGE_MAP_SQUARES=0)");
+    add_map(m, p, map, square, res.errors, src.name);
   }
   if constexpr (core::kMapSquares) {
     m.map_squares = false;
-    for (const auto& motion : m.square)
-      for (const auto& joint : motion)
+    for (int i = 0; i < m.map_count; ++i)
+      for (const auto& joint : m.square[i])
         for (const core::Q16 q : joint) m.map_squares = m.map_squares || q.raw != 0;
   }
   for (int j = 0; j < kJoints; ++j) {

@@ -10,6 +10,13 @@
 // Square terms in the natural method's joint maps (personal models fit them).
 // A microcontroller build without the flash for them sets 0; a model that has
 // them is then refused by model::compile.
+// Joint maps: a motion's variants share its map (the natural method fits one
+// per key motion), and model::compile stores each distinct map once, so a
+// model holds at most as many maps as motions and often fewer. The
+// microcontroller build, short of flash, sets fewer (firmware/mcu).
+#ifndef GLOVEBRIDGE_MAX_MAPS
+#define GLOVEBRIDGE_MAX_MAPS GLOVEBRIDGE_MAX_MOTIONS
+#endif
 #ifndef GLOVEBRIDGE_MAP_SQUARES
 #define GLOVEBRIDGE_MAP_SQUARES 1
 #endif
@@ -30,6 +37,7 @@ inline constexpr int kJoints = kFingers * kSlots;
 inline constexpr int kCubicSlots = 2;  // cubics drive slots 0 (joint 3) and 1 (joint 2)
 inline constexpr int kMaxMotions = GLOVEBRIDGE_MAX_MOTIONS;
 inline constexpr int kMaxPoints = GLOVEBRIDGE_MAX_POINTS;
+inline constexpr int kMaxMaps = GLOVEBRIDGE_MAX_MAPS;
 inline constexpr int kMaxCount = 4095;  // raw sensor values are 12-bit
 inline constexpr bool kMapSquares = GLOVEBRIDGE_MAP_SQUARES != 0;
 inline constexpr bool kPaperMethods = GLOVEBRIDGE_PAPER_METHODS != 0;
@@ -38,6 +46,7 @@ inline constexpr bool kPaperMethods = GLOVEBRIDGE_PAPER_METHODS != 0;
 inline constexpr int kPaperFingers = kPaperMethods ? kFingers : 0;
 
 static_assert(kMaxMotions >= 1 && kMaxMotions <= 16, "motions: 1..16");
+static_assert(kMaxMaps >= 1 && kMaxMaps <= kMaxMotions, "maps: 1..motions");
 static_assert(kMaxPoints >= 2 && kMaxPoints <= 256, "trajectory points: 2..256");
 
 }  // namespace glovebridge::core

@@ -33,44 +33,65 @@ constexpr std::uint64_t sqrt_start(std::uint64_t v) {
 // floor(sqrt(v)) for any 64-bit v, in about six steps for 64-bit inputs.
 constexpr std::uint32_t isqrt64(std::uint64_t v) { return isqrt64_from(v, sqrt_start(v)); }
 
-// ceil(16 sqrt(i + 1)) for i = 0..255 (the root of 256 (i + 1), rounded up):
-// a start for sqrt_above32 within 1.6 % above the root.
-constexpr std::array<std::uint16_t, 256> make_sqrt_table() {
-  std::array<std::uint16_t, 256> t{};
-  for (std::uint64_t i = 0; i < 256; ++i)
+// The root table's size, 2^bits entries: 256 (8 bits) by default; the
+// microcontroller build takes 64 (6 bits), 384 bytes less flash, for a start
+// up to 3.7 % above the root instead of 1.3 % (the roots below stay exact;
+// the searches' bounds are only a little looser). Chosen by flash
+// (docs/PERFORMANCE.md, issue 17: the 5-motion model in 16 KiB less 2 KiB).
+#ifndef GLOVEBRIDGE_SQRT_TABLE_BITS
+#define GLOVEBRIDGE_SQRT_TABLE_BITS 8
+#endif
+inline constexpr int kSqrtTableBits = GLOVEBRIDGE_SQRT_TABLE_BITS;
+static_assert(kSqrtTableBits >= 4 && kSqrtTableBits <= 12, "root table: 16..4096 entries");
+
+// ceil(16 sqrt(i + 1)) for i = 0..2^bits - 1 (the root of 256 (i + 1),
+// rounded up): the table behind sqrt_table_start.
+template <int Bits>
+constexpr std::array<std::uint16_t, (1u << Bits)> make_sqrt_table() {
+  std::array<std::uint16_t, (1u << Bits)> t{};
+  for (std::uint64_t i = 0; i < t.size(); ++i)
     t[i] = static_cast<std::uint16_t>(isqrt64(256 * (i + 1) - 1) + 1);
   return t;
 }
-inline constexpr std::array<std::uint16_t, 256> kSqrtTable = make_sqrt_table();
+template <int Bits>
+inline constexpr std::array<std::uint16_t, (1u << Bits)> kSqrtTableOf = make_sqrt_table<Bits>();
 
-// A start above sqrt(v) for v >= 1: the top 7 or 8 bits of v (shifted by an
-// even e) give, from the table, 16 sqrt(top + 1) >= 16 sqrt(v / 2^e) rounded
-// up, so ceil(table[top] 2^(e/2) / 16) is above sqrt(v), by at most 1.6 % when
-// e > 0 (then top >= 64) and by less than 1 + sqrt(v) when e = 0 (v < 256).
+// A start above sqrt(v) for v >= 1: the top bits - 1 or bits bits of v
+// (shifted by an even e) give, from the table, 16 sqrt(top + 1) >=
+// 16 sqrt(v / 2^e) rounded up, so ceil(table[top] 2^(e/2) / 16) is above
+// sqrt(v): for e > 0 (then top >= 2^(bits - 2)) by at most 6.3 % with 8 bits
+// and 12.5 % with 6 (the rounding up, just above 2^bits), 1.3 % and 3.7 % from
+// v = 2^16 on (IntMath.TableStartIsCloseAboveTheRoot), and by less than
+// 1 + sqrt(v) when e = 0 (v < 2^bits).
+template <int Bits = kSqrtTableBits>
 constexpr std::uint64_t sqrt_table_start(std::uint64_t v) {
   const int b = bit_length(v);
-  const int e = b > 8 ? (b - 7) & ~1 : 0;
-  return ((std::uint64_t{kSqrtTable[v >> e]} << (e / 2)) + 15) >> 4;
+  const int e = b > Bits ? (b - Bits + 1) & ~1 : 0;
+  return ((std::uint64_t{kSqrtTableOf<Bits>[v >> e]} << (e / 2)) + 15) >> 4;
 }
 
-// An integer strictly above sqrt(v), by at most 2 + sqrt(v) / 5000, for any
-// 32-bit v, with one division: one Newton step from the table start keeps
-// x >= floor(sqrt(v)) (AM-GM) and takes the ratio to below 1 + 1.3e-4 (or, for
-// v < 256, within 2 of the root). For thresholds, where being above is what
-// counts and the exact root would cost a loop with a division per step.
+// An integer strictly above sqrt(v), by at most 2 + sqrt(v) / 5000 (8-bit
+// table; / 900 with 6 bits), for any 32-bit v, with one division: one Newton
+// step from the table start keeps x >= floor(sqrt(v)) (AM-GM) and takes the
+// ratio to below 1 + 1.3e-4 (1.1e-3) (or, for v < 2^bits, within 2 of the
+// root). For thresholds, where being above is what counts and the exact root
+// would cost a loop with a division per step.
+template <int Bits = kSqrtTableBits>
 constexpr std::uint32_t sqrt_above32(std::uint32_t v) {
   if (v == 0) return 1;
-  const auto x0 = static_cast<std::uint32_t>(sqrt_table_start(v));
+  const auto x0 = static_cast<std::uint32_t>(sqrt_table_start<Bits>(v));
   return ((x0 + v / x0) >> 1) + 1;
 }
 
 // floor(sqrt(v)) for any 64-bit v, with three divisions and no test per step:
 // from the table start (ratio to the root at most 2), three Newton steps take
-// the ratio below 1.0003 (v < 256, root < 16) or 1 + 4e-17 (otherwise, from
-// 1.016), so x is the floor root or one above it; one square decides.
+// the ratio below 1.0003 (small v, root < 16) or 1 + 1e-14 (otherwise, from
+// 1.037 or closer), so x is the floor root or one above it (the root is below
+// 2^32: within 1e-4); one square decides.
+template <int Bits = kSqrtTableBits>
 constexpr std::uint32_t isqrt64_near(std::uint64_t v) {
   if (v == 0) return 0;
-  std::uint64_t x = sqrt_table_start(v);
+  std::uint64_t x = sqrt_table_start<Bits>(v);
   for (int i = 0; i < 3; ++i) x = (x + v / x) >> 1;
   if (x > UINT32_MAX) x = UINT32_MAX;  // still >= floor(sqrt(v)); x * x fits
   return static_cast<std::uint32_t>(x * x > v ? x - 1 : x);

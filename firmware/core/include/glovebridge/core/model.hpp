@@ -174,11 +174,15 @@ struct Model {
   // Eqs. 1-3 (baseline): joint 3 = a S + b, joint 1 = c joint 3 + d, joint 2 = 1.5 joint 1.
   std::array<Q16, kPaperFingers> base_a{}, base_b{}, base_c{}, base_d{};
   // The natural method (Method::natural); the mix and smoothing apply to it only.
-  std::array<JointMap, kMaxMotions> map{};
-  // Each motion's square terms; none in a build without kMapSquares (the
+  // Each distinct map once (model::compile): motion p blends map[map_of[p]],
+  // so the variants of a key motion, which share its map, store it once.
+  std::uint8_t map_count = 0;
+  std::array<std::uint8_t, kMaxMotions> map_of{};
+  std::array<JointMap, kMaxMaps> map{};
+  // Each map's square terms; none in a build without kMapSquares (the
   // microcontroller's, short of flash), where model::compile refuses a model
   // that has them.
-  std::array<SquareTerms, kMapSquares ? kMaxMotions : 0> square{};
+  std::array<SquareTerms, kMapSquares ? kMaxMaps : 0> square{};
   // False when every square term is zero (model::compile says so; a model
   // population fits, as the shipped one, has none): the joint maps then skip
   // the five products of zeros per joint and motion. True (the default) is
