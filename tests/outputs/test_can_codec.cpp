@@ -1,6 +1,11 @@
 // The CAN frame layout and the candump log format.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <string>
+#include <vector>
+
 #include "glovebridge/hal/outputs/can_codec.hpp"
 #include "glovebridge/hal/outputs/candump.hpp"
 #include "glovebridge/hal/outputs/finger_curl.hpp"
@@ -221,6 +226,45 @@ TEST(Candump, FormatsAndParsesClassicExtendedAndFd) {
   EXPECT_EQ(format_candump(r), "(0000000000.000005) vcan0 007#");
   r.t_us = 123456789012345678ull;
   EXPECT_EQ(format_candump(r), "(123456789012.345678) vcan0 007#");
+}
+
+// The log's line writer keeps the seconds' text between lines: each line is
+// still exactly write_candump's, over times that stay within a second, cross
+// one, jump back, and grow past ten digits of seconds.
+TEST(Candump, LineWriterWritesWhatWriteCandumpWrites) {
+  std::mt19937_64 rng(20261223);
+  CandumpLineWriter writer("vcan0"), long_name("an_interface_name_past_twenty");
+  std::vector<char> a(candump_room(29)), b(candump_room(29));
+  std::uint64_t t = 1436509052249713ull;
+  for (int i = 0; i < 20000; ++i) {
+    switch (rng() % 5) {
+      case 0:
+        t += rng() % 3000000;
+        break;  // across seconds
+      case 1:
+        t -= std::min<std::uint64_t>(t, rng() % 5000000);
+        break;  // back
+      case 2:
+        t = rng() >> (rng() % 64);
+        break;  // anywhere, any width
+      default:
+        t += rng() % 20000;
+        break;  // a frame's lines
+    }
+    CanFrame f;
+    f.extended = rng() % 2;
+    f.id = static_cast<std::uint32_t>(rng());
+    f.fd = rng() % 3 == 0;
+    f.brs = f.fd && rng() % 2;
+    f.len = static_cast<std::uint8_t>(f.fd ? 12 : rng() % 9);
+    for (auto& byte : f.data) byte = static_cast<std::uint8_t>(rng());
+    char* end_a = writer.write(a.data(), t, f);
+    char* end_b = write_candump(b.data(), t, "vcan0", f);
+    ASSERT_EQ(std::string(a.data(), end_a), std::string(b.data(), end_b)) << t;
+    end_a = long_name.write(a.data(), t, f);
+    end_b = write_candump(b.data(), t, "an_interface_name_past_twenty", f);
+    ASSERT_EQ(std::string(a.data(), end_a), std::string(b.data(), end_b)) << t;
+  }
 }
 
 TEST(Candump, BadLinesNameTheColumn) {

@@ -20,8 +20,12 @@ std::uint8_t curl_byte(float c) {
       wire::saturate_round(c * wire::kRatioByteScale, 0, wire::kRatioByteScale, ignored));
 }
 
-CanFrame make_frame(const Layout& l, core::Hand hand, std::uint32_t offset, int len) {
-  CanFrame f;
+// The next frame of `out`, its header set and its data zero (a FrameSet starts
+// zeroed): filled in place, not built and then copied (8 frames of 72 bytes a
+// pose on a classic bus).
+CanFrame& next_frame(FrameSet& out, const Layout& l, core::Hand hand, std::uint32_t offset,
+                     int len) {
+  CanFrame& f = out.frames[static_cast<std::size_t>(out.count++)];
   f.id = base_of(l, hand) + offset;
   f.extended = l.extended;
   f.fd = l.fd;
@@ -101,7 +105,7 @@ FrameSet encode_pose(const Pose& pose, const Layout& l) {
   const auto status = static_cast<std::uint8_t>(pose.status | (clamped ? kStatusClamped : 0));
 
   if (l.fd) {
-    CanFrame f = make_frame(l, pose.hand, kFdPoseOffset, kFdPoseLength);
+    CanFrame& f = next_frame(out, l, pose.hand, kFdPoseOffset, kFdPoseLength);
     for (int j = 0; j < kJoints; ++j) {
       wire::put_le16(f.data, 2 * static_cast<std::size_t>(j),
                      static_cast<std::uint16_t>(cd[static_cast<std::size_t>(j)]));
@@ -114,39 +118,33 @@ FrameSet encode_pose(const Pose& pose, const Layout& l) {
     for (int k = 0; k < kFingers; ++k)
       f.data[42 + static_cast<std::size_t>(k)] = curl[static_cast<std::size_t>(k)];
     put_gestures(pose, f.data.data() + kFdGestureAt);
-    out.frames[0] = f;
-    out.count = 1;
     return out;
   }
 
   for (int k = 0; k < kFingers; ++k) {
-    CanFrame f = make_frame(l, pose.hand, kFingerOffset + static_cast<std::uint32_t>(k), 8);
+    CanFrame& f = next_frame(out, l, pose.hand, kFingerOffset + static_cast<std::uint32_t>(k), 8);
     for (int j = 0; j < 3; ++j) {
       wire::put_le16(f.data, 2 * static_cast<std::size_t>(j),
                      static_cast<std::uint16_t>(cd[static_cast<std::size_t>(3 * k + j)]));
     }
     f.data[6] = curl[static_cast<std::size_t>(k)];
     f.data[7] = seq8;
-    out.frames[static_cast<std::size_t>(out.count++)] = f;
   }
   if (count > 4) {
-    CanFrame f = make_frame(l, pose.hand, kMixOffset, 8);
+    CanFrame& f = next_frame(out, l, pose.hand, kMixOffset, 8);
     for (int m = 0; m < 4; ++m)
       f.data[static_cast<std::size_t>(m)] = ratio[4 + static_cast<std::size_t>(m)];
     f.data[7] = seq8;
-    out.frames[static_cast<std::size_t>(out.count++)] = f;
   }
-  CanFrame g = make_frame(l, pose.hand, kGestureOffset, 8);
+  CanFrame& g = next_frame(out, l, pose.hand, kGestureOffset, 8);
   put_gestures(pose, g.data.data());
   g.data[7] = seq8;
-  out.frames[static_cast<std::size_t>(out.count++)] = g;
-  CanFrame s = make_frame(l, pose.hand, kStatusOffset, 8);
+  CanFrame& s = next_frame(out, l, pose.hand, kStatusOffset, 8);
   wire::put_le16(s.data, 0, seq16);
   s.data[2] = status;
   s.data[3] = static_cast<std::uint8_t>(count);
   for (int m = 0; m < 4; ++m)
     s.data[4 + static_cast<std::size_t>(m)] = ratio[static_cast<std::size_t>(m)];
-  out.frames[static_cast<std::size_t>(out.count++)] = s;
   return out;
 }
 

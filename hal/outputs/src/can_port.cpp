@@ -140,7 +140,7 @@ class SocketCanPort final : public FdCanPort {
 class CandumpLogPort final : public CanPort {
  public:
   CandumpLogPort(std::string path, std::string iface, const Clock& clock)
-      : path_(std::move(path)), iface_(std::move(iface)), clock_(clock) {
+      : path_(std::move(path)), iface_(std::move(iface)), writer_(iface_), clock_(clock) {
     line_.resize(candump_room(iface_.size()) + 1);  // the longest line and its newline
   }
   ~CandumpLogPort() override {
@@ -156,7 +156,7 @@ class CandumpLogPort final : public CanPort {
       if (const int rc = open(); rc != 0) return rc;
     }
     // One write per line with O_APPEND: concurrent readers never see half a line.
-    char* end = write_candump(line_.data(), clock_.now_us(), iface_, frame);
+    char* end = writer_.write(line_.data(), clock_.now_us(), frame);
     *end++ = '\n';
     const auto len = end - line_.data();
     const ssize_t w = ::write(fd_, line_.data(), static_cast<std::size_t>(len));
@@ -168,6 +168,7 @@ class CandumpLogPort final : public CanPort {
  private:
   std::string path_, iface_;
   std::vector<char> line_;  // room for the longest line, allocated once
+  CandumpLineWriter writer_;
   const Clock& clock_;
   int fd_ = -1;
 };

@@ -1,5 +1,6 @@
 #include "glovebridge/hal/outputs/candump.hpp"
 
+#include <array>
 #include <cstdio>
 #include <cstring>
 
@@ -20,46 +21,105 @@ bool fail(std::string& error, std::size_t column, const std::string& why) {
   return false;
 }
 
-}  // namespace
-
-char* write_candump(char* out, std::uint64_t t_us, std::string_view iface, const CanFrame& frame) {
-  // "(%010llu.%06llu) IFACE %03X#" (or %08X), then the data in hex, written
-  // straight into the caller's buffer: snprintf was most of the CAN log's cost
-  // per frame, and then a string append per piece most of what was left
-  // (docs/PERFORMANCE.md, the whole frame).
-  static constexpr char kHex[] = "0123456789ABCDEF";
+// "(" and the seconds: ten digits (zero-padded), more for a time past them
+// (sec < 2^64 / 10^6, at most 14 digits), written right to left from the end
+// the count gives.
+char* write_seconds(char* out, std::uint64_t sec) {
   *out++ = '(';
-  const std::uint64_t sec = t_us / 1000000;
-  // Ten digits (zero-padded), more for a time past them (sec < 2^64 / 10^6,
-  // at most 14 digits), written right to left from the end the count gives.
   int sec_digits = 10;
   for (std::uint64_t limit = 10'000'000'000ull; sec >= limit; limit *= 10) ++sec_digits;
   put_digits_before(out + sec_digits, sec, sec_digits);
-  out += sec_digits;
-  *out++ = '.';
-  put_digits_before(out + 6, t_us % 1000000, 6);
-  out += 6;
-  *out++ = ')';
-  *out++ = ' ';
-  std::memcpy(out, iface.data(), iface.size());
-  out += iface.size();
-  // " ID#" or " ID##B", then two hex digits a byte (at most 64 bytes).
-  *out++ = ' ';
-  const std::uint32_t id = frame.extended ? frame.id & 0x1FFFFFFFu : frame.id & 0x7FFu;
-  for (int shift = frame.extended ? 28 : 8; shift >= 0; shift -= 4)
-    *out++ = kHex[(id >> shift) & 0xF];
+  return out + sec_digits;
+}
+
+constexpr char kHex[] = "0123456789ABCDEF";
+// "00" to "FF": a byte's two hex digits in one two-byte copy.
+constexpr auto kHexPairs = [] {
+  std::array<char, 512> t{};
+  for (int b = 0; b < 256; ++b) {
+    t[static_cast<std::size_t>(2 * b)] = kHex[b >> 4];
+    t[static_cast<std::size_t>(2 * b + 1)] = kHex[b & 0xF];
+  }
+  return t;
+}();
+
+// "ID#" or "ID##B", then two hex digits a byte (at most 64 bytes).
+char* write_id_and_data(char* out, const CanFrame& frame) {
+  // Three hex digits of a standard id, eight of an extended one.
+  const auto pair = [&](std::uint32_t byte) {
+    std::memcpy(out, &kHexPairs[2 * std::size_t{byte}], 2);
+    out += 2;
+  };
+  if (frame.extended) {
+    const std::uint32_t id = frame.id & 0x1FFFFFFFu;
+    for (int shift = 24; shift >= 0; shift -= 8) pair((id >> shift) & 0xFFu);
+  } else {
+    const std::uint32_t id = frame.id & 0x7FFu;
+    *out++ = kHex[id >> 8];
+    pair(id & 0xFFu);
+  }
   *out++ = '#';
   if (frame.fd) {
     *out++ = '#';
     *out++ = kHex[frame.brs ? 1 : 0];  // CANFD_BRS = 0x01
   }
   const int len = frame.len > 64 ? 64 : frame.len;
-  for (int i = 0; i < len; ++i) {
-    const std::uint8_t b = frame.data[static_cast<std::size_t>(i)];
-    *out++ = kHex[b >> 4];
-    *out++ = kHex[b & 0xF];
-  }
+  for (int i = 0; i < len; ++i, out += 2)
+    std::memcpy(out, &kHexPairs[2 * std::size_t{frame.data[static_cast<std::size_t>(i)]}], 2);
   return out;
+}
+
+// The rest of the line after the seconds: ".%06u) IFACE ", then the id and data.
+char* write_after_seconds(char* out, std::uint32_t usec, std::string_view iface,
+                          const CanFrame& frame) {
+  *out++ = '.';
+  put_digits_before(out + 6, usec, 6);
+  out += 6;
+  *out++ = ')';
+  *out++ = ' ';
+  std::memcpy(out, iface.data(), iface.size());
+  out += iface.size();
+  *out++ = ' ';
+  return write_id_and_data(out, frame);
+}
+
+}  // namespace
+
+char* write_candump(char* out, std::uint64_t t_us, std::string_view iface, const CanFrame& frame) {
+  // Written straight into the caller's buffer: snprintf was most of the CAN
+  // log's cost per frame, and then a string append per piece most of what was
+  // left (docs/PERFORMANCE.md, the whole frame).
+  out = write_seconds(out, t_us / 1000000);
+  return write_after_seconds(out, static_cast<std::uint32_t>(t_us % 1000000), iface, frame);
+}
+
+CandumpLineWriter::CandumpLineWriter(std::string_view iface) : iface_(iface) {
+  if (iface.size() + 3 <= sizeof iface_text_) {
+    iface_text_[0] = ')';
+    iface_text_[1] = ' ';
+    std::memcpy(iface_text_ + 2, iface.data(), iface.size());
+    iface_text_[2 + iface.size()] = ' ';
+  }
+}
+
+char* CandumpLineWriter::write(char* out, std::uint64_t t_us, const CanFrame& frame) {
+  const std::uint64_t sec = t_us / 1000000;
+  if (sec != sec_) {
+    sec_size_ = static_cast<std::size_t>(write_seconds(sec_text_, sec) - sec_text_);
+    sec_ = sec;
+  }
+  // Whole buffers in fixed-size copies (the line's room is larger), of which
+  // the first characters count.
+  static_assert(sizeof sec_text_ + 7 + sizeof iface_text_ < candump_room(0));
+  std::memcpy(out, sec_text_, sizeof sec_text_);
+  out += sec_size_;
+  if (iface_.size() + 3 > sizeof iface_text_)  // a long name: the general way
+    return write_after_seconds(out, static_cast<std::uint32_t>(t_us % 1000000), iface_, frame);
+  *out++ = '.';
+  put_digits_before(out + 6, t_us % 1000000, 6);
+  out += 6;
+  std::memcpy(out, iface_text_, sizeof iface_text_);
+  return write_id_and_data(out + iface_.size() + 3, frame);
 }
 
 void append_candump(std::string& s, std::uint64_t t_us, std::string_view iface,

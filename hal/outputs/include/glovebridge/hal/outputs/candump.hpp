@@ -32,6 +32,24 @@ constexpr std::size_t candump_room(std::size_t iface_size) {
 }
 char* write_candump(char* out, std::uint64_t t_us, std::string_view iface, const CanFrame& frame);
 
+// write_candump for a log of one interface, line after line: the seconds'
+// ten digits change once a second, so they are written once and copied until
+// they change, and ") IFACE " is written once (the same characters as
+// write_candump; a pose's eight lines cost about 1,000 instructions less).
+class CandumpLineWriter {
+ public:
+  explicit CandumpLineWriter(std::string_view iface);
+  // `out` has room for candump_room(iface.size()) characters; returns the end.
+  char* write(char* out, std::uint64_t t_us, const CanFrame& frame);
+
+ private:
+  std::uint64_t sec_ = UINT64_MAX;  // the seconds sec_text_ holds
+  char sec_text_[1 + 20 + 1] = {};  // "(" and the seconds' digits
+  std::size_t sec_size_ = 0;
+  char iface_text_[24] = {};  // ") IFACE ", copied whole when it fits
+  std::string iface_;
+};
+
 // Parses one line (without its newline). On failure returns false and sets
 // `error` to "column N: problem". Remote frames ("R") are refused: glovebridge
 // never sends them.
