@@ -14,11 +14,14 @@ poses = [json.loads(l) for l in lines]
 assert [p["seq"] for p in poses] == list(range(150)), "frame counter is not consecutive"
 for p in poses:
     assert len(p["angles"]) == 15, p
-    assert set(p["ratios"]) == {"grip", "harness", "pinch", "scissors"}, p["ratios"]
+    # The shipped model: one trajectory per object, MOTION/OBJECT (PROVENANCE.md).
+    assert set(p["ratios"]) == {"grip/screwdriver", "harness/harness_tied",
+                                "harness/harness_untied", "pinch/ziptie",
+                                "scissors/scissors"}, p["ratios"]
     assert abs(sum(p["ratios"].values()) - 1) < 1e-3, p["ratios"]
 # The synthetic hand closes into a grip during the first second.
 assert max(p["angles"]["index_pip"] for p in poses[:75]) > 40, "the hand never closed"
-print("main job: 150 poses, consecutive, 15 angles and 4 ratios each")
+print("main job: 150 poses, consecutive, 15 angles and 5 ratios each")
 PY
 
 # A bad model file is refused with its line, and nothing runs.

@@ -1,9 +1,12 @@
 // The desktop simulator (boards/sim.board, what scripts/run.sh shows) plays
 // the shipped model's own motions in turn, and the motion mix recognises each:
-// over one cycle, each motion is the largest ratio in most late frames of its
-// own segment (issue 13). The motions are read from the model, not listed here.
+// over one cycle, each motion (the sum of its variants) is the largest share in
+// most late frames of its own segment (issue 13). The motions are read from the model, not listed
+// here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -53,6 +56,10 @@ TEST(DefaultSimulation, EachOfTheModelsMotionsIsRecognisedInItsOwnSegment) {
   }
   ASSERT_EQ(poses.size(), per * motions);
 
+  // A motion's share is the sum of its variants' ratios (model_spec.hpp): the
+  // shipped model has two harness objects, which name the same motion.
+  std::vector<std::string> key(motions);
+  for (std::size_t k = 0; k < motions; ++k) key[k] = model::key_motion(spec.motions[k].name);
   for (std::size_t m = 0; m < motions; ++m) {
     // Late frames: from the end of the closing (30 % of the segment) to the
     // start of the opening (70 %), once the mix has had time to settle.
@@ -60,13 +67,15 @@ TEST(DefaultSimulation, EachOfTheModelsMotionsIsRecognisedInItsOwnSegment) {
     for (std::size_t i = m * per + per * 3 / 10; i < m * per + per * 7 / 10; ++i, ++late) {
       const hal::Pose& p = poses[i];
       ASSERT_EQ(p.motion_count, motions);
-      std::size_t top = 0;
-      for (std::size_t k = 1; k < motions; ++k)
-        if (p.ratio[k] > p.ratio[top]) top = k;
-      wins += top == m;
+      std::map<std::string, float> share;
+      for (std::size_t k = 0; k < motions; ++k) share[key[k]] += p.ratio[k];
+      const auto top = std::max_element(share.begin(), share.end(),
+                                        [](auto& a, auto& b) { return a.second < b.second; });
+      wins += top->first == key[m];
     }
-    EXPECT_GT(wins * 2, late) << spec.motions[m].name << " is the largest ratio in only " << wins
-                              << " of " << late << " late frames of its segment";
+    EXPECT_GT(wins * 2, late) << spec.motions[m].name << ": " << key[m]
+                              << " is the largest share in only " << wins << " of " << late
+                              << " late frames of its segment";
   }
 }
 

@@ -21,12 +21,20 @@ const std::string kData = GLOVEBRIDGE_DATA_DIR;
 class RealData : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    if (std::filesystem::is_directory(kData)) trials_ = fitting::load_trials(kData, {});
+    if (std::filesystem::is_directory(kData)) {
+      trials_ = fitting::load_trials(kData, {});
+      fitting::LabelOptions variants;
+      variants.source = fitting::LabelSource::variant;
+      variant_trials_ = fitting::load_trials(kData, variants);
+    }
   }
   void SetUp() override {
     if (trials_.empty()) GTEST_SKIP() << "no recordings at " << kData;
   }
   static inline std::vector<fitting::TrialData> trials_;
+  // The same trials labelled MOTION/OBJECT (--label-source variant), as the
+  // shipped model is fitted.
+  static inline std::vector<fitting::TrialData> variant_trials_;
 };
 
 void expect_close(double got, double want, const std::string& what) {
@@ -36,16 +44,19 @@ void expect_close(double got, double want, const std::string& what) {
 TEST_F(RealData, ShippedDefaultModelIsTheRefit) {
   // The options of firmware/model/default/PROVENANCE.md's command: glovectl
   // fit's defaults (the natural method; K = 32, pooled pairing, eq. 3 as the
-  // paper, 100 Hz) and cubics held inside their fitted range (--clamp).
+  // paper, 100 Hz), one trajectory per object (--label-source variant) and
+  // cubics held inside their fitted range (--clamp).
   fitting::FitOptions o;
   o.name = "west-hogan-default";
   o.clamp_cubics = true;
-  const model::ModelSpec refit = fitting::fit_natural(trials_, {}, {}, o, {});
+  const model::ModelSpec refit = fitting::fit_natural(variant_trials_, {}, {}, o, {});
   const model::ModelSpec& shipped = model::default_model();
   EXPECT_EQ(shipped.name, refit.name);
   EXPECT_NE(shipped.provenance.find("glovectl fit --data ../shared/data/west-hogan-r2g"),
             std::string::npos)
       << shipped.provenance;
+  EXPECT_NE(shipped.provenance.find("--label-source variant"), std::string::npos);
+  ASSERT_EQ(shipped.motions.size(), 5u);  // five objects of four key motions
   ASSERT_EQ(shipped.motions.size(), refit.motions.size());
   EXPECT_EQ(shipped.method, refit.method);
   EXPECT_EQ(shipped.distance, refit.distance);

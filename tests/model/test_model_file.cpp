@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
@@ -65,11 +66,15 @@ TEST(ModelFile, NaturalPartsRoundTrip) {
   EXPECT_EQ(plain.mix.reset, 0.0);
 }
 
-TEST(ModelFile, DefaultModelParsesAndHasItsFourMotions) {
-  // Fitted from the West/Hogan recordings: one motion per label (PROVENANCE.md).
+TEST(ModelFile, DefaultModelParsesAndHasItsFiveObjects) {
+  // Fitted from the West/Hogan recordings: one trajectory per object, named
+  // MOTION/OBJECT, of four key motions (PROVENANCE.md).
   const auto& spec = model::default_model();
-  ASSERT_EQ(spec.motions.size(), 4u);
-  EXPECT_EQ(spec.motions[0].name, "grip");
+  ASSERT_EQ(spec.motions.size(), 5u);
+  EXPECT_EQ(spec.motions[0].name, "grip/screwdriver");
+  std::set<std::string> keys;
+  for (const auto& m : spec.motions) keys.insert(model::key_motion(m.name));
+  EXPECT_EQ(keys, (std::set<std::string>{"grip", "harness", "pinch", "scissors"}));
   EXPECT_FALSE(spec.provenance.empty());
 }
 

@@ -54,11 +54,13 @@ struct NaturalOptions {
   // on the user's own recordings with joints); a population model stays affine.
   bool squares = true;
   // The motion filter of a model from other people's recordings (a new user)
-  // and of a personal model: sigma 400 and 100 degrees, stay 0.9999, the
+  // and of a personal model: sigma 200 and 100 degrees, stay 0.9999, the
   // open-hand reset at 0.15 of the grasp's extent. What nested cross-validation
-  // chose most often (docs/ACCURACY.md, "Naming the motion"): a personal
+  // chose most often (docs/ACCURACY.md, "How the settings were chosen"): for a
+  // new user sigma 200 in 7 of 7 folds by dominance since the variants restart
+  // with their key motion's weight (issue 15; 400 before it); a personal
   // model's own maps are better, so its blend is softer.
-  model::MixFilter mix{400.0, 0.9999, 0.15};
+  model::MixFilter mix{200.0, 0.9999, 0.15};
   model::MixFilter personal_mix{100.0, 0.9999, 0.15};
   const model::MixFilter& mix_for(bool personal) const { return personal ? personal_mix : mix; }
   model::Smoothing smooth{true, 75.0, 1.0, 0.2, 1.0};
