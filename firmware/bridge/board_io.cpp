@@ -12,7 +12,11 @@ namespace glovebridge::bridge {
 
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
 
-BoardIo::BoardIo(const hal::Board& board) {
+BoardIo::BoardIo(const hal::Board& board, MotionNames motions) {
+  bool with_motions = true;  // `set calibrate_motions=yes|no` (refused with its line otherwise)
+  for (const hal::BoardEntry* e : board.all("set"))
+    with_motions = e->get_bool("calibrate_motions", with_motions);
+  if (with_motions) motions_ = std::move(motions);
   const auto sources = board.sources();
   hands_ = sources.size() < 2 ? 1 : 2;
   for (int h = 0; h < hands_; ++h)
@@ -42,8 +46,11 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
     while (auto ev = button_->wait(0)) {
       if (!ev->pressed) continue;
       if (!calibrating()) {
-        for (int h = 0; h < hands_; ++h)
-          flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>();
+        for (int h = 0; h < hands_; ++h) {
+          hal::inputs::CalibrationOptions o;
+          if (motions_) o.motions = motions_(h);
+          flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>(o);
+        }
         std::cerr << "glovebridge: button pressed: calibration started" << both << "\n";
       } else {
         std::cerr << "glovebridge: button pressed (calibration step " << lead()->step() << ")\n";
@@ -63,10 +70,19 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
       std::cerr << "glovebridge: calibration" << both << ": " << last_prompt_ << "\n";
     }
     if (flow->phase() == Phase::done && flow->result()) {
-      model::Calibration cal;
-      cal.gain = flow->result()->gain;
-      cal.offset = flow->result()->offset;
-      done[static_cast<std::size_t>(h)] = cal;
+      Finished fin;
+      fin.cal.gain = flow->result()->gain;
+      fin.cal.offset = flow->result()->offset;
+      for (const auto& m : flow->motions()) {
+        model::MotionCapture c;
+        c.motion = m.motion;
+        for (const hal::RawFrame& f : m.frames) {
+          c.t_us.push_back(f.t_us);
+          c.counts.push_back(f.counts);
+        }
+        fin.motions.push_back(std::move(c));
+      }
+      done[static_cast<std::size_t>(h)] = std::move(fin);
       flow.reset();
     } else if (flow->phase() == Phase::failed) {
       std::cerr << "glovebridge: " << (hands_ == 2 ? hand_names_[h] + " hand: " : "")
@@ -87,7 +103,7 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
 
 #else  // a build without the Linux inputs: boards with GPIO lines are refused
 
-BoardIo::BoardIo(const hal::Board& board) {
+BoardIo::BoardIo(const hal::Board& board, MotionNames) {
   for (const hal::BoardEntry* e : board.all("gpio"))
     throw hal::BoardError(e->where() + ": this build has no GPIO support");
 }

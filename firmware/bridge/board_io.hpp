@@ -1,15 +1,19 @@
 #pragma once
 // The board's button and status LED around the pipeline (`gpio button`,
 // `gpio led` in the board file). The LED shows the state at a glance (running,
-// calibrating step N, capturing, fault); a button press starts the eq. 4
-// calibration flow (hal/inputs/calibration_flow.hpp) and further presses step
-// through it. A finished calibration is handed back to the caller, which applies
-// it and stores it atomically; a failed one changes nothing. With two gloves
+// calibrating step N, capturing, fault); a button press starts the calibration
+// flow (hal/inputs/calibration_flow.hpp): the eq. 4 steps, then one capture of
+// each of the model's motions (its trajectories become the user's, issue 15;
+// `set calibrate_motions=no` in the board file keeps the eq. 4 steps alone),
+// and further presses step through it. A finished calibration is handed back
+// to the caller, which applies it and stores it atomically; a failed one
+// changes nothing. With two gloves
 // one press calibrates both hands together (the user makes each pose with both
 // hands): a flow per hand, driven by the same presses, each fed its own glove's
 // frames, each hand's result its own.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +21,7 @@
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/raw_frame.hpp"
 #include "glovebridge/model/model_spec.hpp"
+#include "glovebridge/model/user_motions.hpp"
 
 namespace glovebridge::hal::inputs {
 class Button;
@@ -29,9 +34,13 @@ namespace glovebridge::bridge {
 
 class BoardIo {
  public:
+  // The motions to capture for a hand (0 or 1, the board's order) when a
+  // calibration starts: its running model's, in the model's order.
+  using MotionNames = std::function<std::vector<std::string>(int hand)>;
   // Opens the board's button and LED lines, if it names them. Throws (naming
-  // the board line) when a named line cannot be had.
-  explicit BoardIo(const hal::Board& board);
+  // the board line) when a named line cannot be had. Without `motions` (or
+  // with `set calibrate_motions=no`) the flow is the eq. 4 steps alone.
+  explicit BoardIo(const hal::Board& board, MotionNames motions = {});
   ~BoardIo();
   BoardIo(const BoardIo&) = delete;
   BoardIo& operator=(const BoardIo&) = delete;
@@ -41,7 +50,13 @@ class BoardIo {
   bool calibrating() const { return flows_[0] != nullptr || flows_[1] != nullptr; }
 
   using Frames = std::array<const hal::RawFrame*, 2>;  // per hand, in the board's order
-  using Results = std::array<std::optional<model::Calibration>, 2>;
+  // A finished calibration of one hand: eq. 4's line, and each motion as the
+  // glove read it (raw counts: the caller turns them into S with `cal`).
+  struct Finished {
+    model::Calibration cal;
+    std::vector<model::MotionCapture> motions;
+  };
+  using Results = std::array<std::optional<Finished>, 2>;
   // One turn: read the button without waiting, feed each hand's frame (if this
   // turn had one) to its running calibration, update the LED. Returns each
   // hand's new calibration when one has just finished. `source_ok`: every
@@ -54,6 +69,7 @@ class BoardIo {
   std::unique_ptr<hal::inputs::LedDriver> driver_;
   int hands_ = 1;  // the board's gloves, in its order
   std::string hand_names_[2];
+  MotionNames motions_;
   std::unique_ptr<hal::inputs::CalibrationFlow> flows_[2];
   // The flows run in step: the first running one speaks (prompts, LED) for all.
   hal::inputs::CalibrationFlow* lead() const {

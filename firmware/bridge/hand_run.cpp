@@ -62,30 +62,45 @@ void HandRun::poll_reload(std::ostream& log) {
   }
 }
 
-void HandRun::apply_calibration(const model::Calibration& cal, std::ostream& log) {
-  // A finished calibration replaces eq. 4's line; a model that does not
-  // compile with it is refused, and the file is written only after that.
-  model::ModelSpec fresh = stored_;
-  fresh.calibration = cal;
+void HandRun::apply_calibration(const model::Calibration& cal,
+                                const std::vector<model::MotionCapture>& motions,
+                                std::ostream& log) {
+  // A finished calibration replaces eq. 4's line and the captured motions'
+  // trajectories; a model that does not compile with them is refused, and the
+  // file is written only after that.
+  model::ModelSpec fresh;
+  try {
+    fresh = model::with_user_motions(stored_, cal, motions);
+  } catch (const std::invalid_argument& e) {
+    log << "glovebridge: " << label_ << "calibration refused, keeping the old one: " << e.what()
+        << "\n";
+    return;
+  }
+  std::string what = "calibration";
+  if (!motions.empty()) {
+    what += " (eq. 4 and " + std::to_string(motions.size()) + " motions:";
+    for (const auto& m : motions) what += " " + m.motion;
+    what += ")";
+  }
   model::ModelSpec running = fresh;
   apply_method(method_, running);
   const std::string why = pipe_->replace_model(running, false);
   if (!why.empty()) {
-    log << "glovebridge: " << label_ << "calibration refused, keeping the old one: " << why << "\n";
+    log << "glovebridge: " << label_ << what << " refused, keeping the old one: " << why << "\n";
     return;
   }
   stored_ = fresh;
   running_ = running;
   if (model_path_.empty()) {
-    log << "glovebridge: " << label_
-        << "calibration applied (no model file to store it in: use --model or 'set model=')\n";
+    log << "glovebridge: " << label_ << what
+        << " applied (no model file to store it in: use --model or 'set model=')\n";
     return;
   }
   try {
     model::write_model_file(model_path_, stored_);
-    log << "glovebridge: " << label_ << "calibration applied and stored in " << model_path_ << "\n";
+    log << "glovebridge: " << label_ << what << " applied and stored in " << model_path_ << "\n";
   } catch (const model::ModelFileError& e) {
-    log << "glovebridge: " << label_ << "calibration applied but not stored: " << e.what() << "\n";
+    log << "glovebridge: " << label_ << what << " applied but not stored: " << e.what() << "\n";
   }
 }
 

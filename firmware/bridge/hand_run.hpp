@@ -6,10 +6,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/model/model_spec.hpp"
+#include "glovebridge/model/user_motions.hpp"
 #include "model_loader.hpp"
 #include "pipeline.hpp"
 #include "source_reporter.hpp"
@@ -47,9 +49,12 @@ class HandRun {
   void request_reload() { loader_->request(); }
   // Installs (or refuses, with a message) a model the loader has finished.
   void poll_reload(std::ostream& log);
-  // A finished calibration: applied if the model compiles with it, then
-  // stored in the hand's model file.
-  void apply_calibration(const model::Calibration& cal, std::ostream& log);
+  // A finished calibration (eq. 4's line and, when the flow captured them,
+  // the user's own motion trajectories: model::with_user_motions): applied if
+  // the model compiles with it, then stored in the hand's model file. A
+  // refused one changes nothing, in memory or on disk.
+  void apply_calibration(const model::Calibration& cal,
+                         const std::vector<model::MotionCapture>& motions, std::ostream& log);
   void after_turn() { reporter_.after_turn(pipe_->source(), pipe_->turn_frame() != nullptr); }
 
   bool ended = false;  // the source had nothing more (a recording)

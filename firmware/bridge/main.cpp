@@ -121,7 +121,13 @@ int main(int argc, char** argv) {
       std::shared_ptr<hal::PoseSink> shared(std::move(s));
       for (auto& h : hands) h->pipe().add_sink(shared);
     }
-    bridge::BoardIo io(board);
+    // The button's calibration captures each hand's running motions.
+    bridge::BoardIo io(board, [&hands](int h) {
+      std::vector<std::string> names;
+      for (const auto& m : hands[static_cast<std::size_t>(h)]->running().motions)
+        names.push_back(m.name);
+      return names;
+    });
     for (const auto& h : hands) {
       std::cerr << "glovebridge: board " << board.name << ", " << h->label()
                 << "source: " << h->pipe().source().describe() << ", model: "
@@ -180,7 +186,7 @@ int main(int argc, char** argv) {
       }
       const auto cals = io.turn(turn_frames, all_ok, clock.now_us());
       for (std::size_t i = 0; i < hands.size(); ++i)
-        if (cals[i]) hands[i]->apply_calibration(*cals[i], std::cerr);
+        if (cals[i]) hands[i]->apply_calibration(cals[i]->cal, cals[i]->motions, std::cerr);
     }
     notifier.stopping();
     if (stats) {

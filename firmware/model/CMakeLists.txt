@@ -18,6 +18,7 @@ add_library(glovebridge_model STATIC
   src/gesture_config.cpp
   src/method_override.cpp
   src/model_spec.cpp
+  src/user_motions.cpp
   ${default_cpp})
 target_include_directories(glovebridge_model PUBLIC include)
 target_link_libraries(glovebridge_model PUBLIC glovebridge_core PRIVATE glovebridge_files ZLIB::ZLIB)

@@ -13,30 +13,14 @@
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
 #include "hand_run.hpp"
+#include "steady_glove.hpp"
 
 using namespace glovebridge;
 
 namespace {
 
-// The same reading on every call: both hands see one glove's counts, so any
-// difference in their angles is their models'.
-class SteadyGlove final : public hal::GloveSource {
- public:
-  hal::ReadResult read(hal::RawFrame& out, int) override {
-    out.counts = {1800, 2200, 2600, 2400, 2000};
-    out.t_us = ++n_;
-    return hal::ReadResult::frame;
-  }
-  hal::SourceStats stats() const override { return {}; }
-  std::string describe() const override { return "steady"; }
-
- private:
-  std::uint64_t n_ = 0;
-};
-
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::path(::testing::TempDir()) / name).string();
-}
+using glovebridge::testing::SteadyGlove;
+using glovebridge::testing::temp_path;
 
 float index_mcp(bridge::HandRun& h) {
   EXPECT_TRUE(h.pipe().turn(0));

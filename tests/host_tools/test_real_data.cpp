@@ -4,14 +4,18 @@
 // cross-validated table is a docs figure (docs/ACCURACY.md), not a unit test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "glovebridge/evaluation/evaluate.hpp"
 #include "glovebridge/fitting/dataset.hpp"
 #include "glovebridge/fitting/fit.hpp"
 #include "glovebridge/fitting/natural_fit.hpp"
+#include "glovebridge/fitting/sensor_recording.hpp"
 #include "glovebridge/model/default_model.hpp"
+#include "glovebridge/model/user_motions.hpp"
 
 namespace glovebridge {
 namespace {
@@ -105,6 +109,59 @@ TEST_F(RealData, ShippedDefaultModelIsTheRefit) {
         expect_close(a.cubic[f][s].s_min, b.cubic[f][s].s_min, what + " s_min");
         expect_close(a.cubic[f][s].s_max, b.cubic[f][s].s_max, what + " s_max");
       }
+  }
+}
+
+TEST_F(RealData, TheBoardsMotionCalibrationIsWhatGlovectlFitMakesOfTheSameCaptures) {
+  // S4's first trial of each object as a glove would have read it (the joints'
+  // S through the shipped eq. 4 line backwards, rounded to counts), once as the
+  // board's button flow hands it over (model::with_user_motions on the shipped
+  // model) and once as `glovectl capture` lines read by `glovectl fit
+  // --calibration-capture` from all of the recordings: the same model.
+  const model::ModelSpec& shipped = model::default_model();
+  const model::Calibration& cal = shipped.calibration;
+  std::vector<model::MotionCapture> caps;
+  std::vector<fitting::SensorRecording> recordings;
+  for (const auto& t : variant_trials_) {
+    if (t.subject != "S4" || t.number != 1) continue;
+    model::MotionCapture c;
+    c.motion = t.motion;
+    std::ostringstream jsonl;
+    for (std::size_t i = 0; i < t.joints.size(); ++i) {
+      const fitting::Sensors s = fitting::sensors_of(t.joints[i]);
+      std::array<std::uint16_t, model::kFingers> counts{};
+      for (std::size_t f = 0; f < counts.size(); ++f)
+        counts[f] = static_cast<std::uint16_t>(
+            std::clamp(std::lround((s[f] - cal.offset[f]) / cal.gain[f]), 0L, 4095L));
+      const auto t_us = static_cast<std::uint64_t>(std::llround(t.t[i] * 1e6));
+      c.t_us.push_back(t_us);
+      c.counts.push_back(counts);
+      jsonl << "{\"event\":\"frame\",\"t_us\":" << t_us << ",\"counts\":[" << counts[0] << ","
+            << counts[1] << "," << counts[2] << "," << counts[3] << "," << counts[4] << "]}\n";
+    }
+    std::istringstream in(jsonl.str());
+    recordings.push_back(fitting::parse_capture(in, t.motion + ".jsonl", t.motion, cal));
+    caps.push_back(std::move(c));
+  }
+  ASSERT_EQ(caps.size(), shipped.motions.size());
+  const model::ModelSpec board = model::with_user_motions(shipped, cal, caps);
+  fitting::FitOptions o;
+  o.name = "west-hogan-default";
+  o.clamp_cubics = true;
+  const model::ModelSpec host = fitting::fit_natural(variant_trials_, {}, recordings, o, {});
+  ASSERT_EQ(board.motions.size(), host.motions.size());
+  for (std::size_t p = 0; p < host.motions.size(); ++p) {
+    const auto& a = board.motions[p];
+    const auto& b = host.motions[p];
+    ASSERT_EQ(a.name, b.name);
+    ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+    for (std::size_t k = 0; k < b.trajectory.size(); ++k)
+      for (int f = 0; f < model::kFingers; ++f)
+        expect_close(a.trajectory[k][static_cast<std::size_t>(f)],
+                     b.trajectory[k][static_cast<std::size_t>(f)], b.name + " point");
+    for (int j = 0; j < model::kJoints; ++j) expect_close(a.map.bias[j], b.map.bias[j], "bias");
+    // And the user's trajectory is not the population's.
+    EXPECT_GT(std::abs(a.trajectory[16][1] - shipped.motions[p].trajectory[16][1]), 0.5) << b.name;
   }
 }
 

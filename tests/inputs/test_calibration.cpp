@@ -147,6 +147,78 @@ TEST(CalibrationFlow, StepsPromptsAndLed) {
   EXPECT_EQ(r.points.size(), 4u);  // the grip is not a point of the line
 }
 
+TEST(CalibrationFlow, MotionStepsCaptureEachOfTheModelsMotions) {
+  // After the eq. 4 steps, one capture per motion: every frame from the press
+  // to the end of motion_ms, in order; a stalled glove asks for it again.
+  CalibrationOptions o;
+  o.settle_ms = 100;
+  o.capture_ms = 200;
+  o.min_frames = 3;
+  o.motions = {"grip/screwdriver", "pinch"};
+  o.motion_ms = 1000;
+  o.motion_min_frames = 50;
+  CalibrationFlow flow(o);
+  EXPECT_EQ(flow.steps(), 7);
+  std::uint64_t t = 0;
+  auto line = [](double angle) {
+    RawFrame f;
+    for (std::size_t k = 0; k < 5; ++k)
+      f.counts[k] = static_cast<std::uint16_t>(std::lround(kBase[k] + kSlope[k] * angle));
+    return f;
+  };
+  for (double angle : {0.0, 30.0, 60.0, 90.0, 110.0}) {
+    flow.press(t);
+    for (int i = 0; i < 40; ++i, t += 10000) {
+      RawFrame f = line(angle);
+      f.t_us = t;
+      flow.frame(f);
+      flow.tick(t);
+    }
+  }
+  ASSERT_EQ(flow.phase(), CalibrationFlow::Phase::waiting) << flow.error();
+  ASSERT_TRUE(flow.result()) << "the eq. 4 line is fitted before the motions";
+  EXPECT_EQ(flow.step(), 6);
+  EXPECT_NE(flow.prompt().find("step 6/7: open the hand, press, then make the grasp of "
+                               "grip/screwdriver"),
+            std::string::npos)
+      << flow.prompt();
+  // Frames before the press are not the grasp.
+  RawFrame early = line(0);
+  early.t_us = t;
+  flow.frame(early);
+  t += 10000;
+  auto grasp = [&](int frames, int start_count) {
+    flow.press(t);
+    EXPECT_EQ(flow.led(), LedPattern::capturing);
+    EXPECT_NE(flow.prompt().find("grasp now"), std::string::npos);
+    for (int i = 0; i < 110; ++i, t += 10000) {  // 1.1 s at 100 Hz
+      RawFrame f;
+      f.counts.fill(static_cast<std::uint16_t>(start_count + i));
+      f.t_us = t;
+      if (i < frames) flow.frame(f);
+      flow.tick(t);
+    }
+  };
+  grasp(30, 1000);  // the glove stalled after 30 frames
+  EXPECT_EQ(flow.step(), 6);
+  EXPECT_NE(flow.error().find("only 30 frames of grip/screwdriver"), std::string::npos);
+  grasp(200, 1000);
+  EXPECT_EQ(flow.step(), 7);
+  grasp(200, 2000);
+  ASSERT_EQ(flow.phase(), CalibrationFlow::Phase::done) << flow.error();
+  ASSERT_EQ(flow.motions().size(), 2u);
+  const MotionFrames& g = flow.motions()[0];
+  EXPECT_EQ(g.motion, "grip/screwdriver");
+  // The press's frame and the next 99 (1 s at 100 Hz) up to the capture's end.
+  ASSERT_GE(g.frames.size(), 100u);
+  ASSERT_LE(g.frames.size(), 101u);
+  EXPECT_EQ(g.frames.front().counts[0], 1000);
+  for (std::size_t i = 1; i < g.frames.size(); ++i)
+    EXPECT_EQ(g.frames[i].counts[0], g.frames[i - 1].counts[0] + 1);
+  EXPECT_EQ(flow.motions()[1].motion, "pinch");
+  EXPECT_EQ(flow.motions()[1].frames.front().counts[3], 2000);
+}
+
 TEST(CalibrationFlow, DeadSensorEndsInFault) {
   CalibrationOptions o;
   o.grip = false;

@@ -11,19 +11,33 @@ CalibrationFlow::CalibrationFlow(CalibrationOptions options) : opt_(std::move(op
     throw std::invalid_argument("calibration needs at least two angles");
 }
 
-int CalibrationFlow::steps() const {
+int CalibrationFlow::eq4_steps() const {
   return static_cast<int>(opt_.angles_deg.size()) + (opt_.grip ? 1 : 0);
 }
 
+int CalibrationFlow::steps() const { return eq4_steps() + static_cast<int>(opt_.motions.size()); }
+
 void CalibrationFlow::press(std::uint64_t t_us) {
   if (phase_ != Phase::waiting) return;  // presses while capturing are ignored
-  phase_ = Phase::settling;
+  // A motion is captured from the press on: the grasp starts at the open hand
+  // the user holds when pressing, so there is nothing to settle.
+  phase_ = on_motion_step() ? Phase::capturing : Phase::settling;
   phase_since_us_ = t_us;
   avg_.clear();
+  motion_frames_.clear();
 }
 
 void CalibrationFlow::frame(const RawFrame& f) {
-  if (phase_ == Phase::capturing) avg_.add(f);
+  if (phase_ != Phase::capturing) return;
+  if (on_motion_step()) {
+    // Only frames read after the press (a frame stamped before it is the
+    // open hand the user had not yet left; time must not run backwards).
+    if (f.t_us >= phase_since_us_ &&
+        (motion_frames_.empty() || f.t_us >= motion_frames_.back().t_us))
+      motion_frames_.push_back(f);
+  } else {
+    avg_.add(f);
+  }
 }
 
 void CalibrationFlow::tick(std::uint64_t t_us) {
@@ -31,9 +45,28 @@ void CalibrationFlow::tick(std::uint64_t t_us) {
   if (phase_ == Phase::settling && t_us - phase_since_us_ >= ms(opt_.settle_ms)) {
     phase_ = Phase::capturing;
     phase_since_us_ = t_us;
-  } else if (phase_ == Phase::capturing && t_us - phase_since_us_ >= ms(opt_.capture_ms)) {
+  } else if (phase_ == Phase::capturing && on_motion_step() &&
+             t_us - phase_since_us_ >= ms(opt_.motion_ms)) {
+    finish_motion();
+  } else if (phase_ == Phase::capturing && !on_motion_step() &&
+             t_us - phase_since_us_ >= ms(opt_.capture_ms)) {
     finish_capture();
   }
+}
+
+void CalibrationFlow::finish_motion() {
+  const std::string& name = opt_.motions[static_cast<std::size_t>(step_ - eq4_steps())];
+  if (motion_frames_.size() < static_cast<std::size_t>(opt_.motion_min_frames)) {
+    phase_ = Phase::waiting;
+    error_ = "only " + std::to_string(motion_frames_.size()) + " frames of " + name +
+             " captured; press again";
+    return;
+  }
+  error_.clear();
+  captured_.push_back({name, std::move(motion_frames_)});
+  motion_frames_.clear();
+  ++step_;
+  phase_ = step_ < steps() ? Phase::waiting : Phase::done;
 }
 
 void CalibrationFlow::finish_capture() {
@@ -53,10 +86,12 @@ void CalibrationFlow::finish_capture() {
   }
   const bool was_grip = step_ >= n_angles;
   ++step_;
-  if (step_ < steps()) {
+  if (step_ < eq4_steps()) {
     phase_ = Phase::waiting;
     return;
   }
+  // The eq. 4 line is fitted before the motions are asked for: a sensor that
+  // did not move fails the flow here, not a minute later.
   try {
     CalibrationResult r = fit_calibration(points_);
     if (was_grip) {
@@ -64,7 +99,7 @@ void CalibrationFlow::finish_capture() {
       r.has_grip = true;
     }
     result_ = r;
-    phase_ = Phase::done;
+    phase_ = step_ < steps() ? Phase::waiting : Phase::done;
   } catch (const std::exception& e) {
     error_ = e.what();
     phase_ = Phase::failed;
@@ -76,6 +111,9 @@ std::string CalibrationFlow::prompt() const {
   const std::string head = "step " + std::to_string(step()) + "/" + std::to_string(steps()) + ": ";
   switch (phase_) {
     case Phase::waiting:
+      if (on_motion_step())
+        return head + "open the hand, press, then make the grasp of " +
+               opt_.motions[static_cast<std::size_t>(step_ - eq4_steps())] + " and hold it";
       if (step_ < n_angles)
         return head + "bend every MCP (knuckle) joint to " +
                std::to_string(static_cast<int>(opt_.angles_deg[static_cast<std::size_t>(step_)])) +
@@ -83,6 +121,9 @@ std::string CalibrationFlow::prompt() const {
       return head + "close the hand in a firm grip, then press";
     case Phase::settling:
     case Phase::capturing:
+      if (on_motion_step())
+        return head + "grasp now (" + opt_.motions[static_cast<std::size_t>(step_ - eq4_steps())] +
+               "), hold it...";
       return head + "hold still...";
     case Phase::done:
       return "calibration done";

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "glovebridge/model/user_motions.hpp"
+
 namespace glovebridge::fitting {
 
 SensorRecording sensor_recording(const TrialData& trial) {
@@ -25,36 +27,6 @@ std::vector<SensorRecording> sensor_recordings(const std::vector<TrialData>& tri
   return out;
 }
 
-namespace {
-
-// S at normalised time u in [0, 1], linear between rows (rows by index when the
-// recording has no duration).
-Sensors at(const SensorRecording& r, double u) {
-  const std::size_t n = r.s.size();
-  const double t0 = r.t.front(), duration = r.t.back() - t0;
-  double pos = 0;
-  if (duration > 0) {
-    const double x = t0 + u * duration;
-    const auto it = std::upper_bound(r.t.begin(), r.t.end(), x);
-    const std::size_t i = it == r.t.begin() ? 0 : static_cast<std::size_t>(it - r.t.begin()) - 1;
-    if (i + 1 >= n) return r.s[n - 1];
-    const double span = r.t[i + 1] - r.t[i];
-    pos = static_cast<double>(i) + (span > 0 ? (x - r.t[i]) / span : 0.0);
-  } else {
-    pos = u * static_cast<double>(n - 1);
-  }
-  const auto i = static_cast<std::size_t>(std::floor(pos));
-  if (i + 1 >= n) return r.s[n - 1];
-  const double w = pos - static_cast<double>(i);
-  Sensors s{};
-  for (int f = 0; f < model::kFingers; ++f)
-    s[static_cast<std::size_t>(f)] =
-        (1 - w) * r.s[i][static_cast<std::size_t>(f)] + w * r.s[i + 1][static_cast<std::size_t>(f)];
-  return s;
-}
-
-}  // namespace
-
 std::vector<Sensors> average_sensor_trajectory(const std::vector<const SensorRecording*>& recs,
                                                int points) {
   if (recs.empty()) throw std::invalid_argument("average trajectory: no recordings");
@@ -63,12 +35,12 @@ std::vector<Sensors> average_sensor_trajectory(const std::vector<const SensorRec
   for (const SensorRecording* r : recs) {
     if (r->s.size() < 2 || r->t.size() != r->s.size())
       throw std::invalid_argument(r->origin + ": a recording needs at least 2 rows");
-    for (int k = 0; k < points; ++k) {
-      const Sensors s = at(*r, static_cast<double>(k) / (points - 1));
-      for (int f = 0; f < model::kFingers; ++f)
-        mean[static_cast<std::size_t>(k)][static_cast<std::size_t>(f)] +=
-            s[static_cast<std::size_t>(f)] / static_cast<double>(recs.size());
-    }
+    // The board's own calibration resamples a capture the same way
+    // (model::with_user_motions): one capture gives the same trajectory.
+    const std::vector<Sensors> one = model::resample_by_time(r->t, r->s, points);
+    for (std::size_t k = 0; k < one.size(); ++k)
+      for (std::size_t f = 0; f < one[k].size(); ++f)
+        mean[k][f] += one[k][f] / static_cast<double>(recs.size());
   }
   return mean;
 }
@@ -104,17 +76,17 @@ SensorRecording parse_capture(std::istream& in, const std::string& path, const s
     if (c == j.end() || !c->is_array() || c->size() != model::kFingers)
       throw std::runtime_error(where + "a frame needs \"counts\": 5 numbers, thumb..little");
     if (t == j.end() || !t->is_number()) throw std::runtime_error(where + "a frame needs \"t_us\"");
-    Sensors s{};
+    std::array<std::uint16_t, model::kFingers> counts{};
     for (int f = 0; f < model::kFingers; ++f) {
       const auto& v = (*c)[static_cast<std::size_t>(f)];
       if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 65535)
         throw std::runtime_error(where + "count " + std::to_string(f + 1) +
                                  " is not a whole number 0..65535");
-      // Eq. 4, as the core does it (counts above 4095 held there).
-      const double count = std::min<double>(static_cast<double>(v.get<long long>()), 4095.0);
-      s[static_cast<std::size_t>(f)] =
-          cal.gain[static_cast<std::size_t>(f)] * count + cal.offset[static_cast<std::size_t>(f)];
+      counts[static_cast<std::size_t>(f)] = static_cast<std::uint16_t>(v.get<long long>());
     }
+    // Eq. 4, as the core does it (counts above 4095 held there), and as the
+    // board's own calibration does it (model::with_user_motions).
+    const Sensors s = model::sensors_from_counts(cal, counts);
     const double t_s = t->get<double>() * 1e-6;
     if (!r.t.empty() && t_s < r.t.back()) throw std::runtime_error(where + "time goes backwards");
     r.t.push_back(t_s);

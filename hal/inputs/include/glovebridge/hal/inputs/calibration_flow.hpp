@@ -4,6 +4,10 @@
 //   1..4  hold every MCP joint at 0, 30, 60, 90 degrees with the PIP joints
 //         straight; press the button; hold still while the LED is steady on
 //   5     close the hand in a grip; press; hold
+//   6..   with `motions` (the model's key motions, issue 15): for each, open
+//         the hand, press, and make the grasp at once; every frame of the
+//         next `motion_ms` is kept (model/user_motions.hpp turns them into the
+//         motion's trajectory)
 // then the least-squares line per finger is fitted (calibration_fit.hpp). The
 // LED blinks the step number while it waits for a press, is steady while it
 // captures, and flashes fast on a failure (a sensor that did not move).
@@ -28,6 +32,18 @@ struct CalibrationOptions {
   int settle_ms = 300;   // after the press, let the hand settle before capturing
   int capture_ms = 700;  // then average frames for this long
   int min_frames = 5;    // a capture with fewer frames is retried (glove gone?)
+  // The model's motions to capture after the eq. 4 steps, in the model's
+  // order (names as the model has them, MOTION or MOTION/VARIANT); none: the
+  // eq. 4 steps alone.
+  std::vector<std::string> motions;
+  int motion_ms = 4000;        // a grasp from the open hand, and a moment held
+  int motion_min_frames = 20;  // fewer (the glove stalled): the motion is asked again
+};
+
+// One motion as captured: every frame from the press to the end of its time.
+struct MotionFrames {
+  std::string motion;
+  std::vector<RawFrame> frames;
 };
 
 class CalibrationFlow {
@@ -48,10 +64,15 @@ class CalibrationFlow {
   std::string prompt() const;
   LedPattern led() const;
   const std::optional<CalibrationResult>& result() const { return result_; }
+  // The motion captures, one per CalibrationOptions::motions, once done.
+  const std::vector<MotionFrames>& motions() const { return captured_; }
   const std::string& error() const { return error_; }
 
  private:
   void finish_capture();
+  void finish_motion();
+  int eq4_steps() const;
+  bool on_motion_step() const { return step_ >= eq4_steps(); }
 
   CalibrationOptions opt_;
   Phase phase_ = Phase::waiting;
@@ -60,6 +81,8 @@ class CalibrationFlow {
   PoseAverager avg_;
   std::vector<CalibrationPoint> points_;
   std::optional<CalibrationResult> result_;
+  std::vector<MotionFrames> captured_;
+  std::vector<RawFrame> motion_frames_;  // the motion being captured
   std::string error_;
 };
 
