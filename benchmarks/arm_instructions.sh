@@ -59,8 +59,13 @@ case $target in
     # The core as the M4 image has it (cmake/toolchains/arm-none-eabi-cortex-m4f.cmake),
     # the model compiler and runner as ordinary armhf code around it.
     runner=$work/step_runner-cortex-m4
+    # The image's root table too (firmware/mcu/mcu_capacity.hpp: 64 entries); the
+    # capacities that shape the Model stay the runner's, as its model library's.
+    table_bits=$(sed -n 's/^#define GLOVEBRIDGE_MCU_SQRT_TABLE_BITS \([0-9]*\)$/\1/p' \
+      "$top/firmware/mcu/mcu_capacity.hpp")
     m4=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -DNDEBUG -std=c++20
-      -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wall -Wextra -Werror -Wno-psabi)
+      -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wall -Wextra -Werror -Wno-psabi
+      -DGLOVEBRIDGE_SQRT_TABLE_BITS="${table_bits:?mcu_capacity.hpp names no table size}")
     objs=()
     for src in "$top"/firmware/core/src/*.cpp; do
       o=$work/m4-$(basename "$src" .cpp).o

@@ -54,8 +54,10 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
         std::cerr << "glovebridge: button pressed: calibration started" << both << "\n";
       } else {
         std::cerr << "glovebridge: button pressed (calibration step " << lead()->step() << ")\n";
+        // The press at the loop's clock, the one tick() and the frames use
+        // (a GPIO event's own stamp may be another clock's).
         for (auto& fl : flows_)
-          if (fl) fl->press(ev->t_us);
+          if (fl) fl->press(now_us);
       }
     }
   }
@@ -65,6 +67,13 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
     if (!flow) continue;
     if (frames[static_cast<std::size_t>(h)]) flow->frame(*frames[static_cast<std::size_t>(h)]);
     flow->tick(now_us);
+    if (flow.get() == lead() && flow->error() != last_error_) {
+      // A step to do again (too few frames: the glove stalled) is said, as
+      // its prompt is the same as before.
+      last_error_ = flow->error();
+      if (!last_error_.empty() && flow->phase() == Phase::waiting)
+        std::cerr << "glovebridge: calibration" << both << ": " << last_error_ << "\n";
+    }
     if (flow.get() == lead() && flow->prompt() != last_prompt_) {
       last_prompt_ = flow->prompt();
       std::cerr << "glovebridge: calibration" << both << ": " << last_prompt_ << "\n";
@@ -90,7 +99,10 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
       flow.reset();
     }
   }
-  if (!calibrating()) last_prompt_.clear();
+  if (!calibrating()) {
+    last_prompt_.clear();
+    last_error_.clear();
+  }
   if (led_) {
     if (const auto* f = lead())
       driver_->show(f->led(), f->step());

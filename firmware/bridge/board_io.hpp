@@ -75,7 +75,7 @@ class BoardIo {
   hal::inputs::CalibrationFlow* lead() const {
     return flows_[0] ? flows_[0].get() : flows_[1].get();
   }
-  std::string last_prompt_;
+  std::string last_prompt_, last_error_;
 };
 
 }  // namespace glovebridge::bridge

@@ -182,19 +182,21 @@ TEST(CalibrationFlow, MotionStepsCaptureEachOfTheModelsMotions) {
                                "grip/screwdriver"),
             std::string::npos)
       << flow.prompt();
-  // Frames before the press are not the grasp.
+  // Frames while waiting for the press are not the grasp.
   RawFrame early = line(0);
   early.t_us = t;
   flow.frame(early);
   t += 10000;
-  auto grasp = [&](int frames, int start_count) {
+  // own_stamps: the frames carry a time of their own (a recording's, from 0),
+  // not the caller's clock: every one given while capturing is kept.
+  auto grasp = [&](int frames, int start_count, bool own_stamps = false) {
     flow.press(t);
     EXPECT_EQ(flow.led(), LedPattern::capturing);
     EXPECT_NE(flow.prompt().find("grasp now"), std::string::npos);
     for (int i = 0; i < 110; ++i, t += 10000) {  // 1.1 s at 100 Hz
       RawFrame f;
       f.counts.fill(static_cast<std::uint16_t>(start_count + i));
-      f.t_us = t;
+      f.t_us = own_stamps ? static_cast<std::uint64_t>(i) * 13333 : t;
       if (i < frames) flow.frame(f);
       flow.tick(t);
     }
@@ -204,7 +206,7 @@ TEST(CalibrationFlow, MotionStepsCaptureEachOfTheModelsMotions) {
   EXPECT_NE(flow.error().find("only 30 frames of grip/screwdriver"), std::string::npos);
   grasp(200, 1000);
   EXPECT_EQ(flow.step(), 7);
-  grasp(200, 2000);
+  grasp(200, 2000, true);
   ASSERT_EQ(flow.phase(), CalibrationFlow::Phase::done) << flow.error();
   ASSERT_EQ(flow.motions().size(), 2u);
   const MotionFrames& g = flow.motions()[0];
@@ -217,6 +219,7 @@ TEST(CalibrationFlow, MotionStepsCaptureEachOfTheModelsMotions) {
     EXPECT_EQ(g.frames[i].counts[0], g.frames[i - 1].counts[0] + 1);
   EXPECT_EQ(flow.motions()[1].motion, "pinch");
   EXPECT_EQ(flow.motions()[1].frames.front().counts[3], 2000);
+  EXPECT_EQ(flow.motions()[1].frames.size(), g.frames.size());
 }
 
 TEST(CalibrationFlow, DeadSensorEndsInFault) {

@@ -30,11 +30,11 @@ void CalibrationFlow::press(std::uint64_t t_us) {
 void CalibrationFlow::frame(const RawFrame& f) {
   if (phase_ != Phase::capturing) return;
   if (on_motion_step()) {
-    // Only frames read after the press (a frame stamped before it is the
-    // open hand the user had not yet left; time must not run backwards).
-    if (f.t_us >= phase_since_us_ &&
-        (motion_frames_.empty() || f.t_us >= motion_frames_.back().t_us))
-      motion_frames_.push_back(f);
+    // Every frame given while capturing, in order: one whose time runs
+    // backwards (a source restarted its clock) is left out, as a trajectory
+    // is resampled by time. Frames are not compared with the press's time:
+    // a source's stamps need not be the caller's clock (a recording's are its own).
+    if (motion_frames_.empty() || f.t_us >= motion_frames_.back().t_us) motion_frames_.push_back(f);
   } else {
     avg_.add(f);
   }
