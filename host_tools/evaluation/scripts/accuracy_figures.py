@@ -47,7 +47,9 @@ SENSORS = [("thumb_mcp", "thumb_ip"), ("index_mcp", "index_pip"), ("middle_mcp",
 METHODS = [("equal-split", ["--method", "equal-split"], "equal split (no fit)"),
            ("linear", ["--method", "linear"], "linear"),
            ("paper", ["--method", "paper", "--clamp"], "paper (clamped cubics)"),
-           ("default", ["--method", "default"], "default (shipped natural method)")]
+           # The shipped configuration: one trajectory per object (PROVENANCE.md).
+           ("default", ["--method", "default", "--label-source", "variant"],
+            "default (shipped natural method)")]
 PROTOCOL = ["--cross-validate", "subject", "--calibration-trial", "1"]
 COLOURS = {"equal-split": "#9e9e9e", "linear": "#e69f00", "paper": "#56b4e9",
            "default": "#0a5fa8", "true": "#000000"}
@@ -256,10 +258,11 @@ def heldout(args, results):
                 raise SystemExit(f"{path}: no trial {args.trial}")
             write_csv(os.path.join(work, "trial.csv"), header, test_rows)
     # The default model of this fold, fitted with the shipped options
-    # (firmware/model/default/PROVENANCE.md: glovectl fit's defaults, --clamp).
+    # (firmware/model/default/PROVENANCE.md: glovectl fit's defaults, one
+    # trajectory per object, --clamp).
     model = os.path.join(work, "model.gbm")
     run([args.glovectl, "fit", "--data", os.path.join(work, "train"), "--calibration-data",
-         os.path.join(work, "calibration"), "--clamp", "--out", model,
+         os.path.join(work, "calibration"), "--label-source", "variant", "--clamp", "--out", model,
          "--name", f"without-{subject}"], stdout=subprocess.DEVNULL)
     check = eval_json(args.glovectl, os.path.join(work, "rest"), ["--model", model],
                       os.path.join(work, "check-default.json"))

@@ -22,7 +22,9 @@ for method in equal-split linear paper default; do
       open) extra=(--user-range 2) ;;
       open-span) extra=(--user-range 2 --user-range-gain) ;;
     esac
-    # --clamp: the paper's cubics held inside their fitted range, as shipped.
+    # --clamp: the paper's cubics held inside their fitted range, as shipped;
+    # the default with one trajectory per object, as shipped (PROVENANCE.md).
+    [ "$method" = default ] && extra+=(--label-source variant)
     "$glovectl" eval --fit-data "$fit" --data "$test" --method "$method" --clamp \
       "${extra[@]}" --json > "$out/$method-$cal.json"
     python3 - "$out/$method-$cal.json" "$method" "$cal" <<'PY'
