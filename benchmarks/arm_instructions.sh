@@ -61,6 +61,10 @@ case $target in
     runner=$work/step_runner-cortex-m4
     # The image's root table too (firmware/mcu/mcu_capacity.hpp: 64 entries); the
     # capacities that shape the Model stay the runner's, as its model library's.
+    # That library (compile-time code, not in the step) is the armhf build's with
+    # the 256-entry table: the step's own code is all in these objects, so only an
+    # inline root the linker happened to take from the library could differ, in
+    # instructions, never in results (the checksum is checked).
     table_bits=$(sed -n 's/^#define GLOVEBRIDGE_MCU_SQRT_TABLE_BITS \([0-9]*\)$/\1/p' \
       "$top/firmware/mcu/mcu_capacity.hpp")
     m4=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -DNDEBUG -std=c++20

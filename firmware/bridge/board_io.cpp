@@ -46,9 +46,22 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
     while (auto ev = button_->wait(0)) {
       if (!ev->pressed) continue;
       if (!calibrating()) {
+        // The presses and prompts are shared, so two hands capture motions only
+        // when their models name the same ones in the same order (else a hand
+        // would file the other's prompted grasps under its own names).
+        std::vector<std::string> names[2];
+        for (int h = 0; h < hands_; ++h)
+          if (motions_) names[h] = motions_(h);
+        if (hands_ == 2 && names[0] != names[1] && !(names[0].empty() && names[1].empty())) {
+          std::cerr << "glovebridge: the two hands' models have different motions: the button "
+                       "calibrates eq. 4 alone (capture each hand's motions with glovectl, "
+                       "docs/PERSONAL_MODEL.md)\n";
+          names[0].clear();
+          names[1].clear();
+        }
         for (int h = 0; h < hands_; ++h) {
           hal::inputs::CalibrationOptions o;
-          if (motions_) o.motions = motions_(h);
+          o.motions = names[h];
           flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>(o);
         }
         std::cerr << "glovebridge: button pressed: calibration started" << both << "\n";
@@ -98,6 +111,17 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
                 << "calibration failed, nothing changed: " << flow->error() << "\n";
       flow.reset();
     }
+  }
+  // Two hands step together: if one asked for a step again (its glove gave
+  // too few frames) while the other moved on, the next grasp would be filed
+  // under different steps, so both stop, nothing changed, and say why.
+  if (flows_[0] && flows_[1] && flows_[0]->step() != flows_[1]->step()) {
+    std::cerr << "glovebridge: calibration (both hands) stopped, nothing changed: the "
+              << (flows_[0]->step() < flows_[1]->step() ? hand_names_[0] : hand_names_[1])
+              << " hand's glove gave too few frames for a step the other hand took; press to "
+                 "start again\n";
+    flows_[0].reset();
+    flows_[1].reset();
   }
   if (!calibrating()) {
     last_prompt_.clear();

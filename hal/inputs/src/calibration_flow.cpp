@@ -25,15 +25,17 @@ void CalibrationFlow::press(std::uint64_t t_us) {
   phase_since_us_ = t_us;
   avg_.clear();
   motion_frames_.clear();
+  error_.clear();  // a repeat that fails the same way again is said again
 }
 
 void CalibrationFlow::frame(const RawFrame& f) {
   if (phase_ != Phase::capturing) return;
   if (on_motion_step()) {
-    // Every frame given while capturing, in order: one whose time runs
-    // backwards (a source restarted its clock) is left out, as a trajectory
-    // is resampled by time. Frames are not compared with the press's time:
-    // a source's stamps need not be the caller's clock (a recording's are its own).
+    // Every frame given while capturing, in order. A trajectory is resampled
+    // by time, so once a source's time runs backwards (it restarted its
+    // clock) the frames after are left out, and a capture left too short is
+    // asked again. Frames are not compared with the press's time: a source's
+    // stamps need not be the caller's clock (a recording's are its own).
     if (motion_frames_.empty() || f.t_us >= motion_frames_.back().t_us) motion_frames_.push_back(f);
   } else {
     avg_.add(f);
