@@ -463,7 +463,10 @@ void expect_table_start_bounds(double small_ratio, double ratio_from_2_16) {
   for (const std::uint64_t x : v) {
     const std::uint64_t s = core::sqrt_table_start<Bits>(x);
     const double root = std::sqrt(static_cast<double>(x));
-    ASSERT_GE(static_cast<unsigned __int128>(s) * s, x) << x;  // at or above sqrt(x)
+    // At or above sqrt(x): at least its ceiling (r r <= x fits 64 bits; no
+    // 128-bit product on 32-bit ARM, where these tests run too).
+    const std::uint64_t r = core::isqrt64(x);
+    ASSERT_GE(s, r + (r * r < x ? 1 : 0)) << x;
     if (x >= (1u << Bits)) {
       ASSERT_LE(s, small_ratio * root) << x;
     }
