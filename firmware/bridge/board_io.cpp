@@ -35,6 +35,15 @@ BoardIo::BoardIo(const hal::Board& board, MotionNames motions) {
   driver_ = std::make_unique<hal::inputs::LedDriver>(led_.get());
 }
 
+BoardIo::BoardIo(std::unique_ptr<hal::inputs::Button> button, std::vector<std::string> hand_names,
+                 MotionNames motions)
+    : button_(std::move(button)), motions_(std::move(motions)) {
+  hands_ = hand_names.size() < 2 ? 1 : 2;
+  for (int h = 0; h < hands_ && h < static_cast<int>(hand_names.size()); ++h)
+    hand_names_[h] = hand_names[static_cast<std::size_t>(h)];
+  driver_ = std::make_unique<hal::inputs::LedDriver>(nullptr);
+}
+
 BoardIo::~BoardIo() {
   if (led_) led_->set(false);  // leave the LED dark, the lines are released after
 }
