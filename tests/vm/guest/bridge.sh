@@ -18,6 +18,20 @@ missing_bin() {
   return 1
 }
 
+# skip_unless_built CHECKS NAME...: true when every binary is staged; else each
+# check of CHECKS (one per line) is reported as skipped, naming the missing
+# binary, and false, for `skip_unless_built "$CHECKS" glovebridge || exit 0`.
+skip_unless_built() {
+  local checks=$1 b
+  shift
+  b=$(missing_bin "$@") || return 0
+  local IFS='
+'
+  # shellcheck disable=SC2086
+  skip_all "binary $b missing" $checks
+  return 1
+}
+
 # bridge_start NAME BOARD_TEXT: writes /tmp/NAME.board and runs the bridge on it,
 # JSON lines to /tmp/NAME.jsonl, messages to /tmp/NAME.err; sets BRIDGE_PID.
 bridge_start() {

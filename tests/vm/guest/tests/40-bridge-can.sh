@@ -10,12 +10,7 @@ can-bridge: glovectl can decodes the poses sent
 can-bridge: bridge survives vcan0 down
 can-bridge: streaming resumes after vcan0 up
 can-bridge: clean exit on SIGTERM"
-if b=$(missing_bin glovebridge); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge || exit 0
 DBC=$VMT_SRC/hal/outputs/can/glovebridge.dbc
 
 ip link show vcan0 >/dev/null 2>&1 || ip link add dev vcan0 type vcan

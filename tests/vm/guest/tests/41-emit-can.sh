@@ -8,12 +8,7 @@
 CHECKS="can-sink: candump sees every pose, layout decode equal to the poses sent
 can-sink: DBC decode equal to the poses sent
 can-sink: emitter survives vcan0 down and streams again after up"
-if b=$(missing_bin glovebridge-emit); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge-emit || exit 0
 DBC=$VMT_SRC/hal/outputs/can/glovebridge.dbc
 ip link show vcan0 >/dev/null 2>&1 || ip link add dev vcan0 type vcan
 ip link set vcan0 up

@@ -8,12 +8,7 @@
 CHECKS="can-two-hands: both hands' frames on vcan0 (0x300 and 0x310)
 can-two-hands: DBC decode of each hand's frames equals that hand's poses
 can-two-hands: glovectl can --hand decodes each hand"
-if b=$(missing_bin glovebridge glovectl); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge glovectl || exit 0
 DBC=$VMT_SRC/hal/outputs/can/glovebridge.dbc
 
 ip link show vcan0 >/dev/null 2>&1 || ip link add dev vcan0 type vcan

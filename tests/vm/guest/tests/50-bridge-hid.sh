@@ -14,12 +14,7 @@ hid-bridge: bridge keeps running with nobody reading
 hid-bridge: bridge survives UDC unbind
 hid-bridge: streaming resumes after UDC rebind
 hid-bridge: gadget removed on SIGTERM"
-if b=$(missing_bin glovebridge); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge || exit 0
 VID=1D6B
 PID=0104
 G=$GADGETS/glovebridge

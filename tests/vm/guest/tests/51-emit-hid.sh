@@ -13,12 +13,7 @@ hid-sink: hidraw reports decode to the poses sent
 hid-sink: emitter survives UDC unbind
 hid-sink: streaming resumes after UDC rebind
 hid-sink: gadget removed when the emitter exits"
-if b=$(missing_bin glovebridge-emit); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge-emit || exit 0
 VID=1D6B
 PID=0104
 G=$GADGETS/glovebridge

@@ -12,12 +12,7 @@ CHECKS="joystick: an event node with the five curl axes
 joystick: the kernel gives the axes 0..4095 with flat 255
 joystick: glovectl joystick --raw sets flat and fuzz to 0
 joystick: evdev axes and buttons equal the poses sent"
-if b=$(missing_bin glovebridge-emit glovectl); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge-emit glovectl || exit 0
 VID=1D6B
 PID=0104
 

@@ -12,12 +12,7 @@ two-hands: the kernel's descriptors: reports 1 and 2 on one, 3 and 4 on the othe
 two-hands: hid-input makes a joystick for each hand
 two-hands: each hand's hidraw reports decode to that hand's poses
 two-hands: glovectl hid --hand reads each hand's interface"
-if b=$(missing_bin glovebridge glovectl); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge glovectl || exit 0
 VID=1D6B
 PID=0104
 

@@ -9,12 +9,7 @@ CHECKS="gpio-bridge: bridge holds the button and LED lines
 gpio-bridge: bridge drives the LED (sysfs value changes)
 gpio-bridge: bridge sees a button press
 gpio-bridge: lines released on exit"
-if b=$(missing_bin glovebridge); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge || exit 0
 
 sim_chip_remove vmt-b
 sim_chip vmt-b button led || { fail "gpio-bridge: gpio-sim chip did not come up"; exit 0; }

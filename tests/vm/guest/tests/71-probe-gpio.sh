@@ -10,12 +10,7 @@ CHECKS="gpio-input: button presses seen, debounced, glitch ignored
 gpio-input: LED steady on while capturing
 gpio-input: LED blinks in the running pattern
 gpio-input: lines released at exit"
-if b=$(missing_bin glovebridge-probe); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge-probe || exit 0
 sim_chip_remove vmt-p
 sim_chip vmt-p button led || { fail "gpio-input: gpio-sim chip did not come up"; exit 0; }
 sim_pull 0 pull-up

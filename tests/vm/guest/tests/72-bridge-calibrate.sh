@@ -16,12 +16,7 @@ CHECKS="calibrate: each of the 10 steps asked for and taken on the button
 calibrate: eq. 4 and 5 motions applied and stored in the board's model file
 calibrate: the stored eq. 4 line is the poses' and each trajectory its capture
 calibrate: the bridge runs on with the calibrated model"
-if b=$(missing_bin glovebridge); then
-  IFS='
-'
-  skip_all "binary $b missing" $CHECKS
-  exit 0
-fi
+skip_unless_built "$CHECKS" glovebridge || exit 0
 
 sim_chip_remove vmt-c
 sim_chip vmt-c button led || { fail "calibrate: gpio-sim chip did not come up"; exit 0; }
