@@ -61,7 +61,7 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
         std::vector<std::string> names[2];
         for (int h = 0; h < hands_; ++h)
           if (motions_) names[h] = motions_(h);
-        if (hands_ == 2 && names[0] != names[1] && !(names[0].empty() && names[1].empty())) {
+        if (hands_ == 2 && names[0] != names[1]) {
           std::cerr << "glovebridge: the two hands' models have different motions: the button "
                        "calibrates eq. 4 alone (capture each hand's motions with glovectl, "
                        "docs/PERSONAL_MODEL.md)\n";

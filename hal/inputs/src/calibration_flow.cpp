@@ -47,17 +47,17 @@ void CalibrationFlow::tick(std::uint64_t t_us) {
   if (phase_ == Phase::settling && t_us - phase_since_us_ >= ms(opt_.settle_ms)) {
     phase_ = Phase::capturing;
     phase_since_us_ = t_us;
-  } else if (phase_ == Phase::capturing && on_motion_step() &&
-             t_us - phase_since_us_ >= ms(opt_.motion_ms)) {
-    finish_motion();
-  } else if (phase_ == Phase::capturing && !on_motion_step() &&
-             t_us - phase_since_us_ >= ms(opt_.capture_ms)) {
-    finish_capture();
+  } else if (phase_ == Phase::capturing &&
+             t_us - phase_since_us_ >= ms(on_motion_step() ? opt_.motion_ms : opt_.capture_ms)) {
+    if (on_motion_step())
+      finish_motion();
+    else
+      finish_capture();
   }
 }
 
 void CalibrationFlow::finish_motion() {
-  const std::string& name = opt_.motions[static_cast<std::size_t>(step_ - eq4_steps())];
+  const std::string& name = step_motion();
   if (motion_frames_.size() < static_cast<std::size_t>(opt_.motion_min_frames)) {
     phase_ = Phase::waiting;
     error_ = "only " + std::to_string(motion_frames_.size()) + " frames of " + name +
@@ -114,8 +114,8 @@ std::string CalibrationFlow::prompt() const {
   switch (phase_) {
     case Phase::waiting:
       if (on_motion_step())
-        return head + "open the hand, press, then make the grasp of " +
-               opt_.motions[static_cast<std::size_t>(step_ - eq4_steps())] + " and hold it";
+        return head + "open the hand, press, then make the grasp of " + step_motion() +
+               " and hold it";
       if (step_ < n_angles)
         return head + "bend every MCP (knuckle) joint to " +
                std::to_string(static_cast<int>(opt_.angles_deg[static_cast<std::size_t>(step_)])) +
@@ -123,9 +123,7 @@ std::string CalibrationFlow::prompt() const {
       return head + "close the hand in a firm grip, then press";
     case Phase::settling:
     case Phase::capturing:
-      if (on_motion_step())
-        return head + "grasp now (" + opt_.motions[static_cast<std::size_t>(step_ - eq4_steps())] +
-               "), hold it...";
+      if (on_motion_step()) return head + "grasp now (" + step_motion() + "), hold it...";
       return head + "hold still...";
     case Phase::done:
       return "calibration done";

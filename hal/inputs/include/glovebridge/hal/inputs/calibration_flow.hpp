@@ -73,6 +73,10 @@ class CalibrationFlow {
   void finish_motion();
   int eq4_steps() const;
   bool on_motion_step() const { return step_ >= eq4_steps(); }
+  // The motion this step captures (on a motion step only).
+  const std::string& step_motion() const {
+    return opt_.motions[static_cast<std::size_t>(step_ - eq4_steps())];
+  }
 
   CalibrationOptions opt_;
   Phase phase_ = Phase::waiting;
