@@ -42,3 +42,12 @@ add_test(NAME outputs.cli_roundtrip
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_roundtrip.sh $<TARGET_FILE:glovebridge-emit>
                  $<TARGET_FILE:glovectl_outputs> $<TARGET_FILE:glovebridge-gadget>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli)
+
+# The VM joystick test's matcher, checked on the host under busybox awk (the
+# guest's awk) with reads made from the emitter's real poses.
+find_program(BUSYBOX busybox)
+if(BUSYBOX)
+  add_test(NAME outputs.joystick_matcher
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/joystick_matcher.sh
+                   $<TARGET_FILE:glovebridge-emit> ${CMAKE_CURRENT_BINARY_DIR}/joystick)
+endif()
