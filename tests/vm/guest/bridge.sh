@@ -49,7 +49,8 @@ bridge_stop() {
 }
 
 # json_count FILE: poses the bridge has written so far.
-json_count() { wc -l <"$1" 2>/dev/null || echo 0; }
+# (A missing file is 0 lines, quietly: the redirection is inside the braces.)
+json_count() { { wc -l <"$1"; } 2>/dev/null || echo 0; }
 # more_than FILE N: FILE has more than N lines.
 more_than() { [ "$(json_count "$1")" -gt "$2" ]; }
 
