@@ -61,7 +61,7 @@ case $target in
     runner=$work/step_runner-cortex-m4
     # The image's root table too (firmware/mcu/mcu_capacity.hpp: 64 entries); the
     # capacities that shape the Model stay the runner's, as its model library's.
-    # That library (compile-time code, not in the step) is the armhf build's with
+    # That library (compile-time code, not in the step) is an armhf build's with
     # the 256-entry table: the step's own code is all in these objects, so only an
     # inline root the linker happened to take from the library could differ, in
     # instructions, never in results (the checksum is checked).
@@ -70,13 +70,27 @@ case $target in
     m4=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -DNDEBUG -std=c++20
       -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wall -Wextra -Werror -Wno-psabi
       -DGLOVEBRIDGE_SQRT_TABLE_BITS="${table_bits:?mcu_capacity.hpp names no table size}")
+    # The image leaves the search's coarse pass out (M profile, flash: core/model.hpp);
+    # ARM_M4_COARSE=1 counts the code with it (the SIMD32 backend), as an image
+    # with the flash for it would run. The Model's layout depends on it, so the
+    # model library and the runner are built with the same setting: a cross-armhf
+    # build of its own (build/cross-armhf-m4-coarseN, the model library alone).
+    coarse=${ARM_M4_COARSE:-0}
+    m4+=(-DGLOVEBRIDGE_COARSE_SEARCH="$coarse")
+    release_flags+=(-DGLOVEBRIDGE_COARSE_SEARCH="$coarse")
+    srcs=("$top"/firmware/core/src/*.cpp)
+    [ "$coarse" = 0 ] || srcs+=("$top/firmware/core/src/search_backend/coarse_pass_simd32.cpp")
     objs=()
-    for src in "$top"/firmware/core/src/*.cpp; do
+    for src in "${srcs[@]}"; do
       o=$work/m4-$(basename "$src" .cpp).o
       arm-linux-gnueabihf-g++ "${m4[@]}" -I"$top/firmware/core/include" -c "$src" -o "$o"
       objs+=("$o")
     done
-    cmake --build "$top/build/cross-armhf" -j 2 --target glovebridge_model glovebridge_files >/dev/null
+    model_build=$top/build/cross-armhf-m4-coarse$coarse
+    [ -f "$model_build/CMakeCache.txt" ] ||
+      cmake --preset cross-armhf -B "$model_build" -DGLOVEBRIDGE_BENCHMARKS=OFF \
+        -DCMAKE_CXX_FLAGS="-DGLOVEBRIDGE_COARSE_SEARCH=$coarse" >/dev/null
+    cmake --build "$model_build" -j 2 --target glovebridge_model glovebridge_files >/dev/null
     # The 64-bit division the step calls (__aeabi_ldivmod, __udivmoddi4) comes
     # from the M4 image's libgcc (arm-none-eabi, thumb/v7e-m+fp/hard): a partial
     # link of the core with it takes just those members. The linker refuses to
@@ -85,8 +99,8 @@ case $target in
     m4_libgcc=$(arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -print-libgcc-file-name)
     arm-none-eabi-ld -r "${objs[@]}" "$m4_libgcc" -o "$work/m4-core-libgcc.o" 2>/dev/null
     arm-linux-gnueabihf-g++ "${release_flags[@]}" "${includes[@]}" "$top/benchmarks/step_runner.cpp" \
-      "$top/build/cross-armhf/firmware/model/libglovebridge_model.a" \
-      "$top/build/cross-armhf/firmware/files/libglovebridge_files.a" "$work/m4-core-libgcc.o" -lz \
+      "$model_build/firmware/model/libglovebridge_model.a" \
+      "$model_build/firmware/files/libglovebridge_files.a" "$work/m4-core-libgcc.o" -lz \
       -Wl,--no-warn-mismatch -Wl,-z,noexecstack -o "$runner"
     run=(qemu-arm-static -L /usr/arm-linux-gnueabihf) ;;
   x86_64)

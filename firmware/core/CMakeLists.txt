@@ -32,25 +32,29 @@ endif()
 # The distance search's coarse-pass backend (src/coarse_pass.hpp): one file per
 # architecture under src/search_backend/, chosen here rather than by an #if in
 # the search. auto: SSE2 on x86-64, GCC's generic vectors (NEON) on aarch64,
-# plain C++ everywhere else (a target built without the coarse pass,
-# GLOVEBRIDGE_COARSE_SEARCH 0, compiles it to nothing). vector or portable on
-# x86-64 run those there, with the same results.
+# SIMD32 (SSUB16/SMLAD, no NEON) on 32-bit ARM, plain C++ everywhere else (a
+# target built without the coarse pass, GLOVEBRIDGE_COARSE_SEARCH 0 as the
+# Cortex-M4 image, compiles it to nothing). vector or portable on x86-64 run
+# those there, with the same results.
 set(GLOVEBRIDGE_CORE_SEARCH_BACKEND auto CACHE STRING
-    "The distance search's coarse-pass backend: auto, sse2, vector or portable")
-set_property(CACHE GLOVEBRIDGE_CORE_SEARCH_BACKEND PROPERTY STRINGS auto sse2 vector portable)
+    "The distance search's coarse-pass backend: auto, sse2, vector, simd32 or portable")
+set_property(CACHE GLOVEBRIDGE_CORE_SEARCH_BACKEND PROPERTY STRINGS auto sse2 vector simd32
+                                                                   portable)
 set(search_backend ${GLOVEBRIDGE_CORE_SEARCH_BACKEND})
 if(search_backend STREQUAL "auto")
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
     set(search_backend sse2)
   elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
     set(search_backend vector)
+  elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(arm|cortex-m4)")
+    set(search_backend simd32)
   else()
     set(search_backend portable)
   endif()
 endif()
-if(NOT search_backend MATCHES "^(sse2|vector|portable)$")
+if(NOT search_backend MATCHES "^(sse2|vector|simd32|portable)$")
   message(FATAL_ERROR "GLOVEBRIDGE_CORE_SEARCH_BACKEND: no backend '${search_backend}' "
-                      "(auto, sse2, vector or portable)")
+                      "(auto, sse2, vector, simd32 or portable)")
 endif()
 target_sources(glovebridge_core PRIVATE src/search_backend/coarse_pass_${search_backend}.cpp)
 message(STATUS "glovebridge_core: distance search backend ${search_backend}")

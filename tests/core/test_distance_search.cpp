@@ -517,8 +517,8 @@ TEST(IntMath, IsqrtNearIsTheFloorRootEverywhere) {
   for (const std::uint64_t x : v) {
     ASSERT_EQ(core::isqrt64_near<8>(x), core::isqrt64(x)) << x;
     ASSERT_EQ(core::isqrt64_near<6>(x), core::isqrt64(x)) << x;  // the microcontroller's table
-    // The digit-by-digit root of the targets without a divider (armhf).
-    ASSERT_EQ(core::isqrt64_bits(x), core::isqrt64(x)) << x;
+    // The multiply-only root of the targets without a divider (armhf).
+    ASSERT_EQ(core::isqrt64_mul(x), core::isqrt64(x)) << x;
   }
 }
 
@@ -558,4 +558,71 @@ TEST(IntMath, DivisionByReciprocalIsExact) {
     }
   }
   EXPECT_GT(compared, 1'000'000);
+}
+
+// The motion mix's divisions with no divider (armhf, Cortex-M4: Divisor32)
+// must be exact for every 64-bit numerator and 32-bit divisor; the truth is
+// the compiler's own division (libgcc's on the 32-bit targets).
+TEST(IntMath, DivisionWithoutADividerIsExact) {
+  std::mt19937_64 rng(20261224);
+  long compared = 0;
+  auto check = [&](std::uint64_t n, const core::Divisor32& v) {
+    ASSERT_EQ(core::divide(n, v), n / v.d) << n << " / " << v.d;
+    ++compared;
+  };
+  std::vector<std::uint32_t> divisors = {1,           2,           3,           5,          7,
+                                         0xFFFFFFFFu, 0x80000000u, 0x80000001u, 0x7FFFFFFFu};
+  for (int b = 1; b < 32; ++b)
+    for (const std::uint32_t d : {(1u << b) - 1, 1u << b, (1u << b) + 1}) divisors.push_back(d);
+  for (int i = 0; i < 20000; ++i)
+    divisors.push_back(static_cast<std::uint32_t>(rng() >> (32 + rng() % 32)) | 1u);
+  for (const std::uint32_t d : divisors) {
+    const core::Divisor32 v = core::make_divisor32(d);
+    // The reciprocal within a few units of 2^63 / (d 2^s) (2^32 - 1 at most):
+    // the estimate's bound rests on it. r d 2^s against 2^63 in 64 bits: d 2^s
+    // times 2^63 / (d 2^s) is within d 2^s of 2^63.
+    const std::uint64_t dn = std::uint64_t{d} << (31 - v.shift);
+    const auto off = static_cast<std::int64_t>(dn * v.r - (std::uint64_t{1} << 63));
+    ASSERT_LE(off < 0 ? -off : off, static_cast<std::int64_t>(4 * dn)) << d;
+    for (const std::uint64_t n :
+         {std::uint64_t{0}, std::uint64_t{1}, ~std::uint64_t{0}, ~std::uint64_t{0} - 1,
+          std::uint64_t{d}, std::uint64_t{d} - 1, std::uint64_t{1} << 46, std::uint64_t{1} << 63})
+      check(n, v);
+    for (int j = 0; j < 20; ++j) check(rng() >> (rng() % 64), v);
+    for (int j = 0; j < 5; ++j) {  // multiples and their neighbours
+      const std::uint64_t n = (rng() % (~std::uint64_t{0} / d)) * d;
+      for (const std::uint64_t m : {n, n - 1, n + 1}) check(m, v);
+    }
+  }
+  EXPECT_GT(compared, 500'000);
+}
+
+// The step's divisions by a divisor of any size below 2^61 (Divisor64): the
+// compiler's division, or where nothing divides in hardware (armhf) the top
+// 32 bits' quotient and an exact correction; exact either way.
+TEST(IntMath, DivisionByA64BitDivisorIsExact) {
+  std::mt19937_64 rng(20261225);
+  long compared = 0;
+  std::vector<std::uint64_t> divisors = {
+      1, 2, 3, 0xFFFFFFFFull, 0x100000000ull, 0x100000001ull, (1ull << 61) - 1, 10000ull << 16};
+  for (int b = 1; b < 61; ++b)
+    for (const std::uint64_t d : {(1ull << b) - 1, 1ull << b, (1ull << b) + 1})
+      divisors.push_back(d);
+  for (int i = 0; i < 20000; ++i) divisors.push_back((rng() >> (3 + rng() % 61)) | 1u);
+  for (const std::uint64_t d : divisors) {
+    const core::Divisor64 v = core::make_divisor64(d);
+    auto check = [&](std::uint64_t n) {
+      ASSERT_EQ(core::divide(n, v), n / d) << n << " / " << d;
+      ++compared;
+    };
+    for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{1}, ~std::uint64_t{0}, d, d - 1,
+                                  d + 1, std::uint64_t{1} << 63})
+      check(n);
+    for (int j = 0; j < 20; ++j) check(rng() >> (rng() % 64));
+    for (int j = 0; j < 5; ++j) {  // multiples and their neighbours
+      const std::uint64_t n = (rng() % (~std::uint64_t{0} / d)) * d;
+      for (const std::uint64_t m : {n, n - 1, n + 1}) check(m);
+    }
+  }
+  EXPECT_GT(compared, 500'000);
 }

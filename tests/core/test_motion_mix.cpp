@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <numeric>
+#include <random>
 
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/core/motion_mix.hpp"
@@ -131,6 +132,35 @@ TEST(MotionMix, RatiosSumToOneForEveryInput) {
 // The chunked search skips parts of a trajectory; it must still find the true
 // shortest distance, for inputs near the trajectories (where the skipping is
 // most aggressive) and far from them.
+// The ratios as eq. 5's integers with the compiler's 64-bit divisions: what
+// mix_ratios must give on every target, also where it divides without a
+// divider (armhf, Cortex-M4: GLOVEBRIDGE_DIVIDE_BY_RECIPROCAL), from near hits
+// to far distances and with every motion count.
+TEST(MotionMix, RatiosAreTheExactQuotientsOnEveryTarget) {
+  std::mt19937_64 rng(20261224);
+  for (int trial = 0; trial < 200000; ++trial) {
+    const int count = 1 + static_cast<int>(rng() % core::kMaxMotions);
+    core::Distances l{};
+    for (int p = 0; p < count; ++p)
+      l[p] = static_cast<std::uint32_t>((rng() >> (32 + rng() % 32)) | 1u);
+    std::array<std::uint64_t, core::kMaxMotions> inv{};
+    std::uint64_t sum = 0;
+    for (int p = 0; p < count; ++p) sum += inv[p] = (std::uint64_t{1} << 46) / l[p];
+    std::array<std::int32_t, core::kMaxMotions> want{};
+    std::int32_t total = 0;
+    int largest = 0;
+    for (int p = 0; p < count; ++p) {
+      want[p] = static_cast<std::int32_t>(((inv[p] << 16) + sum / 2) / sum);
+      total += want[p];
+      if (want[p] > want[largest]) largest = p;
+    }
+    want[largest] += 65536 - total;
+    core::Ratios r;
+    core::mix_ratios(l, count, r);
+    for (int p = 0; p < count; ++p) ASSERT_EQ(r[p].raw, want[p]) << "trial " << trial << " p " << p;
+  }
+}
+
 TEST(MotionMix, ChunkedSearchFindsTheTrueShortestDistance) {
   for (auto how : {model::MixDistance::polyline, model::MixDistance::points}) {
     auto spec = test_models::curved_model(4, 64, 13);

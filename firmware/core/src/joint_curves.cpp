@@ -33,15 +33,29 @@ void blend_coefficients(const Model& model, const Ratios& r, const Sensors& s, A
   // fits 32 bits without a saturation. Motion by motion, so that a motion with
   // ratio 0 (another one hit exactly) costs nothing and the ten cubics' sums
   // are one straight run per motion; integer sums in any order are the same.
-  std::array<std::array<std::int64_t, 4>, kFingers * kCubicSlots> sum{};
-  for (int p = 0; p < model.motion_count; ++p) {
+  // The first motion with a ratio sets the sums and the others add to them:
+  // no clear first (a memset call of 320 bytes on armhf; issue 17). The ratios
+  // sum to 1, so some motion has one; without (no motions) the sums are 0.
+  std::array<std::array<std::int64_t, 4>, kFingers * kCubicSlots> sum;
+  auto add = [&sum, &model, &r]<bool First>(int p) {
     const std::int64_t ratio = r[p].raw;
-    if (ratio == 0) continue;
     const auto& cubic = model.motion[p].cubic;
     for (int f = 0; f < kFingers; ++f)
       for (int j = 0; j < kCubicSlots; ++j)
-        for (int k = 0; k < 4; ++k) sum[f * kCubicSlots + j][k] += ratio * cubic[f][j].a[k].raw;
-  }
+        for (int k = 0; k < 4; ++k) {
+          const std::int64_t term = ratio * cubic[f][j].a[k].raw;
+          auto& c = sum[f * kCubicSlots + j][k];
+          c = First ? term : c + term;
+        }
+  };
+  int p = 0;
+  while (p < model.motion_count && r[p].raw == 0) ++p;
+  if (p == model.motion_count)
+    sum = {};
+  else
+    add.template operator()<true>(p++);
+  for (; p < model.motion_count; ++p)
+    if (r[p].raw != 0) add.template operator()<false>(p);
   for (int f = 0; f < kFingers; ++f) {
     for (int j = 0; j < kCubicSlots; ++j) {
       const auto& c = sum[f * kCubicSlots + j];

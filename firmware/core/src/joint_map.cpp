@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "glovebridge/core/int_math.hpp"
+
 namespace glovebridge::core {
 
 // One motion's map at one joint, in Q16 degrees: bias Q16 << 16 and w Q16 *
@@ -30,10 +32,13 @@ bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) 
     // with square terms fit the 10,000-instruction budget. The square is
     // x^2 / (100^2 2^16) from S in Q16 (x^2 < 2^50), rounded to nearest once.
     constexpr std::int64_t kDiv = 10000LL << 16;
+    // n / kDiv, or the same by multiplications where nothing divides (armhf).
+    constexpr Divisor64 kByDiv = make_divisor64(kDiv);
     std::array<std::int32_t, kFingers> x{}, sq{};
     for (int f = 0; f < kFingers; ++f) {
       x[f] = s[f].raw;
-      sq[f] = static_cast<std::int32_t>((std::int64_t{x[f]} * x[f] + kDiv / 2) / kDiv);
+      sq[f] = static_cast<std::int32_t>(
+          divide(static_cast<std::uint64_t>(std::int64_t{x[f]} * x[f] + kDiv / 2), kByDiv));
     }
     std::array<std::int64_t, kJoints> acc{};
     // A model without square terms (Model::map_squares false: the shipped

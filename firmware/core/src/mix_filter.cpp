@@ -1,6 +1,7 @@
 #include "glovebridge/core/mix_filter.hpp"
 
 #include "glovebridge/core/exp_fixed.hpp"
+#include "glovebridge/core/int_math.hpp"
 
 namespace glovebridge::core {
 
@@ -39,6 +40,10 @@ void filter_mix(const MixFilter& p, const Distances& l, const Sensors& s, int co
   const std::int64_t sigma = p.sigma.raw;
   const std::int64_t two_var_q16 = (2 * sigma * sigma) >> 16;
   const std::int64_t two_var = two_var_q16 > 0 ? two_var_q16 : 1;
+  // The divisions through Divisor64 (int_math.hpp): n / d, or the same
+  // quotient by multiplications where nothing divides in hardware (armhf).
+  const Divisor64 by_var = make_divisor64(static_cast<std::uint64_t>(two_var));
+  const Divisor64 by_others = make_divisor64(count > 1 ? static_cast<std::uint64_t>(count - 1) : 1);
   const std::int64_t stay = p.stay.raw;  // Q30
   std::array<std::uint64_t, kMaxMotions> post{};
   std::uint64_t sum = 0;
@@ -47,7 +52,8 @@ void filter_mix(const MixFilter& p, const Distances& l, const Sensors& s, int co
     // Rounded, not truncated: with stay near 1 the belief remembers about
     // 1 / (1 - stay) frames, and a bias of one LSB on every frame would add up
     // over that memory; rounding errors of either sign do not.
-    const std::int64_t x = (l2[q] - l2_min + two_var / 2) / two_var;
+    const std::uint64_t x =
+        divide(static_cast<std::uint64_t>(l2[q] - l2_min + two_var / 2), by_var);  // >= 0
     const std::uint32_t like =
         exp_neg_q30(x > UINT32_MAX ? UINT32_MAX : static_cast<std::uint32_t>(x));
     const std::int64_t b = st.belief[q];
@@ -57,7 +63,13 @@ void filter_mix(const MixFilter& p, const Distances& l, const Sensors& s, int co
     if (weighted) {  // stay b + (1 - stay) w: two Q60 products below 2^60
       prior = round_shift(stay * b + (kOne30 - stay) * p.restart[q], 30);
     } else if (count > 1) {
-      prior = round_shift(stay * b + (kOne30 - stay) * (kOne30 - b) / (count - 1), 30);
+      // stay and b in [0, 1] (Q30) make the arrival term >= 0.
+      const std::int64_t arrive = (kOne30 - stay) * (kOne30 - b);
+      const std::int64_t share =
+          arrive >= 0
+              ? static_cast<std::int64_t>(divide(static_cast<std::uint64_t>(arrive), by_others))
+              : arrive / (count - 1);
+      prior = round_shift(stay * b + share, 30);
     }
     if (prior < 0) prior = 0;
     // prior Q30 * likelihood Q30 is Q60 (< 2^60), kept as Q30 (<= 2^30).
@@ -72,9 +84,10 @@ void filter_mix(const MixFilter& p, const Distances& l, const Sensors& s, int co
   }
   std::int64_t total = 0, total16 = 0;
   int largest = 0;
+  const Divisor64 by_sum = make_divisor64(sum);  // sum <= 8 2^30
   for (int q = 0; q < count; ++q) {
     // post <= 2^30, shifted by 30: below 2^60.
-    const std::uint64_t v = ((post[q] << 30) + sum / 2) / sum;
+    const std::uint64_t v = divide((post[q] << 30) + sum / 2, by_sum);
     st.belief[q] = static_cast<std::int32_t>(v);
     total += st.belief[q];
     if (st.belief[q] > st.belief[largest]) largest = q;

@@ -1,5 +1,7 @@
 #include "glovebridge/core/motion_mix.hpp"
 
+#include "glovebridge/core/int_math.hpp"
+
 namespace glovebridge::core {
 
 void mix_ratios(const Distances& l, int count, Ratios& r) {
@@ -19,17 +21,22 @@ void mix_ratios(const Distances& l, int count, Ratios& r) {
     return;
   }
   // 1/l_p as 2^46 / l_p (l_p >= 1 in Q16, so each <= 2^46 and the sum of up to
-  // 16 <= 2^50); ratio = inv_p * 2^16 / sum fits in 63 bits.
-  std::array<std::uint64_t, kMaxMotions> inv{};
+  // 16 <= 2^50); ratio = inv_p * 2^16 / sum fits in 63 bits. The divisions by
+  // Divisor64 (int_math.hpp): n / d, or its exact quotient by multiplications
+  // where nothing divides in hardware (armhf: six libgcc divisions were 1,700
+  // of its 10,100 instructions a paper step; issue 17). inv is not
+  // cleared first: only [0, count) is read (a clear is a memset call on armhf).
+  std::array<std::uint64_t, kMaxMotions> inv;
   std::uint64_t sum = 0;
   for (int p = 0; p < count; ++p) {
-    inv[p] = (std::uint64_t{1} << 46) / l[p];
+    inv[p] = divide(std::uint64_t{1} << 46, make_divisor64(l[p]));
     sum += inv[p];
   }
+  const Divisor64 by_sum = make_divisor64(sum);
   std::int32_t total = 0;
   int largest = 0;
   for (int p = 0; p < count; ++p) {
-    const std::uint64_t q = ((inv[p] << 16) + sum / 2) / sum;
+    const std::uint64_t q = divide((inv[p] << 16) + sum / 2, by_sum);
     r[p] = Q16::from_raw(static_cast<std::int32_t>(q));
     total += r[p].raw;
     if (r[p].raw > r[largest].raw) largest = p;

@@ -1,5 +1,7 @@
 #include "glovebridge/core/smoothing.hpp"
 
+#include "glovebridge/core/int_math.hpp"
+
 namespace glovebridge::core {
 namespace {
 
@@ -37,7 +39,14 @@ void smooth_sensors(const Smoothing& p, NaturalState& st, Sensors& s) {
     const std::int64_t omega = round_shift(kTwoPiQ16 * fc, 16);
     // alpha = omega / (omega + rate) in Q32, in [0, 1]; alpha * (x - xh) < 2^59.
     const std::int64_t den = omega + (rate << 16);
-    const std::int64_t alpha = den > 0 ? (omega << 32) / den : std::int64_t{1} << 32;
+    // With omega >= 0 (a model file's cut-offs are positive) the quotient goes
+    // through Divisor64 (int_math.hpp: by multiplications on armhf, issue 17).
+    std::int64_t alpha = std::int64_t{1} << 32;
+    if (den > 0 && omega >= 0)
+      alpha = static_cast<std::int64_t>(divide(static_cast<std::uint64_t>(omega) << 32,
+                                               make_divisor64(static_cast<std::uint64_t>(den))));
+    else if (den > 0)
+      alpha = (omega << 32) / den;
     const std::int64_t next = xh + round_shift(alpha * (x - xh), 32);
     st.s_hat[f] = Q16::from_raw(saturate32(next));
     s[f] = st.s_hat[f];

@@ -97,40 +97,64 @@ constexpr std::uint32_t isqrt64_near(std::uint64_t v) {
   return static_cast<std::uint32_t>(x * x > v ? x - 1 : x);
 }
 
-// floor(sqrt(v)) digit by digit (two bits of v per step, no division): for
-// targets without any hardware divider (armhf's ARMv7-A baseline), where each
-// of isqrt64_near's three 64-bit divisions is a libgcc call of about 290
-// instructions and these 28 or so steps of shifts and subtractions cost less.
-constexpr std::uint32_t isqrt64_bits(std::uint64_t v) {
-  if (v == 0) return 0;
-  std::uint64_t rem = v, root = 0;
-  std::uint64_t bit = std::uint64_t{1} << ((bit_length(v) - 1) & ~1);  // largest 4^k <= v
-  while (bit != 0) {
-    if (rem >= root + bit) {
-      rem -= root + bit;
-      root = (root >> 1) + bit;
-    } else {
-      root >>= 1;
-    }
-    bit >>= 2;
+// 1 where nothing divides in hardware, not even 32 bits (armhf's ARMv7-A
+// baseline): there every division is a libgcc loop, and the step's roots and
+// divisions are done by multiplications instead (isqrt64_mul, Divisor64). The Cortex-M4 divides 32
+// bits in hardware, and its libgcc's 64-bit division (about 45 instructions there) is cheaper than
+// either. Chosen by measurement (docs/PERFORMANCE.md, issue 17); the same results either way.
+#ifndef GLOVEBRIDGE_NO_DIVIDER
+#if defined(__x86_64__) || defined(__aarch64__) || defined(__ARM_FEATURE_IDIV)
+#define GLOVEBRIDGE_NO_DIVIDER 0
+#else
+#define GLOVEBRIDGE_NO_DIVIDER 1
+#endif
+#endif
+
+// The start of isqrt64_mul's iteration: for the top byte i (64..255) of a
+// normalised 32-bit u 2^32, 2^15 / sqrt((i + 1/2) / 256) rounded down, i.e.
+// 2^30 / sqrt(u) at the byte's middle, shifted right by 15 (fits 16 bits):
+// within 2^-8 of 2^30 / sqrt(u) anywhere in the byte.
+constexpr std::array<std::uint16_t, 192> make_rsqrt_table() {
+  std::array<std::uint16_t, 192> t{};
+  for (std::uint64_t i = 64; i < 256; ++i)
+    t[i - 64] = static_cast<std::uint16_t>(isqrt64((std::uint64_t{1} << 39) / (2 * i + 1)));
+  return t;
+}
+inline constexpr std::array<std::uint16_t, 192> kRsqrtTable = make_rsqrt_table();
+
+// floor(sqrt(v)) with multiplications only: for targets without any hardware
+// divider (armhf's ARMv7-A baseline), where each of isqrt64_near's three 64-bit
+// divisions is a libgcc call of about 290 instructions and a digit-by-digit
+// root takes about 250 (24 steps of shifts and subtractions). v shifted left
+// by an even 2k into [2^62, 2^64) has a top word h = u 2^32, u in [1/4, 1);
+// y = 1/sqrt(u) in Q30 from the table (within 2^-8), two Newton steps
+// y' = y (3 - u y^2) / 2 (the relative error e goes to about 1.5 e^2, never
+// above the root: 2^-15.4, then 2^-29 with the truncations), and
+// sqrt(v) ~ h y / 2^(30 + k): within about 2^-28 of it, 1 for every root
+// below 2^28 (the search's: below 2^27.5), 16 at most. Squares step the last
+// units exactly.
+constexpr std::uint32_t isqrt64_mul(std::uint64_t v) {
+  if (v < 2) return static_cast<std::uint32_t>(v);
+  const int k = std::countl_zero(v) / 2;
+  const auto h = static_cast<std::uint32_t>((v << (2 * k)) >> 32);     // [2^30, 2^32)
+  std::uint64_t y = std::uint64_t{kRsqrtTable[(h >> 24) - 64]} << 15;  // Q30, < 2^31
+  for (int i = 0; i < 2; ++i) {
+    const std::uint64_t y2 = (y * y) >> 30;            // Q30, <= 2^32
+    const std::uint64_t uy2 = (h * y2) >> 32;          // Q30, about 2^30
+    y = (y * ((std::uint64_t{3} << 30) - uy2)) >> 31;  // below 2^31 * 2^32
   }
-  return static_cast<std::uint32_t>(root);
+  std::uint64_t x = ((h * y) >> 30) >> k;  // h y < 2^63
+  if (x > 0xFFFFFFFFu) x = 0xFFFFFFFFu;
+  while (x * x > v) --x;
+  while (x < 0xFFFFFFFFu && (x + 1) * (x + 1) <= v) ++x;
+  return static_cast<std::uint32_t>(x);
 }
 
-// The distance search's exact floor root: by digits where nothing divides in
-// hardware (not even 32 bits: the Cortex-M4 does, and its libgcc's 64-bit
-// division uses it), else from the table with three divisions. The same
-// result either way. Chosen by measurement (docs/PERFORMANCE.md, issue 17).
-#ifndef GLOVEBRIDGE_SQRT_BY_DIGITS
-#if defined(__x86_64__) || defined(__aarch64__) || defined(__ARM_FEATURE_IDIV)
-#define GLOVEBRIDGE_SQRT_BY_DIGITS 0
-#else
-#define GLOVEBRIDGE_SQRT_BY_DIGITS 1
-#endif
-#endif
+// The distance search's exact floor root: by multiplications where nothing
+// divides in hardware, else from the table with three divisions.
 constexpr std::uint32_t isqrt64_search(std::uint64_t v) {
-#if GLOVEBRIDGE_SQRT_BY_DIGITS
-  return isqrt64_bits(v);
+#if GLOVEBRIDGE_NO_DIVIDER
+  return isqrt64_mul(v);
 #else
   return isqrt64_near(v);
 #endif
@@ -160,6 +184,109 @@ constexpr std::uint32_t divide_by_reciprocal(std::uint64_t n, std::uint32_t d, s
   std::uint64_t q = (hi + (lo >> 32)) >> (b - 1);
   while ((q + 1) * d <= n) ++q;  // (q + 1) d <= n < 2^64
   return static_cast<std::uint32_t>(q);
+}
+
+// Division with no divide instruction at all, for the step's divisions by a
+// divisor that changes every frame (the motion mix, the natural method's
+// filter and smoothing) on targets where a 64-bit division is a libgcc loop of
+// about 290 instructions (armhf, whose ARMv7-A baseline has no divider; the
+// step's code takes it through Divisor64, below). make_divisor32
+// takes d (1 <= d < 2^32) shifted left until its top bit is set, dn = d 2^s,
+// and finds r ~ 2^63 / dn (in (2^31, 2^32]) by three Newton steps
+// r' = r + r (2^63 - dn r) / 2^63 from the line 48/17 - 32/17 D that is within
+// 1/17 of 1/D on [1/2, 1) (D = dn / 2^32): the relative error squares each
+// step, 1/17 -> 2^-8.2 -> 2^-16.4 -> 2^-32.7, and each step's truncations add at
+// most 2 units, so r is within a few units of 2^63 / dn, from either side.
+// divide() takes its quotient from r twice (the first estimate, then the
+// estimate's remainder), each within n / d 2^-29 + 3 of the truth, and steps
+// the last units with the exact remainder n - q d: the exact floor(n / d) for
+// every n < 2^64, whatever r's last units are. (Newton's iteration for the
+// reciprocal: e.g. Granlund and Montgomery, "Division by invariant integers
+// using multiplication", PLDI 1994.)
+struct Divisor32 {
+  std::uint32_t d = 1;
+  int shift = 31;       // 31 - s
+  std::uint32_t r = 0;  // ~ 2^63 / (d 2^s), at most 2^32 - 1
+};
+
+constexpr Divisor32 make_divisor32(std::uint32_t d) {
+  const int s = std::countl_zero(d);
+  const std::uint64_t dn = std::uint64_t{d} << s;  // [2^31, 2^32)
+  // 48/17 2^31 and 32/17 2^31, rounded: r0 = (48/17 - 32/17 D) 2^31.
+  constexpr std::uint64_t kC1 = 6063483241u, kC2 = 4042322161u;
+  std::uint64_t r = kC1 - ((kC2 * dn) >> 32);
+  for (int i = 0; i < 3; ++i) {
+    // dn r within 2^63 (1 +- 1/17): f fits, |f| / 2^31 < 2^28, r f / 2^31 < 2^61.
+    const auto f = static_cast<std::int64_t>((std::uint64_t{1} << 63) - dn * r);
+    r = static_cast<std::uint64_t>(static_cast<std::int64_t>(r) +
+                                   ((static_cast<std::int64_t>(r) * (f >> 31)) >> 32));
+  }
+  // Only dn = 2^31 has 2^63 / dn = 2^32; one unit less keeps r 32-bit (and the
+  // estimate's sum below 2^64) at a cost divide() absorbs.
+  return {d, 31 - s, static_cast<std::uint32_t>(r > 0xFFFFFFFFu ? 0xFFFFFFFFu : r)};
+}
+
+// About n / d from r: (n r / 2^32) >> (31 - s), within n / d 2^-29 + 3 of the
+// truth either way. Two 32 x 32 -> 64 multiplies; their sum is below 2^64
+// (r < 2^32).
+constexpr std::uint64_t divisor32_estimate(std::uint64_t n, const Divisor32& v) {
+  const std::uint64_t hi = std::uint64_t{static_cast<std::uint32_t>(n >> 32)} * v.r;
+  const std::uint64_t lo = (std::uint64_t{static_cast<std::uint32_t>(n)} * v.r) >> 32;
+  return (hi + lo) >> v.shift;
+}
+
+// floor(n / d) for any 64-bit n, exactly.
+constexpr std::uint64_t divide(std::uint64_t n, const Divisor32& v) {
+  std::uint64_t q = divisor32_estimate(n, v);
+  // The remainder of the estimate: |n - q d| <= n 2^-29 + 3 d < 2^36 + 2^34.
+  auto rem = static_cast<std::int64_t>(n - q * v.d);
+  if (rem >= static_cast<std::int64_t>(v.d) || rem < 0) {
+    const std::uint64_t a = static_cast<std::uint64_t>(rem < 0 ? -rem : rem);
+    const std::uint64_t dq = divisor32_estimate(a, v);  // within 3 of a / d
+    q = rem < 0 ? q - dq : q + dq;
+    rem = static_cast<std::int64_t>(n - q * v.d);
+  }
+  for (; rem < 0; rem += v.d) --q;
+  for (; rem >= static_cast<std::int64_t>(v.d); rem -= v.d) ++q;
+  return q;
+}
+
+// A divisor below 2^61 for the step's divisions, and floor(n / d) by it:
+// the compiler's division where the target divides in hardware (the same
+// code as n / d), else Divisor32 on d's top 32 bits, D = d >> t (all of d
+// below 2^32, exact), and an exact correction. With n' = n >> t, n' / D is
+// within max(n' / D^2, 1 / D) + 1 < 3 of n / d for t >= 1 (D >= 2^31,
+// n' < 2^(64 - t)), so q d stays within 3 d of n (below 2^63: signed) and
+// the remainder steps q in at most three.
+struct Divisor64 {
+  std::uint64_t d = 1;
+#if GLOVEBRIDGE_NO_DIVIDER
+  int t = 0;  // d >> t below 2^32, with its top bit set when t > 0
+  Divisor32 top{};
+#endif
+};
+
+constexpr Divisor64 make_divisor64(std::uint64_t d) {
+#if GLOVEBRIDGE_NO_DIVIDER
+  const int t = bit_length(d) > 32 ? bit_length(d) - 32 : 0;
+  return {d, t, make_divisor32(static_cast<std::uint32_t>(d >> t))};
+#else
+  return {d};
+#endif
+}
+
+constexpr std::uint64_t divide(std::uint64_t n, const Divisor64& v) {
+#if GLOVEBRIDGE_NO_DIVIDER
+  std::uint64_t q = divide(n >> v.t, v.top);
+  if (v.t == 0) return q;
+  const auto d = static_cast<std::int64_t>(v.d);
+  auto rem = static_cast<std::int64_t>(n - q * v.d);
+  for (; rem < 0; rem += d) --q;
+  for (; rem >= d; rem -= d) ++q;
+  return q;
+#else
+  return n / v.d;
+#endif
 }
 
 }  // namespace glovebridge::core

@@ -41,16 +41,19 @@ inline constexpr int kMaxChunks = (kMaxPoints + kChunkPoints - 1) / kChunkPoints
 
 // The distance search's coarse first pass (distance_search.cpp) pays where
 // vector instructions back it: SSE2 on x86-64 (the paper 3 x 32 step from 5,575
-// to 3,696 instructions when it came) and NEON on aarch64 (generic vectors,
+// to 3,696 instructions when it came), NEON on aarch64 (generic vectors,
 // coarse_pass_vector.cpp: 4,191 to about 3,500; its plain C++ loops had made
-// it dearer, 6,301). Elsewhere (armhf without NEON, the Cortex-M4) it is left
-// out, with its fields here, code and flash, and the search uses the chunk
-// balls alone, with the same results: chosen by measurement
-// (docs/PERFORMANCE.md, issue 17). A build may set GLOVEBRIDGE_COARSE_SEARCH to
-// 0 or 1 either way. Its backend (the file with the pass's loops) is chosen
+// it dearer, 6,301) and 32-bit ARM's SIMD32 multiply-adds on armhf
+// (coarse_pass_simd32.cpp; plain C++ had made it dearer there too). The
+// Cortex-M4 (M profile) leaves it out: its Q4 copy of the points would take
+// 2.5 KiB of the image's flash with five motions, more than is free; it uses
+// the chunk balls alone, with the same results. Chosen by measurement
+// (docs/PERFORMANCE.md, issue 17). A build may set GLOVEBRIDGE_COARSE_SEARCH
+// to 0 or 1 either way. Its backend (the file with the pass's loops) is chosen
 // by firmware/core/CMakeLists.txt.
 #ifndef GLOVEBRIDGE_COARSE_SEARCH
-#if defined(__SSE2__) || defined(__aarch64__)
+#if defined(__SSE2__) || defined(__aarch64__) || \
+    (defined(__ARM_FEATURE_SIMD32) && !(defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M'))
 #define GLOVEBRIDGE_COARSE_SEARCH 1
 #else
 #define GLOVEBRIDGE_COARSE_SEARCH 0
