@@ -70,12 +70,17 @@ case $target in
     m4=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -DNDEBUG -std=c++20
       -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wall -Wextra -Werror -Wno-psabi
       -DGLOVEBRIDGE_SQRT_TABLE_BITS="${table_bits:?mcu_capacity.hpp names no table size}")
-    # The image leaves the search's coarse pass out (M profile, flash: core/model.hpp);
-    # ARM_M4_COARSE=1 counts the code with it (the SIMD32 backend), as an image
-    # with the flash for it would run. The Model's layout depends on it, so the
-    # model library and the runner are built with the same setting: a cross-armhf
-    # build of its own (build/cross-armhf-m4-coarseN, the model library alone).
-    coarse=${ARM_M4_COARSE:-0}
+    # The image's profile (firmware/mcu/CMakeLists.txt): ARM_M4_PROFILE=size (the
+    # default: -Os, the search without its coarse pass, as the 16 KiB image) or
+    # speed (-O3 and the coarse pass's SIMD32 backend, as the 64 KiB image). The
+    # Model's layout depends on the pass, so the model library and the runner are
+    # built with the same setting: a cross-armhf build of its own
+    # (build/cross-armhf-m4-coarseN, the model library alone).
+    case ${ARM_M4_PROFILE:-size} in
+      size) coarse=0 ;;
+      speed) coarse=1; m4=("${m4[@]/-Os/-O3}") ;;
+      *) echo "arm_instructions.sh: ARM_M4_PROFILE is size or speed" >&2; exit 2 ;;
+    esac
     m4+=(-DGLOVEBRIDGE_COARSE_SEARCH="$coarse")
     release_flags+=(-DGLOVEBRIDGE_COARSE_SEARCH="$coarse")
     srcs=("$top"/firmware/core/src/*.cpp)

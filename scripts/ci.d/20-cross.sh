@@ -10,7 +10,8 @@
 #    against the budget in docs/PERFORMANCE.md. The image then runs on an
 #    emulated Cortex-M4 (qemu-system-arm's mps2-an386, firmware/mcu/run_qemu.sh):
 #    its check cases must pass there, and it reports instructions per step.
-#    That part is bounded to 90 s in all (timeout; it takes about 20 s).
+#    That part is bounded to 90 s in all (timeout; it takes about 20 s). The
+#    same for the speed profile's image (-O3, the coarse pass, 64 KiB of flash).
 #    The hal inputs and outputs suites run there too (on armhf only by default),
 #    except the tests that start a thread (see qemu_cannot below and
 #    docs/BOARDS.md). The packaged programs are built from the same build trees
@@ -170,5 +171,16 @@ cmake --build build/mcu-cortex-m4 -j "$jobs"
 bash firmware/mcu/size_report.sh build/mcu-cortex-m4
 echo "--- mcu: the image on an emulated Cortex-M4 (qemu-system-arm mps2-an386)"
 timeout 90 bash firmware/mcu/run_qemu.sh build/mcu-cortex-m4
+# The speed profile (firmware/mcu/CMakeLists.txt: -O3 and the search's coarse
+# pass, for a chip with 64 KiB of flash): the same checks, bounded the same way
+# (about 40 s to build, 15 s to run).
+echo "--- mcu: Cortex-M4F image, speed profile"
+cmake -S firmware/mcu -B build/mcu-cortex-m4-speed -DCMAKE_BUILD_TYPE=Release \
+  -DGLOVEBRIDGE_MCU_PROFILE=speed \
+  --toolchain "$top/cmake/toolchains/arm-none-eabi-cortex-m4f.cmake" \
+  -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
+cmake --build build/mcu-cortex-m4-speed -j "$jobs"
+bash firmware/mcu/size_report.sh build/mcu-cortex-m4-speed
+timeout 90 bash firmware/mcu/run_qemu.sh build/mcu-cortex-m4-speed
 echo "--- mcu: $(($(date +%s) - t0)) s"
 echo "--- 20-cross: $(($(date +%s) - stage_start)) s in all"

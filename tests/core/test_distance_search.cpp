@@ -560,9 +560,9 @@ TEST(IntMath, DivisionByReciprocalIsExact) {
   EXPECT_GT(compared, 1'000'000);
 }
 
-// The motion mix's divisions with no divider (armhf, Cortex-M4: Divisor32)
-// must be exact for every 64-bit numerator and 32-bit divisor; the truth is
-// the compiler's own division (libgcc's on the 32-bit targets).
+// The step's divisions where nothing divides in hardware (armhf: Divisor32,
+// under MulDivisor64) must be exact for every 64-bit numerator and 32-bit
+// divisor; the truth is the compiler's own division (libgcc's on armhf).
 TEST(IntMath, DivisionWithoutADividerIsExact) {
   std::mt19937_64 rng(20261224);
   long compared = 0;
@@ -578,12 +578,13 @@ TEST(IntMath, DivisionWithoutADividerIsExact) {
     divisors.push_back(static_cast<std::uint32_t>(rng() >> (32 + rng() % 32)) | 1u);
   for (const std::uint32_t d : divisors) {
     const core::Divisor32 v = core::make_divisor32(d);
-    // The reciprocal within a few units of 2^63 / (d 2^s) (2^32 - 1 at most):
-    // the estimate's bound rests on it. r d 2^s against 2^63 in 64 bits: d 2^s
-    // times 2^63 / (d 2^s) is within d 2^s of 2^63.
+    // The reciprocal 0 to 2 units below floor(2^63 / (d 2^s)) (2^32 - 1 at
+    // most): the estimate's bound rests on it. In 64 bits: dn r is at most
+    // 2^63, and above 2^63 - 3 dn.
     const std::uint64_t dn = std::uint64_t{d} << (31 - v.shift);
     const auto off = static_cast<std::int64_t>(dn * v.r - (std::uint64_t{1} << 63));
-    ASSERT_LE(off < 0 ? -off : off, static_cast<std::int64_t>(4 * dn)) << d;
+    ASSERT_LE(off, 0) << d;
+    ASSERT_GT(off, -static_cast<std::int64_t>(3 * dn)) << d;
     for (const std::uint64_t n :
          {std::uint64_t{0}, std::uint64_t{1}, ~std::uint64_t{0}, ~std::uint64_t{0} - 1,
           std::uint64_t{d}, std::uint64_t{d} - 1, std::uint64_t{1} << 46, std::uint64_t{1} << 63})
@@ -597,9 +598,10 @@ TEST(IntMath, DivisionWithoutADividerIsExact) {
   EXPECT_GT(compared, 500'000);
 }
 
-// The step's divisions by a divisor of any size below 2^61 (Divisor64): the
-// compiler's division, or where nothing divides in hardware (armhf) the top
-// 32 bits' quotient and an exact correction; exact either way.
+// The step's divisions by a divisor of any size below 2^61: the multiply-only
+// MulDivisor64 (what Divisor64 is where nothing divides in hardware, armhf;
+// tested here on every target) and Divisor64 as built, against the compiler's
+// division.
 TEST(IntMath, DivisionByA64BitDivisorIsExact) {
   std::mt19937_64 rng(20261225);
   long compared = 0;
@@ -610,9 +612,11 @@ TEST(IntMath, DivisionByA64BitDivisorIsExact) {
       divisors.push_back(d);
   for (int i = 0; i < 20000; ++i) divisors.push_back((rng() >> (3 + rng() % 61)) | 1u);
   for (const std::uint64_t d : divisors) {
-    const core::Divisor64 v = core::make_divisor64(d);
+    const core::MulDivisor64 v = core::make_mul_divisor64(d);
+    const core::Divisor64 built = core::make_divisor64(d);
     auto check = [&](std::uint64_t n) {
       ASSERT_EQ(core::divide(n, v), n / d) << n << " / " << d;
+      ASSERT_EQ(core::divide(n, built), n / d) << n << " / " << d;
       ++compared;
     };
     for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{1}, ~std::uint64_t{0}, d, d - 1,

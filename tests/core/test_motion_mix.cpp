@@ -132,10 +132,34 @@ TEST(MotionMix, RatiosSumToOneForEveryInput) {
 // The chunked search skips parts of a trajectory; it must still find the true
 // shortest distance, for inputs near the trajectories (where the skipping is
 // most aggressive) and far from them.
+TEST(MotionMix, ChunkedSearchFindsTheTrueShortestDistance) {
+  for (auto how : {model::MixDistance::polyline, model::MixDistance::points}) {
+    auto spec = test_models::curved_model(4, 64, 13);
+    spec.distance = how;
+    const auto m = compiled(spec);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(-40, 300);
+    std::normal_distribution<double> near(0, 2);
+    for (int i = 0; i < 6000; ++i) {
+      reference::Sensors s{};
+      const auto& tr = spec.motions[i % 4].trajectory;
+      for (int f = 0; f < 5; ++f) s[f] = i % 2 ? u(rng) : tr[(i / 2) % tr.size()][f] + near(rng);
+      core::Sensors cs{};
+      for (int f = 0; f < 5; ++f) cs[f] = core::Q16::from_raw(int(std::lround(s[f] * 65536)));
+      reference::Sensors back{};
+      for (int f = 0; f < 5; ++f) back[f] = core::to_double(cs[f]);
+      const auto want = reference::motion_distances(spec, back);
+      for (int p = 0; p < 4; ++p)
+        ASSERT_NEAR(core::distance_to_motion(m.motion[p], cs, m.distance) / 65536.0, want[p], 2e-4)
+            << "motion " << p << " input " << i;
+    }
+  }
+}
+
 // The ratios as eq. 5's integers with the compiler's 64-bit divisions: what
-// mix_ratios must give on every target, also where it divides without a
-// divider (armhf, Cortex-M4: GLOVEBRIDGE_DIVIDE_BY_RECIPROCAL), from near hits
-// to far distances and with every motion count.
+// mix_ratios must give on every target, also where it divides by
+// multiplications (armhf: GLOVEBRIDGE_NO_DIVIDER), from near hits to far
+// distances and with every motion count.
 TEST(MotionMix, RatiosAreTheExactQuotientsOnEveryTarget) {
   std::mt19937_64 rng(20261224);
   for (int trial = 0; trial < 200000; ++trial) {
@@ -158,29 +182,5 @@ TEST(MotionMix, RatiosAreTheExactQuotientsOnEveryTarget) {
     core::Ratios r;
     core::mix_ratios(l, count, r);
     for (int p = 0; p < count; ++p) ASSERT_EQ(r[p].raw, want[p]) << "trial " << trial << " p " << p;
-  }
-}
-
-TEST(MotionMix, ChunkedSearchFindsTheTrueShortestDistance) {
-  for (auto how : {model::MixDistance::polyline, model::MixDistance::points}) {
-    auto spec = test_models::curved_model(4, 64, 13);
-    spec.distance = how;
-    const auto m = compiled(spec);
-    std::mt19937 rng(17);
-    std::uniform_real_distribution<double> u(-40, 300);
-    std::normal_distribution<double> near(0, 2);
-    for (int i = 0; i < 6000; ++i) {
-      reference::Sensors s{};
-      const auto& tr = spec.motions[i % 4].trajectory;
-      for (int f = 0; f < 5; ++f) s[f] = i % 2 ? u(rng) : tr[(i / 2) % tr.size()][f] + near(rng);
-      core::Sensors cs{};
-      for (int f = 0; f < 5; ++f) cs[f] = core::Q16::from_raw(int(std::lround(s[f] * 65536)));
-      reference::Sensors back{};
-      for (int f = 0; f < 5; ++f) back[f] = core::to_double(cs[f]);
-      const auto want = reference::motion_distances(spec, back);
-      for (int p = 0; p < 4; ++p)
-        ASSERT_NEAR(core::distance_to_motion(m.motion[p], cs, m.distance) / 65536.0, want[p], 2e-4)
-            << "motion " << p << " input " << i;
-    }
   }
 }

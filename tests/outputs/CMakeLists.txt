@@ -44,9 +44,10 @@ add_test(NAME outputs.cli_roundtrip
                  ${CMAKE_CURRENT_BINARY_DIR}/cli)
 
 # The VM joystick test's matcher, checked on the host under busybox awk (the
-# guest's awk) with reads made from the emitter's real poses.
+# guest's awk) with reads made from the emitter's real poses. Awk logic, so not
+# in a cross build (the emitter there is an ARM program the script cannot start).
 find_program(BUSYBOX busybox)
-if(BUSYBOX)
+if(BUSYBOX AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME outputs.joystick_matcher
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/joystick_matcher.sh
                    $<TARGET_FILE:glovebridge-emit> ${CMAKE_CURRENT_BINARY_DIR}/joystick)

@@ -84,7 +84,7 @@ void filter_mix(const MixFilter& p, const Distances& l, const Sensors& s, int co
   }
   std::int64_t total = 0, total16 = 0;
   int largest = 0;
-  const Divisor64 by_sum = make_divisor64(sum);  // sum <= 8 2^30
+  const Divisor64 by_sum = make_divisor64(sum);  // sum <= count 2^30
   for (int q = 0; q < count; ++q) {
     // post <= 2^30, shifted by 30: below 2^60.
     const std::uint64_t v = divide((post[q] << 30) + sum / 2, by_sum);

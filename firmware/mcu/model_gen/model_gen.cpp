@@ -135,7 +135,11 @@ int run(int argc, char** argv) {
   std::printf(
       "template <std::size_t N>\nconstexpr void set(std::array<std::int32_t, N>& a, "
       "std::initializer_list<std::int32_t> v) {\n  std::size_t i = 0;\n"
-      "  for (const std::int32_t r : v) a[i++] = r;\n}\n\n");
+      "  for (const std::int32_t r : v) a[i++] = r;\n}\n");
+  std::printf(
+      "template <std::size_t N>\n[[maybe_unused]] constexpr void set(std::array<std::int16_t, N>& "
+      "a, std::initializer_list<std::int32_t> v) {\n  std::size_t i = 0;\n"
+      "  for (const std::int32_t r : v) a[i++] = static_cast<std::int16_t>(r);\n}\n\n");
   std::printf("constexpr Model make_model() {\n  Model m{};\n");
   std::printf("  m.method = Method::%s;\n", m.method == core::Method::mixed     ? "mixed"
                                             : m.method == core::Method::natural ? "natural"
@@ -167,6 +171,22 @@ int run(int argc, char** argv) {
       std::printf("  m.motion[%d].chunk_radius[%d] = %ld;\n", p, c,
                   static_cast<long>(mo.chunk_radius[c]));
     }
+#if GLOVEBRIDGE_COARSE_SEARCH
+    // The search's coarse pass's Q4 points and segment reaches, for an image
+    // built with the pass (the speed profile, firmware/mcu/CMakeLists.txt); the
+    // size profile's Motion has no such fields, and its preprocessor skips them.
+    if (mo.coarse_count == mo.point_count) {
+      std::printf("#if GLOVEBRIDGE_COARSE_SEARCH\n");
+      std::printf("  m.motion[%d].coarse_count = %d;\n", p, mo.coarse_count);
+      for (int g = 0; g < (mo.point_count + 3) / 4; ++g) {
+        std::snprintf(lhs, sizeof lhs, "m.motion[%d].coarse[%d]", p, g);
+        print_set(lhs, mo.coarse[g]);
+      }
+      std::snprintf(lhs, sizeof lhs, "m.motion[%d].coarse_reach", p);
+      print_set(lhs, mo.coarse_reach, static_cast<std::size_t>(mo.point_count));
+      std::printf("#endif\n");
+    }
+#endif
     for (int f = 0; kMcuPaper && f < core::kFingers; ++f)
       for (int s = 0; s < core::kCubicSlots; ++s) {
         const core::Cubic& cu = mo.cubic[f][s];

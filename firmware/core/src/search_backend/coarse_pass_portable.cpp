@@ -1,6 +1,6 @@
 // The distance search's coarse pass in plain C++: every target without a
-// backend of its own (ARM today), and x86-64 with
-// -DGLOVEBRIDGE_CORE_SEARCH_BACKEND=portable. Same results as every backend.
+// backend of its own, and x86-64 with -DGLOVEBRIDGE_CORE_SEARCH_BACKEND=portable.
+// Same results as every backend.
 #include "../coarse_pass.hpp"
 
 #if GLOVEBRIDGE_COARSE_SEARCH

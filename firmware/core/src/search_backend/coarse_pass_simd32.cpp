@@ -8,11 +8,13 @@
 // 32-bit ARM (docs/PERFORMANCE.md, issue 17).
 #include "../coarse_pass.hpp"
 
+#if GLOVEBRIDGE_COARSE_SEARCH
+
+// Only a build with the pass needs the instructions (core/model.hpp turns the
+// pass off on an ARM without SIMD32, and then this file compiles to nothing).
 #if !defined(__ARM_FEATURE_SIMD32) || !defined(__GNUC__)
 #error "coarse_pass_simd32.cpp needs ARM SIMD32 and GCC: build coarse_pass_portable.cpp instead"
 #endif
-
-#if GLOVEBRIDGE_COARSE_SEARCH
 
 namespace glovebridge::core::detail {
 

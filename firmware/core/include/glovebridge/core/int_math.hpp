@@ -128,11 +128,12 @@ inline constexpr std::array<std::uint16_t, 192> kRsqrtTable = make_rsqrt_table()
 // root takes about 250 (24 steps of shifts and subtractions). v shifted left
 // by an even 2k into [2^62, 2^64) has a top word h = u 2^32, u in [1/4, 1);
 // y = 1/sqrt(u) in Q30 from the table (within 2^-8), two Newton steps
-// y' = y (3 - u y^2) / 2 (the relative error e goes to about 1.5 e^2, never
-// above the root: 2^-15.4, then 2^-29 with the truncations), and
-// sqrt(v) ~ h y / 2^(30 + k): within about 2^-28 of it, 1 for every root
-// below 2^28 (the search's: below 2^27.5), 16 at most. Squares step the last
-// units exactly.
+// y' = y (3 - u y^2) / 2 (the relative error e goes to about 1.5 e^2: 2^-15.4,
+// then about 2^-29 with the truncations, either side), and
+// sqrt(v) ~ h y / 2^(30 + k): within 1 of the root below 2^29 (the search's
+// are below 2^27.5), 2 below 2^31 and 5 near 2^32 (measured, and exhaustively
+// over every top word h by a review's check). Squares step the last units
+// exactly.
 constexpr std::uint32_t isqrt64_mul(std::uint64_t v) {
   if (v < 2) return static_cast<std::uint32_t>(v);
   const int k = std::countl_zero(v) / 2;
@@ -196,7 +197,8 @@ constexpr std::uint32_t divide_by_reciprocal(std::uint64_t n, std::uint32_t d, s
 // r' = r + r (2^63 - dn r) / 2^63 from the line 48/17 - 32/17 D that is within
 // 1/17 of 1/D on [1/2, 1) (D = dn / 2^32): the relative error squares each
 // step, 1/17 -> 2^-8.2 -> 2^-16.4 -> 2^-32.7, and each step's truncations add at
-// most 2 units, so r is within a few units of 2^63 / dn, from either side.
+// most 2 units: r is 0 to 2 units below floor(2^63 / dn) (checked for every
+// normalised divisor; IntMath.DivisionWithoutADividerIsExact checks 20,000).
 // divide() takes its quotient from r twice (the first estimate, then the
 // estimate's remainder), each within n / d 2^-29 + 3 of the truth, and steps
 // the last units with the exact remainder n - q d: the exact floor(n / d) for
@@ -251,32 +253,27 @@ constexpr std::uint64_t divide(std::uint64_t n, const Divisor32& v) {
   return q;
 }
 
-// A divisor below 2^61 for the step's divisions, and floor(n / d) by it:
-// the compiler's division where the target divides in hardware (the same
-// code as n / d), else Divisor32 on d's top 32 bits, D = d >> t (all of d
-// below 2^32, exact), and an exact correction. With n' = n >> t, n' / D is
+// A divisor below 2^61 for the step's divisions, and floor(n / d) by it,
+// exactly. Divisor64 is MulDivisor64 where nothing divides in hardware
+// (GLOVEBRIDGE_NO_DIVIDER), else the compiler's division (the same code as
+// n / d). MulDivisor64 is Divisor32 on d's top 32 bits, D = d >> t (all of d
+// below 2^32, exact), and an exact correction: with n' = n >> t, n' / D is
 // within max(n' / D^2, 1 / D) + 1 < 3 of n / d for t >= 1 (D >= 2^31,
-// n' < 2^(64 - t)), so q d stays within 3 d of n (below 2^63: signed) and
-// the remainder steps q in at most three.
-struct Divisor64 {
+// n' < 2^(64 - t)), so q d stays within 3 d of n (below 2^63: signed) and the
+// remainder steps q in at most three. Both are built on every target, so the
+// tests check the multiply-only one everywhere.
+struct MulDivisor64 {
   std::uint64_t d = 1;
-#if GLOVEBRIDGE_NO_DIVIDER
   int t = 0;  // d >> t below 2^32, with its top bit set when t > 0
   Divisor32 top{};
-#endif
 };
 
-constexpr Divisor64 make_divisor64(std::uint64_t d) {
-#if GLOVEBRIDGE_NO_DIVIDER
+constexpr MulDivisor64 make_mul_divisor64(std::uint64_t d) {
   const int t = bit_length(d) > 32 ? bit_length(d) - 32 : 0;
   return {d, t, make_divisor32(static_cast<std::uint32_t>(d >> t))};
-#else
-  return {d};
-#endif
 }
 
-constexpr std::uint64_t divide(std::uint64_t n, const Divisor64& v) {
-#if GLOVEBRIDGE_NO_DIVIDER
+constexpr std::uint64_t divide(std::uint64_t n, const MulDivisor64& v) {
   std::uint64_t q = divide(n >> v.t, v.top);
   if (v.t == 0) return q;
   const auto d = static_cast<std::int64_t>(v.d);
@@ -284,9 +281,20 @@ constexpr std::uint64_t divide(std::uint64_t n, const Divisor64& v) {
   for (; rem < 0; rem += d) --q;
   for (; rem >= d; rem -= d) ++q;
   return q;
-#else
-  return n / v.d;
-#endif
 }
+
+struct HardwareDivisor64 {
+  std::uint64_t d = 1;
+};
+
+constexpr std::uint64_t divide(std::uint64_t n, const HardwareDivisor64& v) { return n / v.d; }
+
+#if GLOVEBRIDGE_NO_DIVIDER
+using Divisor64 = MulDivisor64;
+constexpr Divisor64 make_divisor64(std::uint64_t d) { return make_mul_divisor64(d); }
+#else
+using Divisor64 = HardwareDivisor64;
+constexpr Divisor64 make_divisor64(std::uint64_t d) { return {d}; }
+#endif
 
 }  // namespace glovebridge::core
