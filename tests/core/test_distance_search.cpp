@@ -522,6 +522,23 @@ TEST(IntMath, IsqrtNearIsTheFloorRootEverywhere) {
   }
 }
 
+// The coarse pass's bound needs R strictly above sqrt(lo), and its ranges R
+// within 2 + sqrt(lo) / 900 of the root, on every target's choice.
+TEST(IntMath, RootAboveIsAboveAndClose) {
+  std::mt19937_64 rng(20261226);
+  std::vector<std::uint32_t> v = {0, 1, 2, 3, 4, 255, 256, 65535, 65536, 0xFFFFFFFFu};
+  for (std::uint64_t r = 1; r < 65536; r = r * 3 + 1)
+    for (const std::uint64_t x : {r * r - 1, r * r, r * r + 1})
+      v.push_back(static_cast<std::uint32_t>(x));
+  for (int i = 0; i < 200000; ++i)
+    v.push_back(static_cast<std::uint32_t>(rng() >> (32 + rng() % 32)));
+  for (const std::uint32_t x : v) {
+    const std::uint64_t r = core::root_above32(x), root = core::isqrt64(x);
+    ASSERT_GT(r * r, std::uint64_t{x}) << x;
+    ASSERT_LE(r, root + 2 + root / 900) << x;
+  }
+}
+
 // The segment search's division by a stored reciprocal (armhf, Cortex-M4)
 // must give the quotient n / d exactly, as the 64-bit division elsewhere.
 TEST(IntMath, DivisionByReciprocalIsExact) {

@@ -163,16 +163,8 @@ std::int64_t coarse_search(const Motion& m, const Sensors& s, const detail::Coar
   alignas(16) std::array<std::int32_t, kCoarseLanes + 4> w;
   const std::int32_t lo = detail::coarse_distances(m, sc, n, lanes, w.data());
   w[lanes] = INT32_MAX;
-  // R strictly above sqrt(lo), which is what the bound below needs: where
-  // nothing divides in hardware the floor root plus one, by multiplications
-  // (sqrt_above32's one division would be a libgcc call there), else
-  // sqrt_above32. Either is at most 2 + sqrt(lo) / 900 above the root (the
-  // ranges in docs/FIXED_POINT.md).
-#if GLOVEBRIDGE_NO_DIVIDER
-  const auto r = static_cast<std::int32_t>(isqrt64_mul(static_cast<std::uint32_t>(lo)) + 1);
-#else
-  const auto r = static_cast<std::int32_t>(sqrt_above32(static_cast<std::uint32_t>(lo)));
-#endif
+  // R strictly above sqrt(lo), which is what the bound below needs.
+  const auto r = static_cast<std::int32_t>(root_above32(static_cast<std::uint32_t>(lo)));
   // T = lo + 9 R + 21 > (sqrt(lo) + 2 sqrt(5))^2 = lo + 4 sqrt(5) sqrt(lo) + 20.
   const std::int32_t t = lo + 9 * r + 21, t2 = (r + 6) * (r + 6);
   detail::Mask point{}, both{};

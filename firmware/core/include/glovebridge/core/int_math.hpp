@@ -161,6 +161,19 @@ constexpr std::uint32_t isqrt64_search(std::uint64_t v) {
 #endif
 }
 
+// An integer strictly above sqrt(v) for the coarse pass's bound: where nothing
+// divides in hardware the floor root plus one, by multiplications
+// (sqrt_above32's one division would be a libgcc call there), else
+// sqrt_above32. Either is at most 2 + sqrt(v) / 900 above the root (the
+// ranges of docs/FIXED_POINT.md, "The distance search").
+constexpr std::uint32_t root_above32(std::uint32_t v) {
+#if GLOVEBRIDGE_NO_DIVIDER
+  return isqrt64_mul(v) + 1;
+#else
+  return sqrt_above32(v);
+#endif
+}
+
 // Division by a stored reciprocal, for targets whose 64-bit division is a
 // library call (armhf's and the Cortex-M4's libgcc: about a hundred
 // instructions each): two 32 x 32 -> 64 multiplies and a correction, with the
