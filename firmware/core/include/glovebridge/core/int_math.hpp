@@ -189,13 +189,20 @@ constexpr std::uint32_t reciprocal32(std::uint32_t d) {
   return static_cast<std::uint32_t>(((std::uint64_t{1} << (31 + b)) - 1) / d);
 }
 
+// About n r / 2^(32 + shift) for a reciprocal r ~ 2^63 / (d 2^s) of d (shift
+// = 31 - s, i.e. d's bits less one): n r / 2^32 = n_hi r + n_lo r / 2^32 as two
+// 32 x 32 -> 64 multiplies, summed below 2^64 (r < 2^32). The estimate of
+// n / d behind both divisions by a reciprocal below (divide_by_reciprocal's
+// stored one, Divisor32's computed one).
+constexpr std::uint64_t reciprocal_estimate(std::uint64_t n, std::uint32_t r, int shift) {
+  const std::uint64_t hi = std::uint64_t{static_cast<std::uint32_t>(n >> 32)} * r;
+  const std::uint64_t lo = (std::uint64_t{static_cast<std::uint32_t>(n)} * r) >> 32;
+  return (hi + lo) >> shift;
+}
+
 // floor(n / d) for d >= 1 and n < d * 2^32, with r = reciprocal32(d).
 constexpr std::uint32_t divide_by_reciprocal(std::uint64_t n, std::uint32_t d, std::uint32_t r) {
-  const int b = bit_length(d);
-  // n r / 2^32 = (n_hi r) + (n_lo r) / 2^32, summed without losing a carry.
-  const std::uint64_t lo = (n & 0xFFFFFFFFu) * r;
-  const std::uint64_t hi = (n >> 32) * r;
-  std::uint64_t q = (hi + (lo >> 32)) >> (b - 1);
+  std::uint64_t q = reciprocal_estimate(n, r, bit_length(d) - 1);
   while ((q + 1) * d <= n) ++q;  // (q + 1) d <= n < 2^64
   return static_cast<std::uint32_t>(q);
 }
@@ -241,13 +248,10 @@ constexpr Divisor32 make_divisor32(std::uint32_t d) {
   return {d, 31 - s, static_cast<std::uint32_t>(r > 0xFFFFFFFFu ? 0xFFFFFFFFu : r)};
 }
 
-// About n / d from r: (n r / 2^32) >> (31 - s), within n / d 2^-29 + 3 of the
-// truth either way. Two 32 x 32 -> 64 multiplies; their sum is below 2^64
-// (r < 2^32).
+// About n / d from r (reciprocal_estimate): within n / d 2^-29 + 3 of the truth
+// either way.
 constexpr std::uint64_t divisor32_estimate(std::uint64_t n, const Divisor32& v) {
-  const std::uint64_t hi = std::uint64_t{static_cast<std::uint32_t>(n >> 32)} * v.r;
-  const std::uint64_t lo = (std::uint64_t{static_cast<std::uint32_t>(n)} * v.r) >> 32;
-  return (hi + lo) >> v.shift;
+  return reciprocal_estimate(n, v.r, v.shift);
 }
 
 // floor(n / d) for any 64-bit n, exactly.
