@@ -163,24 +163,22 @@ if [[ " $arches " == *" armhf "* ]]; then
   cmake --build build/mcu-armhf -j "$jobs"
   qemu-arm-static -L /usr/arm-linux-gnueabihf build/mcu-armhf/mcu_check
 fi
-echo "--- mcu: Cortex-M4F image"
-cmake -S firmware/mcu -B build/mcu-cortex-m4 -DCMAKE_BUILD_TYPE=MinSizeRel \
-  --toolchain "$top/cmake/toolchains/arm-none-eabi-cortex-m4f.cmake" \
-  -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
-cmake --build build/mcu-cortex-m4 -j "$jobs"
-bash firmware/mcu/size_report.sh build/mcu-cortex-m4
-echo "--- mcu: the image on an emulated Cortex-M4 (qemu-system-arm mps2-an386)"
-timeout 90 bash firmware/mcu/run_qemu.sh build/mcu-cortex-m4
-# The speed profile (firmware/mcu/CMakeLists.txt: -O3 and the search's coarse
-# pass, for a chip with 64 KiB of flash): the same checks, bounded the same way
-# (about 40 s to build, 15 s to run).
-echo "--- mcu: Cortex-M4F image, speed profile"
-cmake -S firmware/mcu -B build/mcu-cortex-m4-speed -DCMAKE_BUILD_TYPE=Release \
-  -DGLOVEBRIDGE_MCU_PROFILE=speed \
-  --toolchain "$top/cmake/toolchains/arm-none-eabi-cortex-m4f.cmake" \
-  -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
-cmake --build build/mcu-cortex-m4-speed -j "$jobs"
-bash firmware/mcu/size_report.sh build/mcu-cortex-m4-speed
-timeout 90 bash firmware/mcu/run_qemu.sh build/mcu-cortex-m4-speed
+# mcu_image DIR BUILD_TYPE PROFILE: one Cortex-M4F image built, size-checked and
+# run on an emulated Cortex-M4 (qemu-system-arm mps2-an386), each run bounded to
+# 90 s. The size profile is the 16 KiB image; the speed profile
+# (firmware/mcu/CMakeLists.txt: -O3 and the search's coarse pass, for a chip with
+# 64 KiB of flash) about 40 s to build and 15 s to run.
+mcu_image() {
+  echo "--- mcu: Cortex-M4F image, $3 profile"
+  cmake -S firmware/mcu -B "$1" -DCMAKE_BUILD_TYPE="$2" -DGLOVEBRIDGE_MCU_PROFILE="$3" \
+    --toolchain "$top/cmake/toolchains/arm-none-eabi-cortex-m4f.cmake" \
+    -DGLOVEBRIDGE_MCU_MODEL="$top/build/mcu_model_data.cpp" >/dev/null
+  cmake --build "$1" -j "$jobs"
+  bash firmware/mcu/size_report.sh "$1"
+  echo "--- mcu: the $3 image on an emulated Cortex-M4 (qemu-system-arm mps2-an386)"
+  timeout 90 bash firmware/mcu/run_qemu.sh "$1"
+}
+mcu_image build/mcu-cortex-m4 MinSizeRel size
+mcu_image build/mcu-cortex-m4-speed Release speed
 echo "--- mcu: $(($(date +%s) - t0)) s"
 echo "--- 20-cross: $(($(date +%s) - stage_start)) s in all"
