@@ -6,11 +6,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/glove_source.hpp"
-#include "glovebridge/hal/outputs/opengloves_sink.hpp"
 #include "glovebridge/hal/outputs/output_factory.hpp"
 #include "glovebridge/model/default_model.hpp"
 #include "json_sink.hpp"
@@ -63,19 +63,18 @@ FrameRig::FrameRig(const std::string& dir) : shared_(std::make_unique<Shared>())
                                  "/hid.bin\nsink can-log path=" + dir +
                                  "/can.log\nsink opengloves pty=yes\n";
   const hal::Board board = hal::parse_board(board_text, "frame_rig");
-  hal::outputs::OpenGlovesSink* opengloves = nullptr;
   for (const hal::BoardEntry* e : board.all("sink")) {
     auto sink = hal::outputs::make_output_sink(*e, clock_);
     if (!sink) throw std::runtime_error("frame rig: no sink for " + e->type);
-    if (auto* og = dynamic_cast<hal::outputs::OpenGlovesSink*>(sink.get())) opengloves = og;
+    if (auto* og = dynamic_cast<hal::outputs::OpenGlovesSink*>(sink.get())) opengloves_ = og;
     pipeline_->add_sink(std::move(sink));
   }
-  if (!opengloves) throw std::runtime_error("frame rig: no OpenGloves sink");
+  if (!opengloves_) throw std::runtime_error("frame rig: no OpenGloves sink");
 
   // The game's side of the PTY, read on its own thread as the driver does.
-  pty_reader_ = ::open(opengloves->reader_path().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  pty_reader_ = ::open(opengloves_->reader_path().c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
   if (pty_reader_ < 0 || ::pipe(stop_pipe_) != 0)
-    throw std::runtime_error("frame rig: cannot open " + opengloves->reader_path());
+    throw std::runtime_error("frame rig: cannot open " + opengloves_->reader_path());
   drain_ = std::thread([this] {
     char buf[4096];
     pollfd fds[2] = {{pty_reader_, POLLIN, 0}, {stop_pipe_[0], POLLIN, 0}};
@@ -101,5 +100,10 @@ FrameRig::~FrameRig() {
 }
 
 std::uint64_t FrameRig::pty_bytes() const { return shared_->pty_bytes; }
+
+bool FrameRig::driver_says(const char* line) {
+  const std::size_t n = std::strlen(line);
+  return ::write(pty_reader_, line, n) == static_cast<ssize_t>(n);
+}
 
 }  // namespace glovebridge::bridge::testing

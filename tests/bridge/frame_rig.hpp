@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/outputs/opengloves_sink.hpp"
 #include "pipeline.hpp"
 
 namespace glovebridge::bridge::testing {
@@ -33,11 +34,16 @@ class FrameRig {
   Pipeline& pipeline() { return *pipeline_; }
   // Bytes the OpenGloves reader has taken from the PTY so far.
   std::uint64_t pty_bytes() const;
+  // The OpenGloves sink, and a line from the game's side of its PTY (as the
+  // driver sends "Z" and force-feedback lines); false if it was not written whole.
+  const hal::outputs::OpenGlovesSink& opengloves() const { return *opengloves_; }
+  bool driver_says(const char* line);
 
  private:
   hal::MonotonicClock clock_;
   std::FILE* json_ = nullptr;
   std::unique_ptr<Pipeline> pipeline_;
+  hal::outputs::OpenGlovesSink* opengloves_ = nullptr;
   int pty_reader_ = -1;
   int stop_pipe_[2] = {-1, -1};
   std::thread drain_;

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
+#include <cstdint>
 #include <iostream>
 #include <vector>
 
@@ -168,6 +170,51 @@ TEST(OpenGlovesSink, StreamsLinesAndAnswersInfoOverItsOwnPty) {
   ::close(fd);
   sink.reset();
   EXPECT_NE(::access(link.c_str(), F_OK), 0) << "the link should go with the sink";
+}
+
+// Every key present and every value at four digits: what the sink's storage
+// is sized for (opengloves_sink.hpp, kLineRoom).
+Pose widest_pose(core::Hand hand) {
+  Pose p;
+  p.joint_curl.fill(1.0f);
+  p.buttons = kButtonGrab | kButtonPinch | kButtonTrigger;
+  p.seq = UINT32_MAX;
+  p.hand = hand;
+  return p;
+}
+
+TEST(OpenGlovesCodec, TheWidestPoseMakesTheLongestLineOfEveryFormat) {
+  const Pose p = widest_pose(core::Hand::right);
+  for (int bits = 0; bits < 8; ++bits) {
+    opengloves::LineFormat f;
+    f.joints = bits & 1;
+    f.trigger_value = bits & 2;
+    f.buttons = bits & 4;
+    EXPECT_EQ(opengloves::encode_line(p, f).size(), opengloves::max_line_length(f)) << bits;
+  }
+  EXPECT_EQ(opengloves::kLongestLine, 214u);
+  // The widest info reply: a firmware version of ten digits and a sign.
+  EXPECT_EQ(opengloves::info_reply(opengloves::Hand::right, INT_MIN),
+            "(ZV)-2147483648(ZG)0(ZH)1\n");
+  EXPECT_EQ(opengloves::info_reply(opengloves::Hand::right, INT_MIN).size(),
+            opengloves::kInfoReplyRoom);
+}
+
+TEST(OpenGlovesSink, TheLongestLineGoesOutWholeWithItsSequenceNumber) {
+  auto sink = make_output_sink(sink_line("opengloves pty=yes pace=no seq=yes hand=left"),
+                               factory_clock(), core::kBothHands);
+  ASSERT_NE(sink, nullptr);
+  const auto& og = dynamic_cast<const OpenGlovesSink&>(*sink);
+  const int fd = ::open(og.reader_path().c_str(), O_RDWR | O_NOCTTY);
+  ASSERT_GE(fd, 0) << og.reader_path();
+  const Pose p = widest_pose(core::Hand::left);
+  std::string expected = opengloves::encode_line(p, true);
+  expected.insert(expected.size() - 1, "(SEQ)4294967295");
+  for (int i = 0; i < 3; ++i) {
+    sink->publish(p);
+    EXPECT_EQ(read_line(fd), expected);
+  }
+  ::close(fd);
 }
 
 TEST(OpenGlovesSink, AReaderThatComesLateStartsWithTheNewestPose) {

@@ -34,12 +34,7 @@ std::array<std::uint16_t, kFingers> finger_values(const Pose& pose) {
   return out;
 }
 
-std::size_t max_line_length(const LineFormat& f) {
-  // A4095 per finger, (XAA)4095 per joint key, P4095, I L M, newline.
-  return 5 * 5 + (f.joints ? 20 * 9 : 0) + (f.trigger_value ? 5 : 0) + (f.buttons ? 3 : 0) + 1;
-}
-
-void encode_line(const Pose& pose, const LineFormat& format, std::string& s) {
+char* write_line(char* p, const Pose& pose, const LineFormat& format) {
   const bool joints = format.joints;
   auto whole = finger_values(pose);
   auto parts = joint_values(pose);
@@ -58,10 +53,8 @@ void encode_line(const Pose& pose, const LineFormat& format, std::string& s) {
     whole[0] = 1;
     parts[0][0] = 1;
   }
-  // The line is built in a stack buffer and assigned in one piece (a push_back
-  // per character was most of the sink's cost); max_line_length bounds it.
-  char buf[5 * 5 + 20 * 9 + 5 + 3 + 1 + hal::kNumberRoom];  // write_unsigned's room at the end
-  char* p = buf;
+  // Written in place (a push_back per character was most of the sink's cost);
+  // max_line_length bounds it.
   // <= 65535; hal's digit writer (four digits per step) rather than
   // std::to_chars: 25 numbers a line, a third of the sink's cost.
   const auto put_int = [&p](unsigned v) { p = hal::write_unsigned(p, v); };
@@ -89,20 +82,12 @@ void encode_line(const Pose& pose, const LineFormat& format, std::string& s) {
     if (pose.buttons & kButtonPinch) *p++ = 'M';
   }
   *p++ = '\n';
-  s.assign(buf, p);  // keeps its capacity: the sink's steady state allocates nothing
+  return p;
 }
 
 std::string encode_line(const Pose& pose, const LineFormat& format) {
-  std::string s;
-  s.reserve(max_line_length(format));
-  encode_line(pose, format, s);
-  return s;
-}
-
-void encode_line(const Pose& pose, bool joints, std::string& out) {
-  LineFormat f;
-  f.joints = joints;
-  encode_line(pose, f, out);
+  char buf[kLineRoom];
+  return std::string(buf, write_line(buf, pose, format));
 }
 
 std::string encode_line(const Pose& pose, bool joints) {
@@ -111,9 +96,26 @@ std::string encode_line(const Pose& pose, bool joints) {
   return encode_line(pose, f);
 }
 
+char* write_info_reply(char* p, Hand hand, int firmware_version) {
+  const auto put = [&p](const char* text) {
+    while (*text) *p++ = *text++;
+  };
+  put("(ZV)");
+  auto version = static_cast<unsigned>(firmware_version);
+  if (firmware_version < 0) {
+    *p++ = '-';
+    version = 0u - version;  // the magnitude, INT_MIN's included
+  }
+  p = hal::write_unsigned(p, version);
+  put("(ZG)");
+  p = hal::write_unsigned(p, static_cast<unsigned>(kDeviceTypeLucidGloves));
+  put(hand == Hand::left ? "(ZH)0\n" : "(ZH)1\n");
+  return p;
+}
+
 std::string info_reply(Hand hand, int firmware_version) {
-  return "(ZV)" + std::to_string(firmware_version) + "(ZG)" +
-         std::to_string(kDeviceTypeLucidGloves) + "(ZH)" + (hand == Hand::left ? "0" : "1") + "\n";
+  char buf[kInfoReplyRoom + hal::kNumberRoom];
+  return std::string(buf, write_info_reply(buf, hand, firmware_version));
 }
 
 std::optional<std::map<std::string, int>> parse_line(std::string_view line, std::string& error) {

@@ -47,6 +47,7 @@ opengloves::LineFormat line_format(const OpenGlovesOptions& o) {
 
 OpenGlovesSink::OpenGlovesSink(OpenGlovesOptions options, const Clock& clock)
     : opt_(std::move(options)), clock_(clock) {
+  in_.reserve(kMaxRequest + kReadChunk);  // read_requests never lets it grow past this
   if (opt_.create_pty) {
     fd_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
     if (fd_ < 0 || ::grantpt(fd_) != 0 || ::unlockpt(fd_) != 0) {
@@ -105,13 +106,15 @@ void OpenGlovesSink::publish(const Pose& pose) {
   // One port per hand: the driver's port of this hand takes only its poses.
   if (pose.hand != opt_.hand) return;
   if (have_next_) ++stats_.dropped;
-  opengloves::encode_line(pose, line_format(opt_), next_line_);  // reuses the buffer
-  if (opt_.seq) {  // the soak's sequence check: (SEQ)N before the newline, no allocation
-    next_line_.pop_back();
-    next_line_ += "(SEQ)";
-    append_unsigned(next_line_, pose.seq);
-    next_line_ += '\n';
+  char* end = opengloves::write_line(next_line_.room(), pose, line_format(opt_));
+  if (opt_.seq) {  // the soak's sequence check: (SEQ)N before the newline
+    --end;
+    std::memcpy(end, "(SEQ)", 5);
+    end += 5;
+    end = write_unsigned(end, pose.seq);
+    *end++ = '\n';
   }
+  next_line_.set_end(end);
   have_next_ = true;
   poll();
 }
@@ -127,7 +130,7 @@ void OpenGlovesSink::poll() {
 }
 
 void OpenGlovesSink::read_requests() {
-  char buf[256];
+  char buf[kReadChunk];
   for (;;) {
     const ssize_t n = ::read(fd_, buf, sizeof buf);
     if (n == 0) return;
@@ -148,17 +151,18 @@ void OpenGlovesSink::read_requests() {
     in_.append(buf, static_cast<std::size_t>(n));
     std::size_t nl;
     while ((nl = in_.find_first_of("\r\n")) != std::string::npos) {
-      const std::string line = in_.substr(0, nl);
-      in_.erase(0, nl + 1);
-      if (line.empty()) continue;
-      if (line == "Z") {
+      const bool info = nl == 1 && in_[0] == 'Z';
+      const bool empty = nl == 0;
+      in_.erase(0, nl + 1);  // in place: the capacity stays
+      if (empty) continue;
+      if (info) {
         ++counters_.info_requests;
-        reply_ = opengloves::info_reply(opt_.hand);
+        reply_.set_end(opengloves::write_info_reply(reply_.room(), opt_.hand));
       } else {
         ++counters_.ignored_lines;
       }
     }
-    if (in_.size() > 1024) in_.clear();  // a runaway line without newline: not the driver
+    if (in_.size() > kMaxRequest) in_.clear();  // a runaway line without newline: not the driver
   }
 }
 
@@ -180,14 +184,14 @@ void OpenGlovesSink::flush() {
   while (fd_ >= 0) {
     if (in_progress_.empty()) {
       if (!reply_.empty()) {
-        in_progress_.swap(reply_);
+        in_progress_.take(reply_);
         reply_.clear();
       } else if (have_next_) {
         if (!wire_free()) {
           ++counters_.held_for_wire;
           return;  // the newest pose waits; a newer one replaces it
         }
-        in_progress_.swap(next_line_);
+        in_progress_.take(next_line_);
         have_next_ = false;
         ++stats_.sent;  // counted when started: the remainder always follows
         ++lines_since_discard_;
@@ -203,7 +207,7 @@ void OpenGlovesSink::flush() {
     }
     if (n > 0) {
       ++counters_.partial_writes;
-      in_progress_.erase(0, static_cast<std::size_t>(n));
+      in_progress_.consume(static_cast<std::size_t>(n));
       return;
     }
     if (n < 0 && errno == EAGAIN) return;

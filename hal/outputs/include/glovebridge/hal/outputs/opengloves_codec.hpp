@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "glovebridge/core/hand.hpp"
+#include "glovebridge/hal/number_text.hpp"
 #include "glovebridge/hal/pose.hpp"
 #include "glovebridge/hal/raw_frame.hpp"
 
@@ -40,18 +41,36 @@ struct LineFormat {
   bool buttons = true;        // I (trigger), L (grab), M (pinch) when on
 };
 
+// The longest line in this format, newline included, from the format itself:
+// every value is a curl on 0..kMaxAnalog, so at most four digits; A..E five
+// characters each ("A4095"), the twenty joint keys nine ("(AAA)4095"), P five,
+// I L M one each, the newline one. All keys on: 214 (the widest pose, every
+// curl 1 and every button on, makes exactly this: test_opengloves.cpp).
+constexpr std::size_t max_line_length(const LineFormat& f) {
+  static_assert(kMaxAnalog <= 9999, "four digits a value");
+  return 5 * 5 + (f.joints ? 20 * 9 : 0) + (f.trigger_value ? 5 : 0) + (f.buttons ? 3 : 0) + 1;
+}
+inline constexpr std::size_t kLongestLine = max_line_length(LineFormat{});
+// The room write_line needs at `out`: the longest line and the digit writer's
+// room past its last number (hal::write_unsigned's contract).
+inline constexpr std::size_t kLineRoom = kLongestLine + hal::kNumberRoom;
+
 // "A..(AAA)..(AAB)..(AAC)..(AAD)..B..E..P..ILM\n" (the button keys only when
 // on). A line whose every value would be 0 with no button on carries A1 (and
 // (AAA)1): the driver refuses a packet equal to its empty one.
+// Written at `out`, which has room for kLineRoom characters; returns the end.
+// The sink's way: fixed storage, nothing allocated whatever the pose.
+char* write_line(char* out, const Pose& pose, const LineFormat& format);
+// The same as a new string; for tests and other callers.
 std::string encode_line(const Pose& pose, const LineFormat& format);
 // The same with `joints` as given and everything else on.
 std::string encode_line(const Pose& pose, bool joints);
-// The same lines into `out` (replacing its contents, keeping its capacity: the
-// sink's steady state allocates nothing).
-void encode_line(const Pose& pose, const LineFormat& format, std::string& out);
-void encode_line(const Pose& pose, bool joints, std::string& out);
-// The longest line encode_line can make in this format, newline included.
-std::size_t max_line_length(const LineFormat& format);
+
+// The info reply, "(ZV)1(ZG)0(ZH)1\n": at most kInfoReplyRoom characters
+// ("(ZV)", a sign and ten digits, "(ZG)0(ZH)1\n"), written at `out`, which
+// has room for kInfoReplyRoom + hal::kNumberRoom characters; returns the end.
+inline constexpr std::size_t kInfoReplyRoom = 4 + 11 + 5 + 5 + 1;
+char* write_info_reply(char* out, Hand hand, int firmware_version = kFirmwareVersion);
 std::string info_reply(Hand hand, int firmware_version = kFirmwareVersion);
 
 // Parses one line into key -> value, the driver's way: a key is one capital

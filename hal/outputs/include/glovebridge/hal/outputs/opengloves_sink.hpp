@@ -17,10 +17,12 @@
 // once the previous one has left it, so no queue builds up in the kernel's
 // buffers when the link is slower than the pose rate; a tty's own output queue
 // (TIOCOUTQ) holding more than a line also holds the next one back.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
 #include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/outputs/fixed_line.hpp"
 #include "glovebridge/hal/outputs/opengloves_codec.hpp"
 #include "glovebridge/hal/pose_sink.hpp"
 
@@ -80,14 +82,27 @@ class OpenGlovesSink final : public PoseSink {
 
   OpenGlovesOptions opt_;
   const Clock& clock_;
+  // Room for any line this sink sends: the longest pose line, "(SEQ)" and a
+  // sequence number's ten digits, or the info reply; and the digit writer's
+  // room past the end (hal::write_unsigned's contract).
+  static constexpr std::size_t kSeqRoom = 5 + 10;
+  static_assert(sizeof(Pose::seq) <= 4, "(SEQ)N: ten digits at most");
+  static constexpr std::size_t kLineRoom =
+      std::max(opengloves::kLongestLine + kSeqRoom, opengloves::kInfoReplyRoom) + hal::kNumberRoom;
+  using Line = FixedLine<kLineRoom>;
+  // The longest line the driver sends that the sink keeps (anything longer is
+  // not the driver and is dropped).
+  static constexpr std::size_t kMaxRequest = 1024;
+  static constexpr std::size_t kReadChunk = 256;
+
   int fd_ = -1;
   std::string reader_path_;
-  std::string in_;           // bytes from the driver not yet ending in a newline
-  std::string in_progress_;  // unsent tail of a line already started
-  std::string next_line_;    // the newest pose's line, not started
+  std::string in_;    // bytes from the driver not yet ending in a newline (reserved once)
+  Line in_progress_;  // unsent tail of a line already started
+  Line next_line_;    // the newest pose's line, not started
   bool have_next_ = false;
   std::uint64_t lines_since_discard_ = 0;
-  std::string reply_;  // an info reply waiting to go (sent between lines)
+  Line reply_;  // an info reply waiting to go (sent between lines)
   std::uint64_t last_open_try_us_ = 0;
   std::uint64_t wire_free_us_ = 0;  // when the bytes written so far have left the wire
   bool wire_started_ = false;
