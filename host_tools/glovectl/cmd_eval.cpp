@@ -9,6 +9,7 @@
 #include "fit_cli.hpp"
 #include "glovebridge/evaluation/evaluate.hpp"
 #include "glovebridge/evaluation/report.hpp"
+#include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
 
 namespace glovebridge::glovectl {
@@ -86,11 +87,13 @@ void run(const EvalArgs& a) {
     if (a.tune) report["tune_by"] = a.tune_by.empty() ? "rms" : a.tune_by;
     report["continuous"] = a.eval.continuous;
   } else {
-    if (a.model.empty() && evaluation::needs_model(*method))
-      throw std::invalid_argument("--model is required (or use --cross-validate subject)");
+    // Without --model: the model the bridge ships (compiled in), so that
+    // `glovectl eval --method default --data D` scores what ships.
     model::ModelSpec spec;
     if (!a.model.empty())
       spec = model::read_model_file(a.model);
+    else if (evaluation::needs_model(*method))
+      spec = model::default_model();
     else
       spec.calibration = run.fit.calibration;
     std::vector<fitting::TrialData> train;
@@ -103,7 +106,8 @@ void run(const EvalArgs& a) {
       }
     }
     report = evaluation::metrics_json(evaluation::run_method(train, trials, &spec, run));
-    report["protocol"] = "model";
+    report["protocol"] =
+        a.model.empty() && evaluation::needs_model(*method) ? "shipped model" : "model";
     if (*method == evaluation::EvalMethod::linear) report["linear_in_sample"] = a.train.empty();
   }
   report["method"] = evaluation::method_name(*method);
@@ -134,7 +138,8 @@ void add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "joint-angle error in degrees against recordings");
   args->fit.add_to(*cmd);
   cmd->add_option("--model", args->model,
-                  "model file to evaluate (with --cross-validate: only its calibration is used)")
+                  "model file to evaluate (default: the shipped model, compiled in; with "
+                  "--cross-validate: only its calibration is used)")
       ->check(CLI::ExistingFile);
   std::string methods;
   for (const auto& m : evaluation::method_names()) methods += (methods.empty() ? "" : ", ") + m;

@@ -1,5 +1,5 @@
 // glovectl fit: a model file from joint recordings (METHOD.md 3.2-3.3, eqs. 1-3).
-#include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -20,27 +20,30 @@ struct FitArgs {
   std::string personal;               // the user's own joint recordings: a personal model
   std::string calibration;            // the user's own recordings, sensor readings only
   std::vector<std::string> captures;  // MOTION=FILE: `glovectl capture` of a real glove
-  std::string name = "fitted";
+  std::string name;                   // "": name_of_data(--data)
   bool json = false;
 };
 
-std::string utc_date() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
-  return buf;
+// "west-hogan-r2g" for ../shared/data/west-hogan-r2g/ (or a file's stem): a
+// model is named after its data unless --name says otherwise.
+std::string name_of_data(const std::string& data) {
+  std::filesystem::path p = std::filesystem::path(data).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  if (p.filename() == "." || p.filename() == ".." || p.empty())
+    p = std::filesystem::weakly_canonical(p);
+  return p.stem().string();
 }
 
 void run(const FitArgs& a) {
   const std::vector<fitting::TrialData> trials = fitting::load_trials(a.fit.data, a.fit.labels());
   fitting::FitOptions options = a.fit.fit_options();
-  options.name = a.name;
+  options.name = a.name.empty() ? name_of_data(a.fit.data) : a.name;
   const auto subjects = fitting::subjects_of(trials);
-  options.provenance = "glovectl fit " + a.fit.arguments() + " --out " + a.out + " --name " +
-                       a.name + "; " + std::to_string(trials.size()) + " trials, " +
-                       std::to_string(subjects.size()) + " subjects; " + utc_date();
+  // What the file's numbers depend on, and nothing else (no date, no output
+  // path): the same command on the same data writes the same bytes.
+  options.provenance = "glovectl fit " + a.fit.arguments() + " --name " + options.name + "; " +
+                       std::to_string(trials.size()) + " trials, " +
+                       std::to_string(subjects.size()) + " subjects";
   if (!a.personal.empty()) options.provenance += "; personal: " + a.personal;
   if (!a.calibration.empty()) options.provenance += "; user calibration: " + a.calibration;
   std::vector<fitting::TrialData> personal;
@@ -92,7 +95,8 @@ void add_fit_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fit", "fit a model file from joint recordings");
   args->fit.add_to(*cmd);
   cmd->add_option("--out", args->out, "model file to write (atomically)")->required();
-  cmd->add_option("--name", args->name, "the model's name")->capture_default_str();
+  cmd->add_option("--name", args->name,
+                  "the model's name (default: the --data folder's or file's)");
   cmd->add_option("--personal", args->personal,
                   "the user's own joint recordings (CSV or folder): a personal model, fitted on "
                   "them with --data as its prior")

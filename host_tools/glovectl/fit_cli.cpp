@@ -42,7 +42,8 @@ void FitCli::add_to(CLI::App& cmd) {
   cmd.add_option("--rate", rate_hz, "resample trials to this rate in Hz (0: rows as recorded)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  cmd.add_flag("--clamp", clamp, "hold S inside each cubic's fitted range");
+  cmd.add_flag("--clamp,!--no-clamp", clamp,
+               "hold S inside each cubic's fitted range (default; --no-clamp: extrapolate)");
   cmd.add_option("--calibration-from", calibration_from,
                  "keep the eq. 4 calibration of this model file (default: 0.1 deg/count, -100 deg)")
       ->check(CLI::ExistingFile);
@@ -154,13 +155,13 @@ fitting::FitOptions FitCli::fit_options() const {
 std::string FitCli::arguments() const {
   std::string a = "--data " + data;
   if (!motions.empty()) a += " --motions " + motions;
-  if (label_source != "column") a += " --label-source " + label_source;
+  a += " --label-source " + label_source;
   a += " --points " + std::to_string(points) + " --pairing " + pairing + " --dip " + dip +
        " --distance " + distance;
   char rate[32];
   std::snprintf(rate, sizeof rate, "%g", rate_hz);
   a += std::string(" --rate ") + rate;
-  if (clamp) a += " --clamp";
+  a += clamp ? " --clamp" : " --no-clamp";
   if (!calibration_from.empty()) a += " --calibration-from " + calibration_from;
   if (paper_model) return a + " --paper-model";
   char nat[256];

@@ -14,13 +14,15 @@ namespace glovebridge::glovectl {
 struct FitCli {
   std::string data;
   std::string motions;  // --motions map text
-  std::string label_source = "column";
+  // The defaults are the shipped model's options (PROVENANCE.md), so that
+  // `glovectl fit --data D` fits what ships and `eval` scores it.
+  std::string label_source = "variant";
   int points = 32;
   std::string pairing = "pooled";
   std::string dip = "paper";
   std::string distance = "polyline";
   double rate_hz = 100.0;
-  bool clamp = false;
+  bool clamp = true;
   std::string calibration_from;  // a model file whose eq. 4 calibration is kept
   // The natural method (the default); --paper-model fits the paper's instead.
   bool paper_model = false;

@@ -1,7 +1,5 @@
 #include "recording_writer.hpp"
 
-#include <cstdio>
-
 #include "glovebridge/hal/number_text.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
@@ -48,16 +46,17 @@ std::string bvh_text(const std::vector<RecordedFrame>& frames, double rate_hz) {
       s += indent + "JOINT " + model::kJointNames[c * model::kSlots + k] + "\n" + indent + "{\n";
       const double x = k == 0 ? ch.base_x : 0.0;
       const double y = k == 0 ? ch.base_y : ch.len[k - 1];
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "%s  OFFSET %.4f %.4f 0.0\n", indent.c_str(), x, y);
-      s += buf;
+      s += indent + "  OFFSET ";
+      hal::append_fixed(s, x, 4);
+      s += ' ';
+      hal::append_fixed(s, y, 4);
+      s += " 0.0\n";
       s += indent + "  CHANNELS 3 Zrotation Xrotation Yrotation\n";
       indent += "  ";
     }
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%sEnd Site\n%s{\n%s  OFFSET 0.0 %.4f 0.0\n%s}\n",
-                  indent.c_str(), indent.c_str(), indent.c_str(), ch.len[2], indent.c_str());
-    s += buf;
+    s += indent + "End Site\n" + indent + "{\n" + indent + "  OFFSET 0.0 ";
+    hal::append_fixed(s, ch.len[2], 4);
+    s += " 0.0\n" + indent + "}\n";
     for (int k = 2; k >= 0; --k) {
       indent.resize(indent.size() - 2);
       s += indent + "}\n";

@@ -15,3 +15,9 @@ target_compile_definitions(host_tools_tests PRIVATE GLOVECTL_PATH="$<TARGET_FILE
   GLOVEBRIDGE_DATA_DIR="${GLOVEBRIDGE_SHARED_DIR}/data/west-hogan-r2g")
 add_dependencies(host_tools_tests glovectl)
 gtest_discover_tests(host_tools_tests DISCOVERY_TIMEOUT 60)
+
+# glovectl fit with its defaults writes the shipped model byte for byte.
+add_test(NAME host_tools.fit_writes_shipped_model
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fit_writes_shipped_model.sh $<TARGET_FILE:glovectl>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fitted_default.gbm)
+set_tests_properties(host_tools.fit_writes_shipped_model PROPERTIES TIMEOUT 360 SKIP_RETURN_CODE 77)

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
 #include "run_command.hpp"
 #include "synthetic.hpp"
@@ -137,6 +138,66 @@ TEST(GlovectlCli, BadDataIsRefusedWithItsPlace) {
   r = run_command(kGlovectl + " eval --data " + dir.str() + " --method nonsense");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.exit_code, 1);  // a usage error, not a data error
+}
+
+// One cell of a recording replaced: data row `row` (1 = the first after the
+// header), column `column` (0 = t). A blank line before the row, which the
+// reader skips, makes the row's line one more than its number + 1.
+std::string with_cell(const std::string& path, int row, int column, const std::string& value) {
+  std::ifstream in(path);
+  std::string text, line;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (n == row) {
+      std::size_t pos = 0;
+      for (int c = 0; c < column; ++c) pos = line.find(',', pos) + 1;
+      line = "\n" + line.substr(0, pos) + value + line.substr(line.find(',', pos));
+    }
+    text += line + "\n";
+  }
+  return text;
+}
+
+TEST(GlovectlCli, AbsurdJointAnglesAreRefusedWithTheirPlace) {
+  TempDir dir("cliabsurd");
+  const std::string csv = dir.file("S1_a.csv");
+  const auto fit_with = [&](const char* value) {
+    testing::write_recording(csv, testing::two_motions(), 2, 10, 1.0);
+    const std::string text = with_cell(csv, 15, 5, value);  // row 15's index_pip
+    std::ofstream(csv) << text;
+    return run_command(kGlovectl + " fit --data " + dir.str() + " --out " + dir.file("m.gbm"));
+  };
+  for (const char* value : {"1e8", "1e308", "-180.5"}) {
+    const auto r = fit_with(value);
+    EXPECT_EQ(r.exit_code, 1) << value;
+    // Row 15 is line 17: the header, then the blank line before it.
+    EXPECT_NE(r.output.find("S1_a.csv:17: column index_pip: "), std::string::npos)
+        << value << ": " << r.output;
+    EXPECT_NE(r.output.find("plausible: -180 to 180"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("m.gbm"))) << value;
+  }
+  // The range's ends are angles.
+  const auto r = fit_with("-180");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(GlovectlCli, EvalWithoutAModelScoresTheShippedOne) {
+  TempDir dir("clishipped");
+  for (int s = 1; s <= 2; ++s)
+    testing::write_recording(dir.file("S" + std::to_string(s) + "_a.csv"), testing::two_motions(),
+                             2, 80, 1.0, static_cast<unsigned>(s));
+  const std::string shipped = dir.file("shipped.gbm");
+  std::ofstream(shipped) << model::default_model_text();
+  const std::string eval = kGlovectl + " eval --method default --json --data " + dir.str();
+  const auto implicit = run_command(eval);
+  const auto given = run_command(eval + " --model " + shipped);
+  ASSERT_EQ(implicit.exit_code, 0) << implicit.output;
+  ASSERT_EQ(given.exit_code, 0) << given.output;
+  auto a = nlohmann::json::parse(implicit.output), b = nlohmann::json::parse(given.output);
+  EXPECT_EQ(a["protocol"], "shipped model");
+  EXPECT_EQ(b["protocol"], "model");
+  a.erase("protocol");
+  b.erase("protocol");
+  EXPECT_EQ(a, b);  // every figure the same
 }
 
 TEST(GlovectlCli, CalibrateReplacesOnlyTheCalibration) {

@@ -51,7 +51,7 @@ TEST_F(RealData, ShippedDefaultModelIsTheRefit) {
   // paper, 100 Hz), one trajectory per object (--label-source variant) and
   // cubics held inside their fitted range (--clamp).
   fitting::FitOptions o;
-  o.name = "west-hogan-default";
+  o.name = "west-hogan-r2g";
   o.clamp_cubics = true;
   const model::ModelSpec refit = fitting::fit_natural(variant_trials_, {}, {}, o, {});
   const model::ModelSpec& shipped = model::default_model();
@@ -146,7 +146,7 @@ TEST_F(RealData, TheBoardsMotionCalibrationIsWhatGlovectlFitMakesOfTheSameCaptur
   ASSERT_EQ(caps.size(), shipped.motions.size());
   const model::ModelSpec board = model::with_user_motions(shipped, cal, caps);
   fitting::FitOptions o;
-  o.name = "west-hogan-default";
+  o.name = "west-hogan-r2g";
   o.clamp_cubics = true;
   const model::ModelSpec host = fitting::fit_natural(variant_trials_, {}, recordings, o, {});
   ASSERT_EQ(board.motions.size(), host.motions.size());

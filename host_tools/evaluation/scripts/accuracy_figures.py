@@ -44,9 +44,13 @@ JOINTS = ["thumb_cmc", "thumb_mcp", "thumb_ip",
 SENSORS = [("thumb_mcp", "thumb_ip"), ("index_mcp", "index_pip"), ("middle_mcp", "middle_pip"),
            ("ring_mcp", "ring_pip"), ("little_mcp", "little_pip")]
 # name, eval arguments, label in the figure
-METHODS = [("equal-split", ["--method", "equal-split"], "equal split (no fit)"),
-           ("linear", ["--method", "linear"], "linear"),
-           ("paper", ["--method", "paper", "--clamp"], "paper (clamped cubics)"),
+METHODS = [("equal-split", ["--method", "equal-split", "--label-source", "column"],
+            "equal split (no fit)"),
+           ("linear", ["--method", "linear", "--label-source", "column"], "linear"),
+           # One trajectory per motion label, as measured before glovectl's
+           # default became the shipped model's (issue 25 must-hold 4).
+           ("paper", ["--method", "paper", "--clamp", "--label-source", "column"],
+            "paper (clamped cubics)"),
            # The shipped configuration: one trajectory per object (PROVENANCE.md).
            ("default", ["--method", "default", "--label-source", "variant"],
             "default (shipped natural method)")]

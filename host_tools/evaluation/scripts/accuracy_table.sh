@@ -18,6 +18,11 @@ default_options=(--paper-model --clamp)  # the shipped model before the natural 
 run() {  # name, then glovectl eval arguments
   local name=$1
   shift
+  # These figures were measured with one trajectory per motion label and the
+  # cubics unclamped, glovectl's defaults before issue 25 must-hold 4: said
+  # here where a run does not choose them itself.
+  [[ " $* " == *" --label-source "* ]] || set -- "$@" --label-source column
+  [[ " $* " == *" --clamp "* ]] || set -- "$@" --no-clamp
   if [ ! -s "$out/$name.json" ]; then
     echo "glovectl eval --data DATA $* --cross-validate subject --json" >&2
     "$glovectl" eval --data "$data" "$@" --cross-validate subject --json > "$out/$name.json.tmp"

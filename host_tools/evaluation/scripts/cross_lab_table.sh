@@ -24,7 +24,9 @@ for method in equal-split linear paper default; do
     esac
     # --clamp: the paper's cubics held inside their fitted range, as shipped;
     # the default with one trajectory per object, as shipped (PROVENANCE.md).
-    [ "$method" = default ] && extra+=(--label-source variant)
+    # The others with one trajectory per motion label, as measured before
+    # glovectl's default became the shipped one (issue 25 must-hold 4).
+    if [ "$method" = default ]; then extra+=(--label-source variant); else extra+=(--label-source column); fi
     "$glovectl" eval --fit-data "$fit" --data "$test" --method "$method" --clamp \
       "${extra[@]}" --json > "$out/$method-$cal.json"
     python3 - "$out/$method-$cal.json" "$method" "$cal" <<'PY'

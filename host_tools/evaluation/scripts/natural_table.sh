@@ -44,10 +44,13 @@ batch() {  # runs its jobs two at a time (the machine has two cores); any failur
 }
 for noise in 0 2; do
   for method in baseline linear paper default; do
-    jobs+=("user-$method-noise$noise --method $method --noise $noise ${new_user[*]}")
+    # paper unclamped, as measured before --clamp became glovectl's default.
+    clamp=; [ "$method" = paper ] && clamp=--no-clamp
+    jobs+=("user-$method-noise$noise --method $method --noise $noise $clamp ${new_user[*]}")
   done
   for method in linear paper default; do
-    jobs+=("personal-$method-noise$noise --method $method --noise $noise ${personal[*]}")
+    clamp=; [ "$method" = paper ] && clamp=--no-clamp
+    jobs+=("personal-$method-noise$noise --method $method --noise $noise $clamp ${personal[*]}")
   done
 done
 # Nested cross-validation (the grid of default_tune_grid), by the inner RMS
@@ -62,7 +65,7 @@ jobs+=("personal-default-continuous --method default --continuous ${personal[*]}
 jobs+=("user-default-tuned-dominant-continuous --method default --tune --tune-by dominant --continuous ${new_user[*]}")
 # Without the user calibration (the population's trajectories), every trial scored.
 jobs+=("user-default-nocal --method default --cross-validate subject --label-source variant")
-jobs+=("user-linear-nocal --method linear --cross-validate subject")
+jobs+=("user-linear-nocal --method linear --cross-validate subject --label-source column")
 # Ablations: what each part adds (no noise; smoothing also with 2 degrees).
 for p in user personal; do
   if [ "$p" = user ]; then cv="${new_user[*]}"; else cv="${personal[*]}"; fi
@@ -79,8 +82,8 @@ for p in user personal; do
   jobs+=("$p-variant-maps --method default --variant-maps $cv")
   jobs+=("$p-reference --method default --reference $cv")
 done
-jobs+=("user-default-column --method default --cross-validate subject --calibration-trial 1")
-jobs+=("personal-default-column --method default --cross-validate trial")
+jobs+=("user-default-column --method default --cross-validate subject --calibration-trial 1 --label-source column")
+jobs+=("personal-default-column --method default --cross-validate trial --label-source column")
 batch
 if [ ! -s "$out/response.json" ]; then
   "$glovectl" response --data "$data" --json > "$out/response.json"

@@ -1,7 +1,10 @@
 #include "glovebridge/fitting/dataset.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 
@@ -23,6 +26,39 @@ std::string label_from_file(const std::string& path, const std::string& subject)
   std::string stem = std::filesystem::path(path).stem().string();
   if (!subject.empty() && stem.rfind(subject + "_", 0) == 0) stem = stem.substr(subject.size() + 1);
   return stem;
+}
+
+// The line of a trial's row-th row: the reader skips blank lines, so count
+// the file's non-blank lines from the trial's first. Only an error needs it.
+int line_of_row(const std::string& path, int first_line, std::size_t row) {
+  std::ifstream in(path);
+  std::string text;
+  int line = 0;
+  std::size_t seen = 0;
+  while (std::getline(in, text)) {
+    if (++line < first_line || trim(text).empty()) continue;
+    if (seen++ == row) return line;
+  }
+  return first_line;
+}
+
+std::string shortest(double v) {
+  char b[32];
+  return {b, std::to_chars(b, b + sizeof b, v).ptr};
+}
+
+// A flexion beyond a half turn is no joint's angle: radians read as degrees
+// are small, but a unit or export error (1e8, 1e308) is not, and would
+// otherwise reach the fit as a number it overflows on.
+void check_plausible(const sim::Recording& rec, const sim::Trial& trial) {
+  for (std::size_t r = 0; r < trial.joints.size(); ++r)
+    for (int j = 0; j < model::kJoints; ++j)
+      if (!(std::abs(trial.joints[r][j]) <= kPlausibleJointDeg))
+        throw sim::RecordingError(
+            rec.path + ":" + std::to_string(line_of_row(rec.path, trial.first_line, r)) +
+            ": column " + model::kJointNames[j] + ": " + shortest(trial.joints[r][j]) +
+            " degrees is not a joint flexion (plausible: -" + std::to_string(kPlausibleJointDeg) +
+            " to " + std::to_string(kPlausibleJointDeg) + ")");
 }
 
 }  // namespace
@@ -53,6 +89,7 @@ std::vector<TrialData> load_trials(const std::string& path, const LabelOptions& 
   std::vector<TrialData> out;
   for (const sim::Recording& rec : sim::read_recordings(path)) {
     for (const sim::Trial& trial : rec.trials) {
+      check_plausible(rec, trial);
       std::string label = labels.source == LabelSource::file
                               ? label_from_file(rec.path, rec.subject)
                               : trial.motion;

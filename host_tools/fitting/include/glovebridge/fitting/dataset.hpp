@@ -42,8 +42,12 @@ struct LabelOptions {
 // Throws std::invalid_argument naming the bad entry.
 std::map<std::string, std::string> parse_motion_map(const std::string& text);
 
+// Every joint angle read must lie within +-kPlausibleJointDeg degrees.
+inline constexpr int kPlausibleJointDeg = 180;
+
 // Reads a joint CSV file, or every *.csv below a folder (sorted by path).
-// Throws std::runtime_error naming file, line and column on bad input.
+// Throws std::runtime_error naming file, line and column on bad input,
+// including a joint angle outside +-kPlausibleJointDeg.
 std::vector<TrialData> load_trials(const std::string& path, const LabelOptions& labels);
 
 // The data README's sensor model: S = mcp + pip per finger, thumb mcp + ip.
