@@ -2,6 +2,8 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(glovebridge_fitting STATIC
+  src/bvh_flexion.cpp
+  src/bvh_parse.cpp
   src/calibration.cpp
   src/dataset.cpp
   src/fit.cpp

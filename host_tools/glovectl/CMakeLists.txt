@@ -10,9 +10,11 @@ set(GLOVECTL_SOURCES
   cmd_fit.cpp
   cmd_eval.cpp
   cmd_calibrate.cpp
-  cmd_response.cpp)
+  cmd_convert.cpp
+  cmd_response.cpp
+  recording_writer.cpp)
 set(GLOVECTL_LIBRARIES glovebridge_fitting glovebridge_evaluation glovebridge_model glovebridge_files
-                       CLI11::CLI11)
+                       glovebridge_hal_common CLI11::CLI11)
 
 # Other parts append their cmd_<name>.cpp to GLOVECTL_SOURCES (and libraries to
 # GLOVECTL_LIBRARIES) in a .cmake file they own.

@@ -18,8 +18,9 @@ namespace {
 struct EvalArgs {
   FitCli fit;  // how each fold's model is fitted when cross-validating
   std::string model;
-  std::string train;     // `linear` without cross-validation: the data its map is fitted on
-  std::string fit_data;  // cross-lab: every model fitted on this folder, tested on --data
+  std::string train;  // `linear` without cross-validation: the data its map is fitted on
+  // Cross-source: every model fitted on these sources together, tested on --data.
+  std::vector<std::string> fit_data;
   std::string method = "default";
   std::string cross_validate;
   int calibration_trial = 0;
@@ -66,13 +67,23 @@ void run(const EvalArgs& a) {
 
   evaluation::Json report;
   if (!a.fit_data.empty()) {
-    // Cross-lab: fitted on one folder exactly as `glovectl fit` would with the
-    // same options, scored on another.
-    const auto train = fitting::load_trials(a.fit_data, a.fit.labels());
-    if (train.empty()) throw std::invalid_argument(a.fit_data + ": no trials (after --motions)");
+    // Cross-source: fitted on other sources (their trials together) exactly
+    // as `glovectl fit` would with the same options, scored on this one.
+    std::vector<fitting::TrialData> train;
+    std::string sources;
+    for (const std::string& source : a.fit_data) {
+      auto t = fitting::load_trials(source, a.fit.labels());
+      if (t.empty()) throw std::invalid_argument(source + ": no trials (after --motions)");
+      train.insert(train.end(), std::make_move_iterator(t.begin()),
+                   std::make_move_iterator(t.end()));
+      sources += (sources.empty() ? "" : " + ") + source;
+    }
     report = evaluation::metrics_json(evaluation::run_method(train, trials, nullptr, run));
-    report["protocol"] = "fitted on " + a.fit_data;
-    report["fit_data"] = a.fit_data;
+    report["protocol"] = "fitted on " + sources;
+    if (a.fit_data.size() == 1)
+      report["fit_data"] = a.fit_data.front();
+    else
+      report["fit_data"] = a.fit_data;
   } else if (!a.cross_validate.empty()) {
     if (!a.model.empty()) run.fit.calibration = model::read_model_file(a.model).calibration;
     if (a.cross_validate == "trial") {
@@ -170,8 +181,9 @@ void add_eval_command(CLI::App& app) {
       "linear without --cross-validate: fit its map on this data (default: the test data, "
       "reported as in-sample)");
   cmd->add_option("--fit-data", args->fit_data,
-                  "cross-lab: fit the method's model on this joint CSV file or folder (as "
-                  "`glovectl fit` with the same options would) and score it on --data");
+                  "cross-source: fit the method's model on this joint CSV or BVH file or "
+                  "folder (as `glovectl fit` with the same options would) and score it on "
+                  "--data; repeatable: fitted on every source given together");
   cmd->add_option("--user-range", args->eval.user_range_seconds,
                   "a user range calibration: each person's first trial, its first this many "
                   "seconds of sensor readings (never its joints), sets a gain and offset per "

@@ -12,6 +12,7 @@ void add_fit_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_response_command(CLI::App& app);
+void add_convert_command(CLI::App& app);  // one recording (CSV, BVH) as joint CSV
 
 // Exit codes shared by the subcommands (CLI11's own codes mean a usage error).
 inline constexpr int kExitOk = 0;

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   g::add_eval_command(app);
   g::add_calibrate_command(app);
   g::add_response_command(app);
+  g::add_convert_command(app);
   g::add_capture_command(app);
   g::add_calibrate_live_command(app);
   g::add_hid_command(app);

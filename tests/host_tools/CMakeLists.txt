@@ -1,4 +1,6 @@
 add_executable(host_tools_tests
+  test_bvh.cpp
+  ${PROJECT_SOURCE_DIR}/host_tools/glovectl/recording_writer.cpp
   test_least_squares.cpp
   test_resample.cpp
   test_fit.cpp
@@ -10,9 +12,11 @@ add_executable(host_tools_tests
   test_sensor_recording.cpp
   test_user_range.cpp)
 target_link_libraries(host_tools_tests PRIVATE glovebridge_fitting glovebridge_evaluation
-                      glovebridge_model GTest::gtest_main)
+                      glovebridge_model glovebridge_hal_common GTest::gtest_main)
+target_include_directories(host_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/host_tools/glovectl)
 target_compile_definitions(host_tools_tests PRIVATE GLOVECTL_PATH="$<TARGET_FILE:glovectl>"
-  GLOVEBRIDGE_DATA_DIR="${GLOVEBRIDGE_SHARED_DIR}/data/west-hogan-r2g")
+  GLOVEBRIDGE_DATA_DIR="${GLOVEBRIDGE_SHARED_DIR}/data/west-hogan-r2g"
+  GLOVEBRIDGE_SHARED_DATA="${GLOVEBRIDGE_SHARED_DIR}/data")
 add_dependencies(host_tools_tests glovectl)
 gtest_discover_tests(host_tools_tests DISCOVERY_TIMEOUT 60)
 

@@ -104,6 +104,33 @@ TEST(GlovectlCli, CrossLabFitsOnOneFolderAndScoresAnother) {
   EXPECT_NE(bad.output.find("--user-range needs"), std::string::npos) << bad.output;
 }
 
+TEST(GlovectlCli, LeaveOneSourceOutFitsOnTheOthersTogether) {
+  // Two sources given apart score as the one folder holding both: --fit-data
+  // repeated fits on every source's trials together.
+  TempDir a("clisrca"), b("clisrcb"), both("clisrcab"), test("clisrct");
+  for (int s = 1; s <= 2; ++s) {
+    const std::string name = "S" + std::to_string(s) + "_a.csv";
+    testing::write_recording((s == 1 ? a : b).file(name), testing::two_motions(), 2, 80, 1.0,
+                             static_cast<unsigned>(s));
+    testing::write_recording(both.file(name), testing::two_motions(), 2, 80, 1.0,
+                             static_cast<unsigned>(s));
+  }
+  testing::write_recording(test.file("S9_a.csv"), testing::two_motions(), 2, 80, 1.0, 9u);
+  for (const char* method : {"linear", "paper", "default"}) {
+    const std::string tail = " --data " + test.str() + " --method " + method + " --json";
+    const auto apart =
+        run_command(kGlovectl + " eval --fit-data " + a.str() + " --fit-data " + b.str() + tail);
+    const auto together = run_command(kGlovectl + " eval --fit-data " + both.str() + tail);
+    ASSERT_EQ(apart.exit_code, 0) << apart.output;
+    ASSERT_EQ(together.exit_code, 0) << together.output;
+    auto j = nlohmann::json::parse(apart.output), k = nlohmann::json::parse(together.output);
+    EXPECT_EQ(j["protocol"], "fitted on " + a.str() + " + " + b.str());
+    EXPECT_EQ(j["fit_data"].size(), 2u);
+    for (const char* key : {"overall_rms_deg", "rms14_deg", "joint_rms_deg"})
+      EXPECT_EQ(j[key], k[key]) << method << " " << key;
+  }
+}
+
 TEST(GlovectlCli, BadDataIsRefusedWithItsPlace) {
   TempDir dir("clibad");
   testing::write_recording(dir.file("S1_a.csv"), testing::two_motions(), 1, 10, 1.0);

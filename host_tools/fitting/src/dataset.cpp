@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "glovebridge/fitting/bvh.hpp"
 #include "glovebridge/sim/joint_csv.hpp"
 #include "glovebridge/sim/sensor_model.hpp"
 
@@ -61,6 +62,29 @@ void check_plausible(const sim::Recording& rec, const sim::Trial& trial) {
             " to " + std::to_string(kPlausibleJointDeg) + ")");
 }
 
+bool is_bvh(const std::filesystem::path& p) { return p.extension() == ".bvh"; }
+
+// Joint CSV files (sim/recording) and BVH files (bvh_flexion.cpp): one file,
+// or a folder's *.csv then its *.bvh, each in name order.
+std::vector<sim::Recording> read_any(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(path, ec))
+    return is_bvh(path) ? std::vector{read_bvh_recording(path)} : sim::read_recordings(path);
+  std::vector<std::string> bvh;
+  bool csv = false;
+  for (const auto& e : fs::directory_iterator(path)) {
+    if (!e.is_regular_file()) continue;
+    if (is_bvh(e.path())) bvh.push_back(e.path().string());
+    csv = csv || e.path().extension() == ".csv";
+  }
+  std::sort(bvh.begin(), bvh.end());
+  std::vector<sim::Recording> out;
+  if (csv || bvh.empty()) out = sim::read_recordings(path);  // its error names the folder
+  for (const auto& f : bvh) out.push_back(read_bvh_recording(f));
+  return out;
+}
+
 }  // namespace
 
 std::map<std::string, std::string> parse_motion_map(const std::string& text) {
@@ -87,7 +111,7 @@ std::map<std::string, std::string> parse_motion_map(const std::string& text) {
 
 std::vector<TrialData> load_trials(const std::string& path, const LabelOptions& labels) {
   std::vector<TrialData> out;
-  for (const sim::Recording& rec : sim::read_recordings(path)) {
+  for (const sim::Recording& rec : read_any(path)) {
     for (const sim::Trial& trial : rec.trials) {
       check_plausible(rec, trial);
       std::string label = labels.source == LabelSource::file

@@ -45,7 +45,8 @@ std::map<std::string, std::string> parse_motion_map(const std::string& text);
 // Every joint angle read must lie within +-kPlausibleJointDeg degrees.
 inline constexpr int kPlausibleJointDeg = 180;
 
-// Reads a joint CSV file, or every *.csv below a folder (sorted by path).
+// Reads a joint CSV or hand BVH file (bvh.hpp), or every *.csv and *.bvh in a
+// folder (sorted by path).
 // Throws std::runtime_error naming file, line and column on bad input,
 // including a joint angle outside +-kPlausibleJointDeg.
 std::vector<TrialData> load_trials(const std::string& path, const LabelOptions& labels);
