@@ -14,6 +14,7 @@ add_library(glovebridge_model STATIC
   src/compile.cpp
   src/default_model.cpp
   src/model_file.cpp
+  src/eq4.cpp
   src/eq4_fit.cpp
   src/gesture_config.cpp
   src/method_override.cpp

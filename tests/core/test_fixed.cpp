@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "glovebridge/core/fixed.hpp"
 #include "glovebridge/core/int_math.hpp"
@@ -39,6 +40,74 @@ TEST(Fixed, MultiplyMatchesRealArithmetic) {
       ASSERT_NEAR(got, exact, std::ldexp(1.0, -17) + 1e-12);
     }
   }
+}
+
+// from_double replaced three conversions: compile.cpp's round(ldexp(v, F))
+// with its "does not fit" refusal, and the gesture and pose paths'
+// lround(v * 65536.0). Every value those callers could convert gets the same
+// raw value; what does not fit is refused, never clipped.
+TEST(Fixed, FromDoubleMatchesTheConversionsItReplaced) {
+  std::mt19937_64 rng(25);
+  std::uniform_real_distribution<double> wide(-40000.0, 40000.0);
+  std::uniform_int_distribution<std::int64_t> raw(INT32_MIN, INT32_MAX);
+  const auto old_compile = [](double v, int frac, std::int64_t& out) {
+    const double scaled = std::round(std::ldexp(v, frac));
+    if (scaled > 2147483647.0 || scaled < -2147483648.0) return false;
+    out = static_cast<std::int64_t>(scaled);
+    return true;
+  };
+  std::vector<double> vs = {0.0,
+                            -0.0,
+                            0.5 / 65536,
+                            -0.5 / 65536,
+                            1.5 / 65536,
+                            -1.5 / 65536,
+                            0.49999999999999994 / 65536,
+                            32767.99999,
+                            -32768.0,
+                            32768.0,
+                            -32768.00000762939,
+                            30000.0,
+                            -30000.0};
+  for (int i = 0; i < 200000; ++i) vs.push_back(wide(rng));
+  // Exact halves and their neighbours, where rounding rules differ.
+  for (int i = 0; i < 20000; ++i) {
+    const double h = (static_cast<double>(raw(rng)) + 0.5) / 65536.0;
+    vs.insert(vs.end(), {h, std::nextafter(h, 0.0), std::nextafter(h, 1e9)});
+  }
+  for (const double v : vs) {
+    Q16 q = Q16::from_raw(12345);
+    std::int64_t want = 0;
+    const bool fits = old_compile(v, 16, want);
+    ASSERT_EQ(from_double(v, q), fits) << v;
+    if (fits) {
+      ASSERT_EQ(q.raw, want) << v;
+      if (std::fabs(v) <= 30000) {
+        ASSERT_EQ(q.raw, std::lround(v * 65536.0)) << v;
+      }
+    } else {
+      ASSERT_EQ(q.raw, 12345) << "a refusal leaves the value untouched: " << v;
+    }
+  }
+  for (const double v :
+       {1.0, -2.0, 1.9999999990686774, 2.0 - 0.5 / (1 << 30), -2.0000000004656613}) {
+    Fixed<30> f;
+    std::int64_t want = 0;
+    const bool fits = old_compile(v, 30, want);
+    ASSERT_EQ(from_double(v, f), fits) << v;
+    if (fits) {
+      EXPECT_EQ(f.raw, want) << v;
+    }
+  }
+  Q16 q;
+  EXPECT_FALSE(from_double(std::nan(""), q));
+  EXPECT_FALSE(from_double(INFINITY, q));
+  EXPECT_FALSE(from_double(-INFINITY, q));
+  EXPECT_FALSE(from_double(1e308, q));
+  static_assert([] {
+    Q16 c;
+    return from_double(1.5, c) && c.raw == 3 << 15;
+  }());  // constexpr: usable where the core's constants are built
 }
 
 TEST(IntMath, IsqrtIsTheFloorRootEverywhere) {

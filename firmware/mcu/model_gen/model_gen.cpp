@@ -13,6 +13,7 @@
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/model/compile.hpp"
 #include "glovebridge/model/default_model.hpp"
+#include "glovebridge/model/eq4.hpp"
 #include "glovebridge/model/model_file.hpp"
 #include "mcu_capacity.hpp"
 
@@ -57,7 +58,7 @@ core::Counts case_counts(int i, const core::Model& m) {
     for (int f = 0; f < core::kFingers; ++f) {
       int v = (i * 263 * (f + 1) + 811 * f) % 4096;
       if (i == 0) v = 0;
-      if (i == 1) v = 4095;
+      if (i == 1) v = core::kMaxCount;
       if (i == 2 && f == 2) v = 5000;
       c[f] = static_cast<std::uint16_t>(v);
     }
@@ -69,13 +70,14 @@ core::Counts case_counts(int i, const core::Model& m) {
   const int n = mo.point_count;
   const int a = (k % per_motion) * (n - 1) / per_motion;
   const int b = a + 1 < n ? a + 1 : a;
+  model::Calibration cal;  // the compiled calibration, exact in double
+  for (int f = 0; f < core::kFingers; ++f) {
+    cal.gain[f] = core::to_double(m.calibration.gain[f]);
+    cal.offset[f] = core::to_double(m.calibration.offset[f]);
+  }
   for (int f = 0; f < core::kFingers; ++f) {
     const double s = 0.6 * core::to_double(mo.point[a][f]) + 0.4 * core::to_double(mo.point[b][f]);
-    const double gain = m.calibration.gain[f].raw / 16777216.0;
-    const double offset = core::to_double(m.calibration.offset[f]);
-    double v = gain != 0 ? (s - offset) / gain : 0;
-    v = v < 0 ? 0 : (v > 4095 ? 4095 : v);
-    c[f] = static_cast<std::uint16_t>(v + 0.5);
+    c[f] = model::eq4_count(cal, f, s);
   }
   return c;
 }

@@ -10,30 +10,27 @@
 namespace glovebridge::model {
 namespace {
 
-// Converts a double to a raw Q value with `frac` fraction bits, or reports
-// why it cannot be represented.
+// Converts a double to a Q value with F fraction bits (core::from_double), or
+// reports why it cannot be represented.
 struct Quantiser {
   std::vector<std::string>& errors;
 
-  std::int32_t q(double v, int frac, double limit, const std::string& what) {
+  template <int F>
+  core::Fixed<F> q(double v, double limit, const std::string& what) {
     if (!std::isfinite(v)) {
       errors.push_back(what + ": not a finite number");
-      return 0;
+      return {};
     }
     if (std::fabs(v) > limit) {
       errors.push_back(what + ": " + std::to_string(v) + " is outside +-" + std::to_string(limit));
-      return 0;
+      return {};
     }
-    const double scaled = std::round(std::ldexp(v, frac));
-    if (scaled > 2147483647.0 || scaled < -2147483648.0) {
+    core::Fixed<F> out;
+    if (!core::from_double(v, out))
       errors.push_back(what + ": does not fit its fixed-point format");
-      return 0;
-    }
-    return static_cast<std::int32_t>(scaled);
+    return out;
   }
-  core::Q16 q16(double v, double limit, const std::string& what) {
-    return core::Q16::from_raw(q(v, 16, limit, what));
-  }
+  core::Q16 q16(double v, double limit, const std::string& what) { return q<16>(v, limit, what); }
 };
 
 // Motion p blends `map` (with `square`): the same map as an earlier motion's
@@ -86,8 +83,7 @@ CompileResult compile(const ModelSpec& spec) {
   const double lim = core::kSensorLimitDeg;
   for (int f = 0; f < kFingers; ++f) {
     const std::string fn = kFingerNames[f];
-    m.calibration.gain[f] =
-        core::Q24::from_raw(qz.q(spec.calibration.gain[f], 24, 127.0, "calibration gain " + fn));
+    m.calibration.gain[f] = qz.q<24>(spec.calibration.gain[f], 127.0, "calibration gain " + fn);
     m.calibration.offset[f] =
         qz.q16(spec.calibration.offset[f], 4096.0, "calibration offset " + fn);
     m.dip_ratio[f] = qz.q16(spec.dip.ratio[f], 100.0, "dip ratio " + fn);
@@ -114,8 +110,8 @@ CompileResult compile(const ModelSpec& spec) {
             "motion " + src.name + " cubic " + kFingerNames[f] + " slot " + std::to_string(j);
         // a[k] = c[k] * 256^k: the cubic in x = S / 256 (core/model.hpp).
         for (int k = 0; k < 4; ++k)
-          dst.cubic[f][j].a[k] = core::Q12::from_raw(
-              qz.q(std::ldexp(c.c[k], 8 * k), 12, 500000.0, what + " c" + std::to_string(k)));
+          dst.cubic[f][j].a[k] =
+              qz.q<12>(std::ldexp(c.c[k], 8 * k), 500000.0, what + " c" + std::to_string(k));
         dst.cubic[f][j].s_min = qz.q16(std::fmax(c.s_min, -lim), lim, what + " s_min");
         dst.cubic[f][j].s_max = qz.q16(std::fmin(c.s_max, lim), lim, what + " s_max");
       }
@@ -154,7 +150,7 @@ CompileResult compile(const ModelSpec& spec) {
       res.errors.push_back("mix sigma " + std::to_string(spec.mix.sigma_deg) +
                            " is outside 0.01..512 degrees");
     m.mix.sigma = qz.q16(spec.mix.sigma_deg, 512.0, "mix sigma");
-    m.mix.stay = core::Fixed<30>::from_raw(qz.q(spec.mix.stay, 30, 1.0, "mix stay"));
+    m.mix.stay = qz.q<30>(spec.mix.stay, 1.0, "mix stay");
     if (spec.mix.reset > 0) {
       const OpenHand open = open_hand(spec.motions);
       for (int f = 0; f < kFingers; ++f)
@@ -188,10 +184,9 @@ CompileResult compile(const ModelSpec& spec) {
     m.smooth.rate_hz =
         static_cast<std::uint16_t>(std::lround(std::fmin(std::fmax(sm.rate_hz, 1), 10000)));
     m.smooth.min_cutoff_hz = qz.q16(sm.min_cutoff_hz, 10000.0, "smoothing min cut-off");
-    m.smooth.beta = core::Q24::from_raw(qz.q(sm.beta, 24, 100.0, "smoothing beta"));
+    m.smooth.beta = qz.q<24>(sm.beta, 100.0, "smoothing beta");
     const double w = 2 * M_PI * sm.d_cutoff_hz;
-    m.smooth.d_alpha =
-        core::Fixed<30>::from_raw(qz.q(w / (w + sm.rate_hz), 30, 1.0, "smoothing d cut-off"));
+    m.smooth.d_alpha = qz.q<30>(w / (w + sm.rate_hz), 1.0, "smoothing d cut-off");
   }
   return res;
 }

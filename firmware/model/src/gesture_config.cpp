@@ -3,24 +3,30 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "glovebridge/core/estimator.hpp"
+#include "glovebridge/model/eq4.hpp"
 
 namespace glovebridge::model {
 namespace {
 
+// validate_gestures() holds the file's values to curls 0..1 and angles within
+// +-180 degrees, and the estimator's angles are Q16 already: a value Q16 cannot
+// hold is a caller that skipped the validation, refused rather than clipped.
 core::Q16 q16(double v) {
-  return core::Q16::from_raw(
-      static_cast<std::int32_t>(std::lround(std::clamp(v, -30000.0, 30000.0) * 65536.0)));
+  core::Q16 q;
+  if (!core::from_double(v, q))
+    throw std::invalid_argument("gesture value " + std::to_string(v) +
+                                " is outside Q16 (the spec skipped validate_gestures())");
+  return q;
 }
 
 // Raw counts that eq. 4 turns into S (the inverse of the calibration).
 core::Counts counts_for(const Calibration& cal, const std::array<double, kFingers>& s) {
   core::Counts c{};
-  for (int f = 0; f < kFingers; ++f) {
-    const double raw = (s[f] - cal.offset[f]) / cal.gain[f];
-    c[f] = static_cast<std::uint16_t>(std::lround(std::clamp(raw, 0.0, double(core::kMaxCount))));
-  }
+  for (int f = 0; f < kFingers; ++f) c[f] = eq4_count(cal, f, s[f]);
   return c;
 }
 

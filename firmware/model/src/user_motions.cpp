@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "glovebridge/model/eq4.hpp"
+
 namespace glovebridge::model {
 namespace {
 
@@ -37,8 +39,7 @@ SensorRow sensors_from_counts(const Calibration& cal,
                               const std::array<std::uint16_t, kFingers>& counts) {
   SensorRow s{};
   for (std::size_t f = 0; f < s.size(); ++f) {
-    const double count = std::min<double>(counts[f], 4095.0);
-    s[f] = cal.gain[f] * count + cal.offset[f];
+    s[f] = eq4_sensor(cal, static_cast<int>(f), counts[f]);
   }
   return s;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "glovebridge/model/eq4.hpp"
+
 namespace glovebridge::reference {
 namespace {
 
@@ -45,8 +47,7 @@ void couple_distal(const model::ModelSpec& spec, Angles& a) {
 Sensors normalise(const model::Calibration& cal, const Counts& counts) {
   Sensors s{};
   for (int f = 0; f < model::kFingers; ++f) {
-    const double c = std::min<double>(counts[f], 4095);
-    s[f] = std::clamp(cal.gain[f] * c + cal.offset[f], -kSensorLimit, kSensorLimit);
+    s[f] = model::eq4_sensor(cal, f, counts[f]);
   }
   return s;
 }

@@ -25,10 +25,12 @@ void store_gestures(const core::Gestures& g, Pose& pose) {
 void derive_gestures(const core::GestureConfig& cfg, core::GestureState& state, Pose& pose) {
   core::JointAngles a{};
   for (int j = 0; j < kJoints; ++j) {
+    // A pose's angle is a frame's data, not a setting to refuse: one Q16 cannot
+    // hold (NaN, or beyond +-30000 degrees, no glove's) counts as the nearest
+    // that it can, so the frame still yields its gestures.
     const double d = pose.angle_deg[static_cast<std::size_t>(j)];
     const double c = std::isnan(d) ? 0.0 : std::fmax(-30000.0, std::fmin(30000.0, d));
-    a[static_cast<std::size_t>(j)] =
-        core::Q16::from_raw(static_cast<std::int32_t>(std::lround(c * 65536.0)));
+    core::from_double(c, a[static_cast<std::size_t>(j)]);  // always holds: |c| <= 30000
   }
   core::Gestures g;
   core::detect_gestures(cfg, a, state, g);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "glovebridge/model/eq4.hpp"
+
 namespace glovebridge::sim {
 
 SensorVector sensors_from_joints(const JointVector& j) {
@@ -16,11 +18,7 @@ SensorVector sensors_from_joints(const JointVector& j) {
 
 CountVector counts_from_sensors(const model::Calibration& cal, const SensorVector& s) {
   CountVector c{};
-  for (int f = 0; f < model::kFingers; ++f) {
-    double raw = cal.gain[f] != 0.0 ? (s[f] - cal.offset[f]) / cal.gain[f] : 0.0;
-    raw = std::clamp(std::round(raw), 0.0, 4095.0);
-    c[f] = static_cast<std::uint16_t>(raw);
-  }
+  for (int f = 0; f < model::kFingers; ++f) c[f] = model::eq4_count(cal, f, s[f]);
   return c;
 }
 

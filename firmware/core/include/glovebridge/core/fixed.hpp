@@ -1,9 +1,10 @@
 #pragma once
 // Signed 32-bit fixed point with the number of fraction bits in the type
 // (Fixed<16> is Q15.16). Products go through a 64-bit intermediate, results are
-// rounded to nearest and saturated to the 32-bit range: nothing wraps. There is
-// no conversion to or from floating point here; compile.hpp does that once, at
-// the boundary, for the model.
+// rounded to nearest and saturated to the 32-bit range: nothing wraps. The step
+// never touches floating point; to_double and from_double below are the one
+// boundary for the layers above (compile.hpp for the model, the gestures of a
+// pose).
 #include <cstdint>
 
 namespace glovebridge::core {
@@ -42,6 +43,25 @@ struct Fixed {
 template <int F>
 constexpr double to_double(Fixed<F> v) {
   return v.raw / static_cast<double>(std::int64_t{1} << F);
+}
+
+// The nearest Fixed<F> to v (halves away from zero, as std::round), into
+// `out`; false, and `out` untouched, when v is not a number or lies outside the
+// format (v * 2^F beyond the 32-bit range). The one spelling of
+// `lround(v * 65536.0)` for every layer: a caller refuses or decides, it never
+// clips silently. No <cmath>: the core's headers stay freestanding.
+template <int F>
+constexpr bool from_double(double v, Fixed<F>& out) {
+  const double scaled = v * static_cast<double>(std::int64_t{1} << F);  // exact: a power of 2
+  // NaN fails both comparisons; the bounds are the halves that still round in.
+  if (!(scaled > -2147483648.5 && scaled < 2147483647.5)) return false;
+  std::int64_t r = static_cast<std::int64_t>(scaled);  // toward zero; exact below 2^52
+  const double rest = scaled - static_cast<double>(r);
+  if (rest >= 0.5) ++r;
+  if (rest <= -0.5) --r;
+  if (r > kRawMax || r < kRawMin) return false;
+  out = Fixed<F>::from_raw(static_cast<std::int32_t>(r));
+  return true;
 }
 
 template <int F>

@@ -17,8 +17,8 @@ namespace glovebridge::model {
 
 using SensorRow = std::array<double, kFingers>;  // S per finger, degrees
 
-// Eq. 4 as the core computes it, in double: S = gain x count + offset, counts
-// above the 12-bit range held at 4095 (the core's limit).
+// Eq. 4 as the core computes it, in double (eq4_sensor): counts above the
+// 12-bit range held at kMaxCount, S saturated at the sensor limit.
 SensorRow sensors_from_counts(const Calibration& cal,
                               const std::array<std::uint16_t, kFingers>& counts);
 
