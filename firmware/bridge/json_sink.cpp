@@ -8,6 +8,7 @@
 #include <string>
 
 #include "glovebridge/hal/number_text.hpp"
+#include "glovebridge/hal/pose_curl.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
 namespace glovebridge::bridge {
@@ -113,8 +114,7 @@ char* write_pose_json(char* out, const hal::Pose& p, const std::vector<std::stri
   out = put(out, "},\"curl\":{");
   for (int f = 0; f < model::kFingers; ++f) {
     out = put_key(out, keys.finger[f]);
-    const auto c = [&](int k) { return static_cast<double>(p.joint_curl[3 * f + k]); };
-    out = hal::write_fixed(out, (c(0) + c(1) + c(2)) / 3, 4);
+    out = hal::write_fixed(out, hal::finger_curl<double>(p, f), 4);
   }
   out = put(out, "},\"fingers\":{");
   for (int f = 0; f < model::kFingers; ++f) {

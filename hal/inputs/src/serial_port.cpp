@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "glovebridge/hal/raw_tty.hpp"
 #include "glovebridge/hal/serial_speed.hpp"
 
 namespace glovebridge::hal::inputs {
@@ -22,22 +23,8 @@ int open_serial(const std::string& path, int baud, std::string& why) {
     why = path + ": " + std::strerror(errno);
     return -1;
   }
-  termios tio{};
-  if (tcgetattr(fd, &tio) != 0) {
-    why = path + ": not a terminal (" + std::strerror(errno) + ")";
-    ::close(fd);
-    return -1;
-  }
-  cfmakeraw(&tio);
-  tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS | CSIZE);
-  tio.c_cflag |= CS8 | CLOCAL | CREAD;
-  tio.c_iflag &= ~static_cast<tcflag_t>(IXON | IXOFF | IXANY);
-  tio.c_cc[VMIN] = 0;
-  tio.c_cc[VTIME] = 0;
-  cfsetispeed(&tio, speed);
-  cfsetospeed(&tio, speed);
-  if (tcsetattr(fd, TCSANOW, &tio) != 0) {
-    why = path + ": tcsetattr: " + std::strerror(errno);
+  if (std::string failed = make_raw_tty(fd, speed); !failed.empty()) {
+    why = path + ": " + failed;
     ::close(fd);
     return -1;
   }

@@ -12,27 +12,20 @@
 #include <stdexcept>
 
 #include "glovebridge/hal/number_text.hpp"
+#include "glovebridge/hal/raw_tty.hpp"
 #include "glovebridge/hal/serial_speed.hpp"
 
 namespace glovebridge::hal::outputs {
 namespace {
 
-// Raw 8N1: no echo, no line editing, no CR/LF translation. On a PTY the speed
-// is only nominal, but setting it keeps one code path (the factory has refused
-// any rate that is not standard).
-int make_raw(int fd, int baud) {
-  termios t{};
-  if (::tcgetattr(fd, &t) != 0) return errno;
-  ::cfmakeraw(&t);
-  // B0 would mean "hang up" on a real tty: a rate that is not standard (only
-  // reachable by building the options by hand, the factory refuses it) is 115200.
-  speed_t speed = termios_speed(baud);
-  if (speed == B0) speed = B115200;
-  ::cfsetispeed(&t, speed);
-  ::cfsetospeed(&t, speed);
-  t.c_cflag |= CLOCAL | CREAD;
-  if (::tcsetattr(fd, TCSANOW, &t) != 0) return errno;
-  return 0;
+// Raw 8N1 (hal/raw_tty.hpp). On a PTY the speed is only nominal, but setting
+// it keeps one code path (the factory has refused any rate that is not
+// standard); a rate that is not (only reachable by building the options by
+// hand) is 115200. What fails is not reported: a port that stays cooked still
+// carries the lines.
+void make_raw(int fd, int baud) {
+  const speed_t speed = termios_speed(baud);
+  make_raw_tty(fd, speed == B0 ? B115200 : speed);
 }
 
 }  // namespace

@@ -62,8 +62,7 @@ void print_json(const Pose& p) {
   }
   std::printf("],\"curl\":[");
   for (int f = 0; f < 5; ++f)
-    std::printf("%s%.6f", f ? "," : "",
-                static_cast<double>(glovebridge::hal::outputs::finger_curl(p, f)));
+    std::printf("%s%.6f", f ? "," : "", static_cast<double>(glovebridge::hal::finger_curl(p, f)));
   std::printf("],\"gesture\":%d,\"fingers_open\":%u,\"fingers_closed\":%u,\"buttons\":%u}\n",
               p.gesture, p.fingers_open, p.fingers_closed, p.buttons);
   std::fflush(stdout);

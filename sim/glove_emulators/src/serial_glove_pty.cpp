@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/raw_tty.hpp"
 
 namespace glovebridge::sim {
 namespace {
@@ -71,10 +72,7 @@ void SerialGlovePty::open_pty() {
     sys_fail(std::string("open ") + name);
   }
   // Raw from the start: no echo, no CR/LF mapping, no XON/XOFF eating bytes.
-  termios t{};
-  ::tcgetattr(s, &t);
-  ::cfmakeraw(&t);
-  ::tcsetattr(s, TCSANOW, &t);
+  hal::make_raw_tty(s);
   master_ = m;
   slave_keep_ = s;
   slave_ = name;
