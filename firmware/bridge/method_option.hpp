@@ -14,14 +14,20 @@
 
 namespace glovebridge::bridge {
 
+// The bridge runs every method but equal-split (an evaluation yardstick with no
+// fitted numbers, nothing to wear).
+inline bool bridge_runs(model::MethodOverride m) { return m != model::MethodOverride::equal_split; }
+
 inline std::vector<std::string> method_names() {
-  return {"default", "paper", "paper-points", "baseline"};
+  std::vector<std::string> names;
+  for (const auto m : model::method_overrides())
+    if (bridge_runs(m)) names.emplace_back(model::method_override_name(m));
+  return names;
 }
 
 inline void apply_method(const std::string& name, model::ModelSpec& spec) {
   const auto m = model::parse_method_override(name);
-  if (!m || *m == model::MethodOverride::equal_split)
-    throw std::invalid_argument("unknown method '" + name + "'");
+  if (!m || !bridge_runs(*m)) throw std::invalid_argument("unknown method '" + name + "'");
   spec = model::apply_method_override(*m, std::move(spec));
 }
 

@@ -7,6 +7,9 @@
 
 #include <cstdint>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "glovebridge/core/estimator.hpp"
 #include "glovebridge/evaluation/methods.hpp"
@@ -24,6 +27,22 @@ model::ModelSpec fitted_dip_model() {
     spec.dip.offset[static_cast<std::size_t>(f)] = 1.5 - 0.5 * f;
   }
   return spec;
+}
+
+// The bridge's --method list is model::method_overrides() less equal-split, no
+// longer a list of its own: the same four names in the same order as before.
+TEST(MethodOverride, TheBridgeOffersTheModelsMethodsButEqualSplit) {
+  EXPECT_EQ(bridge::method_names(),
+            (std::vector<std::string>{"default", "paper", "paper-points", "baseline"}));
+  for (const auto m : model::method_overrides())
+    EXPECT_EQ(model::parse_method_override(model::method_override_name(m)), m);
+  model::ModelSpec spec = model::default_model();
+  try {
+    bridge::apply_method("equal-split", spec);
+    FAIL() << "equal-split ran on the bridge";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown method 'equal-split'");
+  }
 }
 
 TEST(MethodOverride, BridgeAndEvalRunTheSameMathsForEveryMethod) {

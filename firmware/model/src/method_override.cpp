@@ -27,6 +27,12 @@ const char* method_override_name(MethodOverride m) {
   return "?";
 }
 
+std::vector<MethodOverride> method_overrides() {
+  std::vector<MethodOverride> all;
+  for (const auto& n : kNames) all.push_back(n.method);
+  return all;
+}
+
 ModelSpec apply_method_override(MethodOverride m, ModelSpec spec) {
   switch (m) {
     case MethodOverride::as_file:

@@ -4,6 +4,7 @@
 // both run the same maths on the same model file (tests/bridge/test_method_override.cpp).
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "glovebridge/model/model_spec.hpp"
 
@@ -20,6 +21,8 @@ enum class MethodOverride {
 // "default", "paper", "paper-points", "baseline", "equal-split"; nullopt otherwise.
 std::optional<MethodOverride> parse_method_override(std::string_view name);
 const char* method_override_name(MethodOverride m);
+// Every method in the order above: the one list a tool's --method offers from.
+std::vector<MethodOverride> method_overrides();
 
 // The model `m` runs, from the model as stored. `paper` means the paper's eq. 3
 // too: a fitted DIP coupling (`glovectl fit --dip fit`) is reset to 2/3, 0.
