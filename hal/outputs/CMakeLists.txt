@@ -5,6 +5,7 @@ pkg_check_modules(LIBUSBGX REQUIRED IMPORTED_TARGET libusbgx)
 
 add_library(glovebridge_hal_outputs STATIC
   src/hid_report.cpp
+  src/fd_writer.cpp
   src/report_port.cpp
   src/hid_sink.cpp
   src/usb_gadget.cpp

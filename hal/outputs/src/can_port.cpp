@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "glovebridge/hal/outputs/candump.hpp"
+#include "glovebridge/hal/outputs/fd_writer.hpp"
 
 namespace glovebridge::hal::outputs {
 
@@ -69,29 +70,18 @@ namespace {
 // socketpair, which gives the same EAGAIN when its queue is full.
 class FdCanPort : public CanPort {
  public:
-  FdCanPort(std::string name, int fd) : name_(std::move(name)), fd_(fd) {}
-  ~FdCanPort() override { close_fd(); }
-  int open() override { return fd_ >= 0 ? 0 : EBADF; }
+  FdCanPort(std::string name, int fd) : name_(std::move(name)), out_(fd) {}
+  int open() override { return out_.is_open() ? 0 : EBADF; }
   int send(const CanFrame& frame) override {
-    if (fd_ < 0) return ENODEV;
+    if (!out_.is_open()) return ENODEV;
     std::uint8_t buf[CANFD_MTU];
-    const std::size_t n = to_kernel_frame(frame, buf);
-    const ssize_t w = ::write(fd_, buf, n);
-    if (w == static_cast<ssize_t>(n)) return 0;
-    if (w >= 0) return EIO;
-    const int err = errno;
-    if (err == ENODEV || err == ENXIO || err == EBADF) close_fd();
-    return err;
+    return out_.write_whole(buf, to_kernel_frame(frame, buf));
   }
   std::string describe() const override { return name_; }
 
  protected:
-  void close_fd() {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
-  }
   std::string name_;
-  int fd_ = -1;
+  FdWriter out_;
 };
 
 class SocketCanPort final : public FdCanPort {
@@ -100,7 +90,7 @@ class SocketCanPort final : public FdCanPort {
       : FdCanPort("socketcan:" + iface, -1), iface_(std::move(iface)), fd_frames_(fd_frames) {}
 
   int open() override {
-    if (fd_ >= 0) return 0;
+    if (out_.is_open()) return 0;
     if (iface_.size() >= IFNAMSIZ) return ENAMETOOLONG;
     const int s = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
     if (s < 0) return errno;  // EAFNOSUPPORT: this kernel has no CAN
@@ -128,7 +118,7 @@ class SocketCanPort final : public FdCanPort {
     if (::bind(s, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
       return give_up(errno);
     }
-    fd_ = s;
+    out_.adopt(s);
     return 0;
   }
 
@@ -143,25 +133,22 @@ class CandumpLogPort final : public CanPort {
       : path_(std::move(path)), iface_(std::move(iface)), writer_(iface_), clock_(clock) {
     line_.resize(candump_room(iface_.size()) + 1);  // the longest line and its newline
   }
-  ~CandumpLogPort() override {
-    if (fd_ >= 0) ::close(fd_);
-  }
   int open() override {
-    if (fd_ >= 0) return 0;
-    fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NONBLOCK, 0644);
-    return fd_ < 0 ? errno : 0;
+    if (out_.is_open()) return 0;
+    const int fd =
+        ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NONBLOCK, 0644);
+    if (fd < 0) return errno;
+    out_.adopt(fd);
+    return 0;
   }
   int send(const CanFrame& frame) override {
-    if (fd_ < 0) {
+    if (!out_.is_open()) {
       if (const int rc = open(); rc != 0) return rc;
     }
     // One write per line with O_APPEND: concurrent readers never see half a line.
     char* end = writer_.write(line_.data(), clock_.now_us(), frame);
     *end++ = '\n';
-    const auto len = end - line_.data();
-    const ssize_t w = ::write(fd_, line_.data(), static_cast<std::size_t>(len));
-    if (w == len) return 0;
-    return w < 0 ? errno : EIO;
+    return out_.write_whole(line_.data(), static_cast<std::size_t>(end - line_.data()));
   }
   std::string describe() const override { return "candump log " + path_ + " (" + iface_ + ")"; }
 
@@ -170,7 +157,7 @@ class CandumpLogPort final : public CanPort {
   std::vector<char> line_;  // room for the longest line, allocated once
   CandumpLineWriter writer_;
   const Clock& clock_;
-  int fd_ = -1;
+  FdWriter out_;
 };
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "glovebridge/hal/outputs/fd_writer.hpp"
+
 namespace glovebridge::hal::outputs {
 namespace {
 
@@ -15,43 +17,33 @@ namespace {
 // write is one report, on a datagram socket one datagram.
 class FdPort : public ReportPort {
  public:
-  FdPort(std::string name, int fd) : name_(std::move(name)), fd_(fd) {}
-  ~FdPort() override { close_fd(); }
+  FdPort(std::string name, int fd) : name_(std::move(name)), out_(fd) {}
 
   int write_report(std::span<const std::uint8_t> report) override {
-    if (fd_ < 0) {
+    if (!out_.is_open()) {
       const int rc = open();
       if (rc != 0) return rc;
     }
-    const ssize_t n = ::write(fd_, report.data(), report.size());
-    if (n == static_cast<ssize_t>(report.size())) return 0;
-    if (n >= 0) return EIO;  // a short write would split a report: treat as an error
-    const int err = errno;
-    if (err == ENODEV || err == EBADF || err == ENXIO || err == ECONNREFUSED || err == ENOTCONN) {
-      close_fd();  // the node or the reader went away: reopen on the next try
-    }
-    return err;
+    return out_.write_whole(report.data(), report.size());
   }
-  int open() override { return fd_ >= 0 ? 0 : EBADF; }
+  int open() override { return out_.is_open() ? 0 : EBADF; }
   std::string describe() const override { return name_; }
 
  protected:
-  void close_fd() {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
-  }
   std::string name_;
-  int fd_ = -1;
+  FdWriter out_;
 };
 
 class PathPort final : public FdPort {
  public:
   PathPort(std::string path, bool append) : FdPort(path, -1), path_(path), append_(append) {}
   int open() override {
-    if (fd_ >= 0) return 0;
+    if (out_.is_open()) return 0;
     const int flags = O_WRONLY | O_NONBLOCK | O_CLOEXEC | (append_ ? O_APPEND | O_CREAT : 0);
-    fd_ = ::open(path_.c_str(), flags, 0644);
-    return fd_ < 0 ? errno : 0;
+    const int fd = ::open(path_.c_str(), flags, 0644);
+    if (fd < 0) return errno;
+    out_.adopt(fd);
+    return 0;
   }
 
  private:
@@ -63,18 +55,19 @@ class SocketPort final : public FdPort {
  public:
   explicit SocketPort(std::string path) : FdPort("unix-dgram:" + path, -1), path_(path) {}
   int open() override {
-    if (fd_ >= 0) return 0;
+    if (out_.is_open()) return 0;
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
     if (path_.size() >= sizeof(addr.sun_path)) return ENAMETOOLONG;
     std::memcpy(addr.sun_path, path_.c_str(), path_.size() + 1);
-    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-    if (fd_ < 0) return errno;
-    if (::connect(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) != 0) {
+    const int fd = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+    if (fd < 0) return errno;
+    if (::connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) != 0) {
       const int err = errno;
-      close_fd();
+      ::close(fd);
       return err;
     }
+    out_.adopt(fd);
     return 0;
   }
 
