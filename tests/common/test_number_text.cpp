@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <string>
@@ -107,4 +109,43 @@ TEST(NumberText, UnsignedAsToCharsWritesIt) {
     glovebridge::hal::append_unsigned(s, v);
     ASSERT_EQ(s, "x" + std::string(want, w.ptr)) << v;
   }
+}
+
+// hex_digit replaced the candump reader's hex_value and the USB report file's
+// hex_digit, which agreed on every character: all 256 are checked against
+// strtol's reading of a one-digit base-16 number.
+TEST(NumberText, HexDigitIsEveryCharactersBase16Value) {
+  for (int i = 0; i < 256; ++i) {
+    const char c = static_cast<char>(i);
+    const char text[2] = {c, '\0'};
+    char* end = nullptr;
+    const long v = std::strtol(text, &end, 16);
+    const bool digit = c != '\0' && end == text + 1 && c != '+' && c != '-' && c != ' ';
+    EXPECT_EQ(glovebridge::hal::hex_digit(c), digit ? static_cast<int>(v) : -1) << i;
+  }
+}
+
+TEST(NumberText, ShortestReadsBackAndIsPrintfsGForShortValues) {
+  using glovebridge::hal::append_shortest;
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> tenths(-1800, 1800);
+  for (int i = 0; i < 5000; ++i) {
+    const double v = tenths(rng) / (i % 2 ? 10.0 : 4.0);  // angles to 0.1 or 0.25 degree
+    std::string s;
+    append_shortest(s, v);
+    char g[32];
+    std::snprintf(g, sizeof g, "%g", v);
+    ASSERT_EQ(s, g) << v;
+  }
+  std::uniform_real_distribution<double> any(-1e6, 1e6);
+  for (int i = 0; i < 5000; ++i) {
+    const double v = any(rng);
+    std::string s;
+    append_shortest(s, v);
+    ASSERT_EQ(std::strtod(s.c_str(), nullptr), v) << s;
+  }
+  std::string s;
+  append_shortest(s, std::nan(""));
+  append_shortest(s, -INFINITY);
+  EXPECT_EQ(s, "00");
 }

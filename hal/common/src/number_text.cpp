@@ -173,6 +173,17 @@ void append_fixed(std::string& s, double v, int decimals, int width) {
   s.append(buf, end);
 }
 
+void append_shortest(std::string& s, double v) {
+  char buf[kNumberRoom];
+  const auto r = std::isfinite(v) ? std::to_chars(buf, buf + kNumberRoom, v)
+                                  : std::to_chars_result{buf, std::errc::invalid_argument};
+  if (r.ec != std::errc()) {
+    s += '0';
+    return;
+  }
+  s.append(buf, r.ptr);
+}
+
 void append_unsigned(std::string& s, unsigned long long v) {
   char buf[kNumberRoom];
   s.append(buf, write_unsigned(buf, v));

@@ -4,17 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "glovebridge/hal/number_text.hpp"
+
 namespace glovebridge::hal::inputs {
-namespace {
-
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-}  // namespace
 
 std::vector<RecordedReport> parse_reports(std::istream& in, const std::string& name) {
   std::vector<RecordedReport> out;

@@ -9,13 +9,6 @@
 namespace glovebridge::hal::outputs {
 namespace {
 
-int hex_value(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  return -1;
-}
-
 bool fail(std::string& error, std::size_t column, const std::string& why) {
   error = "column " + std::to_string(column + 1) + ": " + why;
   return false;
@@ -170,7 +163,7 @@ bool parse_candump(std::string_view line, CandumpRecord& out, std::string& error
   const std::size_t id_at = i;
   std::uint32_t id = 0;
   while (i < line.size() && line[i] != '#') {
-    const int v = hex_value(line[i]);
+    const int v = hex_digit(line[i]);
     if (v < 0) return fail(error, i, "bad hex digit in the identifier");
     id = (id << 4) | static_cast<std::uint32_t>(v);
     ++i;
@@ -191,7 +184,7 @@ bool parse_candump(std::string_view line, CandumpRecord& out, std::string& error
   if (i < line.size() && line[i] == '#') {
     ++i;
     if (i >= line.size()) return fail(error, i, "expected the CAN FD flags nibble");
-    const int flags = hex_value(line[i]);
+    const int flags = hex_digit(line[i]);
     if (flags < 0) return fail(error, i, "bad CAN FD flags nibble");
     out.frame.fd = true;
     out.frame.brs = (flags & 0x1) != 0;
@@ -207,7 +200,7 @@ bool parse_candump(std::string_view line, CandumpRecord& out, std::string& error
       continue;
     }
     if (i + 1 >= line.size()) return fail(error, i, "odd number of data hex digits");
-    const int hi = hex_value(line[i]), lo = hex_value(line[i + 1]);
+    const int hi = hex_digit(line[i]), lo = hex_digit(line[i + 1]);
     if (hi < 0 || lo < 0) return fail(error, hi < 0 ? i : i + 1, "bad hex digit in the data");
     if (n >= max_len) return fail(error, i, "more than " + std::to_string(max_len) + " data bytes");
     out.frame.data[n++] = static_cast<std::uint8_t>((hi << 4) | lo);
