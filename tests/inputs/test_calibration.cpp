@@ -6,9 +6,11 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -101,6 +103,41 @@ TEST(CalibrationStore, AtomicWriteAndReadBack) {
   EXPECT_THROW(save_calibration(r, dir / "no/such/folder/c.json"), std::runtime_error);
   std::ofstream(dir / "bad.json") << "{\"format\":\"other\"}";
   EXPECT_THROW(load_calibration(dir / "bad.json"), std::runtime_error);
+}
+
+// The readings CSV through hal::append_shortest / append_fixed instead of its
+// own snprintf "%g" / "%.3f": the same bytes for the angles the flow holds,
+// and an angle "%g" would have cut to 6 digits now reads back as given.
+TEST(CalibrationStore, ReadingsCsvIsWhatPrintfWroteForTheUsualAngles) {
+  TempDir dir;
+  CalibrationResult r;
+  r.points = {{0, {100, 200.5, 300.25, 400.125, 4095}},
+              {30, {1.0005, 2, 3, 4, 5}},
+              {90, {0, 0, 0, 0, 0}},
+              {22.5, {1, 2, 3, 4, 5}}};
+  std::string want = "# eq. 4 readings captured by the glovebridge calibration flow\n";
+  want += "mcp_deg,thumb,index,middle,ring,little\n";
+  char buf[64];
+  for (const auto& p : r.points) {
+    std::snprintf(buf, sizeof buf, "%g", p.angle_deg);
+    want += buf;
+    for (double c : p.counts) {
+      std::snprintf(buf, sizeof buf, ",%.3f", c);
+      want += buf;
+    }
+    want += "\n";
+  }
+  const std::string path = dir / "readings.csv";
+  save_calibration_readings(r, path);
+  std::ifstream in(path);
+  const std::string got((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(got, want);
+  r.points = {{22.123456789, {1, 2, 3, 4, 5}}};
+  save_calibration_readings(r, path);
+  std::ifstream again(path);
+  std::string line;
+  for (int i = 0; i < 3; ++i) std::getline(again, line);
+  EXPECT_EQ(line, "22.123456789,1.000,2.000,3.000,4.000,5.000");  // "%g": 22.1235
 }
 
 TEST(CalibrationFlow, StepsPromptsAndLed) {

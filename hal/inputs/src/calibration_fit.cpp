@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
 #include "glovebridge/files/atomic_file.hpp"
+#include "glovebridge/hal/number_text.hpp"
 #include "glovebridge/model/eq4_fit.hpp"
 
 namespace glovebridge::hal::inputs {
@@ -43,13 +43,11 @@ void save_calibration(const CalibrationResult& r, const std::string& path) {
 void save_calibration_readings(const CalibrationResult& r, const std::string& path) {
   std::string csv = "# eq. 4 readings captured by the glovebridge calibration flow\n";
   csv += "mcp_deg,thumb,index,middle,ring,little\n";
-  char buf[64];
   for (const auto& p : r.points) {
-    std::snprintf(buf, sizeof buf, "%g", p.angle_deg);
-    csv += buf;
+    append_shortest(csv, p.angle_deg);
     for (double c : p.counts) {
-      std::snprintf(buf, sizeof buf, ",%.3f", c);
-      csv += buf;
+      csv += ',';
+      append_fixed(csv, c, 3);
     }
     csv += "\n";
   }
