@@ -56,7 +56,7 @@ core::Counts case_counts(int i, const core::Model& m) {
   core::Counts c{};
   if (i < kSweepCases) {
     for (int f = 0; f < core::kFingers; ++f) {
-      int v = (i * 263 * (f + 1) + 811 * f) % 4096;
+      int v = (i * 263 * (f + 1) + 811 * f) % (core::kMaxCount + 1);
       if (i == 0) v = 0;
       if (i == 1) v = core::kMaxCount;
       if (i == 2 && f == 2) v = 5000;

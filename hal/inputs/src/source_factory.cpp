@@ -223,8 +223,8 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
     if (has_open != has_fist) a->refuse("give both open= and fist= or neither");
     if (has_open) {
       // 12-bit counts.
-      range.open[i] = static_cast<std::uint16_t>(a->get_int("open", 0, 0, 4095));
-      range.fist[i] = static_cast<std::uint16_t>(a->get_int("fist", 0, 0, 4095));
+      range.open[i] = static_cast<std::uint16_t>(a->get_int("open", 0, 0, kMaxCount));
+      range.fist[i] = static_cast<std::uint16_t>(a->get_int("fist", 0, 0, kMaxCount));
       ++with_range;
     }
   }

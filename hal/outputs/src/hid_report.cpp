@@ -224,7 +224,8 @@ Decoded decode_report(std::span<const std::uint8_t> report) {
     for (int f = 0; f < kFingers; ++f) {
       const std::size_t at = 1 + 2 * static_cast<std::size_t>(f);
       const std::uint16_t v = wire::get_le16(report, at);
-      if (v > kMaxCount) return DecodeError{at, "curl " + std::to_string(v) + " above 4095"};
+      if (v > kMaxCount)
+        return DecodeError{at, "curl " + std::to_string(v) + " above " + std::to_string(kMaxCount)};
       c.curl[static_cast<std::size_t>(f)] = v;
     }
     c.buttons = wire::get_le16(report, kCurlButtonsAt);
