@@ -11,7 +11,8 @@ add_library(glovebridge_bridge STATIC
   pose_convert.cpp
   service_notifier.cpp
   source_hub.cpp
-  source_reporter.cpp)
+  source_reporter.cpp
+  terminal_watch.cpp)
 target_include_directories(glovebridge_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glovebridge_bridge PUBLIC glovebridge_core glovebridge_model
                       glovebridge_hal_common glovebridge_sim_motion)

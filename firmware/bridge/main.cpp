@@ -14,6 +14,7 @@
 #include "method_option.hpp"
 #include "service_notifier.hpp"
 #include "source_hub.hpp"
+#include "terminal_watch.hpp"
 
 namespace {
 
@@ -34,7 +35,7 @@ const char* kDescription =
     "  glovebridge --board boards/rpi4.board --model my.gbm a 5DT glove over USB\n"
     "  glovebridge --board boards/sim-two-hands.board       two gloves, one bridge\n\n"
     "Signals: SIGINT/SIGTERM stop; SIGHUP reloads the model file (a bad file is\n"
-    "refused and the model in use stays).\n";
+    "refused and the model in use stays), or stops when the terminal hung up.\n";
 
 }  // namespace
 
@@ -151,9 +152,14 @@ int main(int argc, char** argv) {
       return true;
     };
     const int timeout_ms = io.has_button() || io.has_led() ? 20 : 100;
+    const bridge::TerminalWatch terminal;
     while (!g_stop && !enough()) {
       if (g_reload) {
         g_reload = 0;
+        if (terminal.hung_up()) {
+          std::cerr << "glovebridge: the terminal hung up; stopping\n";
+          break;
+        }
         for (auto& h : hands) h->request_reload();
       }
       for (auto& h : hands) h->poll_reload(std::cerr);

@@ -1,13 +1,13 @@
 add_executable(bridge_tests test_pipeline.cpp test_views.cpp test_method_override.cpp
                             test_default_simulation.cpp test_loud_once.cpp test_model_loader.cpp
                             test_service_notify.cpp test_two_hands.cpp test_user_calibration.cpp
-                            test_board_io.cpp)
+                            test_board_io.cpp test_terminal_watch.cpp)
 target_compile_definitions(bridge_tests PRIVATE GLOVEBRIDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GLOVEBRIDGE_BRIDGE_EXE="$<TARGET_FILE:glovebridge>")
 # The service tests start the real program.
 add_dependencies(bridge_tests glovebridge)
 target_link_libraries(bridge_tests PRIVATE glovebridge_bridge glovebridge_evaluation
-                      nlohmann_json::nlohmann_json GTest::gtest_main)
+                      nlohmann_json::nlohmann_json GTest::gtest_main util)
 find_package(nlohmann_json REQUIRED)
 gtest_discover_tests(bridge_tests DISCOVERY_TIMEOUT 60)
 
