@@ -129,6 +129,15 @@ int main(int argc, char** argv) {
         names.push_back(m.name);
       return names;
     });
+    // The handlers and the terminal's first look before the first word: whoever
+    // reads "board ..." may signal or hang up at once; a SIGHUP before on_reload
+    // killed the bridge, and a hang-up before the TerminalWatch looked was taken
+    // for a reload (both seen in TerminalWatch.* under load).
+    const bridge::TerminalWatch terminal;
+    std::signal(SIGINT, on_stop);
+    std::signal(SIGTERM, on_stop);
+    std::signal(SIGHUP, on_reload);
+    std::signal(SIGPIPE, SIG_IGN);
     for (const auto& h : hands) {
       std::cerr << "glovebridge: board " << board.name << ", " << h->label()
                 << "source: " << h->pipe().source().describe() << ", model: "
@@ -136,10 +145,6 @@ int main(int argc, char** argv) {
                 << ", method: " << method << "\n";
     }
 
-    std::signal(SIGINT, on_stop);
-    std::signal(SIGTERM, on_stop);
-    std::signal(SIGHUP, on_reload);
-    std::signal(SIGPIPE, SIG_IGN);
     if (hub) hub->start();
     // Under systemd (Type=notify): ready now, then pinged from every turn of the
     // loop below, so a loop that stops turning is restarted by the watchdog.
@@ -152,7 +157,6 @@ int main(int argc, char** argv) {
       return true;
     };
     const int timeout_ms = io.has_button() || io.has_led() ? 20 : 100;
-    const bridge::TerminalWatch terminal;
     while (!g_stop && !enough()) {
       if (g_reload) {
         g_reload = 0;

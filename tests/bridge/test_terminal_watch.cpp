@@ -32,6 +32,11 @@ struct Bridge {
     pid = ::forkpty(&master, nullptr, nullptr, nullptr);
     if (pid == 0) {
       ::dup2(p[1], STDERR_FILENO);
+      // The JSON lines go elsewhere: written to the PTY, a hang-up would also
+      // stop the bridge through its closed stdout (EIO), racing the SIGHUP path
+      // this test is about (seen under load).
+      const int null_fd = ::open("/dev/null", O_WRONLY);
+      if (null_fd >= 0) ::dup2(null_fd, STDOUT_FILENO);
       const std::string board = std::string(GLOVEBRIDGE_SOURCE_DIR) + "/boards/sim.board";
       ::execl(GLOVEBRIDGE_BRIDGE_EXE, GLOVEBRIDGE_BRIDGE_EXE, "--board", board.c_str(), "--view",
               "json", static_cast<char*>(nullptr));
