@@ -21,10 +21,9 @@ launcher=()
 command -v ccache >/dev/null && launcher=(ccache)
 export CCACHE_BASEDIR=$top CCACHE_NOHASHDIR=true
 common=(-std=c++20 -g -O1 -fno-sanitize-recover=all -fno-omit-frame-pointer)
-# cpp-httplib's own defines (SSL, zlib, brotli): the web view's objects must see
-# the same class layout as Debian's libcpp-httplib.
-read -r -a httplib_flags <<< "$(pkg-config --cflags cpp-httplib)"
-common+=("${httplib_flags[@]}")
+# The web view's HTTP library (libmicrohttpd): its include flags, if any.
+read -r -a mhd_flags <<< "$(pkg-config --cflags libmicrohttpd)"
+common+=("${mhd_flags[@]}")
 for inc in "$top"/hal/*/include "$top"/sim/*/include "$top"/firmware/*/include \
   "$top"/host_tools/*/include "$top"/firmware/bridge; do common+=(-I "$inc"); done
 
@@ -42,7 +41,7 @@ srcs=(firmware/model/src/model_file.cpp firmware/files/src/atomic_file.cpp
   $(ls hal/inputs/src/*.cpp | grep -v -E '/(calibration_fit|calibration_flow|capture)\.cpp$')
   hal/outputs/src/candump.cpp hal/outputs/src/opengloves_codec.cpp
   host_tools/fitting/src/sensor_recording.cpp host_tools/fitting/src/dataset.cpp
-  firmware/bridge/web_server.cpp)
+  firmware/bridge/web_server.cpp firmware/bridge/web_listen.cpp firmware/bridge/web_access.cpp)
 
 t0=$(date +%s)
 # Each job: "SRC OBJ [-DRENAME...]"; built two at a time (the CI host has 2 cores).
@@ -63,7 +62,7 @@ printf '%s\n' "${jobs[@]}" | xargs -P 2 -L 1 bash -c \
   'src=$0 obj=$1; shift; '"${launcher[*]}"' "$cxx" '"${common[*]}"' "$@" -c "$src" -o "$obj" || exit 255'
 bin=$out/fuzz_all
 "$cxx" "${common[@]}" -fsanitize=fuzzer,address,undefined tests/fuzz/fuzz_main.cpp "${objs[@]}" \
-  -lz -lusb-1.0 -lgpiod -lpthread $(pkg-config --libs cpp-httplib) -o "$bin"
+  -lz -lusb-1.0 -lgpiod -lpthread $(pkg-config --libs libmicrohttpd) -o "$bin"
 echo "--- fuzz: built in $(($(date +%s) - t0)) s"
 
 # target -> seed files (the project's own inputs of that kind).

@@ -39,14 +39,15 @@ else()
                   "and packaging/systemd/glovebridge.service (Type=notify) will not start it")
 endif()
 
-# The web view (sink web, --view web): cpp-httplib from Debian, when present.
-# Cross builds without it simply have no web view.
+# The web view (sink web, --view web): GNU libmicrohttpd from Debian
+# (libmicrohttpd-dev), when present. Cross builds without it have no web view.
 if(PkgConfig_FOUND)
-  pkg_check_modules(CPP_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+  pkg_check_modules(MICROHTTPD QUIET IMPORTED_TARGET libmicrohttpd)
 endif()
-if(CPP_HTTPLIB_FOUND)
-  target_sources(glovebridge_bridge PRIVATE web_codec.cpp web_server.cpp web_sink.cpp)
-  target_link_libraries(glovebridge_bridge PUBLIC PkgConfig::CPP_HTTPLIB)
+if(MICROHTTPD_FOUND)
+  target_sources(glovebridge_bridge PRIVATE web_access.cpp web_codec.cpp web_listen.cpp
+                 web_server.cpp web_sink.cpp)
+  target_link_libraries(glovebridge_bridge PUBLIC PkgConfig::MICROHTTPD)
   target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_WEB)
   set(GLOVEBRIDGE_HAVE_WEB ON CACHE INTERNAL "the bridge has the web view")
   # Where the page's assets are found (web_server.cpp, find_web_assets).

@@ -119,7 +119,7 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
 #else
       throw hal::BoardError(e->where() +
                             ": sink web: this build has no web view (it needs "
-                            "libcpp-httplib-dev at build time)");
+                            "libmicrohttpd-dev at build time)");
 #endif
     }
     if (e->type == "json") {
@@ -147,7 +147,7 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
 #else
     (void)have_web;
     throw std::runtime_error(
-        "--view web: this build has no web view (it needs libcpp-httplib-dev "
+        "--view web: this build has no web view (it needs libmicrohttpd-dev "
         "at build time)");
 #endif
   }

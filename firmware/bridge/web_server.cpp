@@ -1,11 +1,17 @@
 #include "web_server.hpp"
 
-#include <httplib.h>
+#include <microhttpd.h>
+#include <netdb.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +19,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <unordered_set>
+
+#include "web_access.hpp"
 
 #ifndef GLOVEBRIDGE_WEB_SOURCE_DIR
 #define GLOVEBRIDGE_WEB_SOURCE_DIR ""
@@ -22,11 +31,7 @@ namespace glovebridge::bridge {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Asset {
-  std::string body;
-  std::string type;
-};
+using Clock = std::chrono::steady_clock;
 
 std::string read_whole(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -57,25 +62,78 @@ std::string type_of(const std::string& file) {
   return "application/octet-stream";
 }
 
+// One TCP connection, from accept to close (MHD's connection notifications).
+struct Conn {
+  int fd = -1;
+  std::string peer;         // numeric address: the per-address stream count
+  Clock::time_point due{};  // a whole request header must have come by then
+  bool awaiting = true;     // no request header yet (since connect or the last reply)
+  bool cut = false;
+};
+
+// Every connection is a descriptor: the soft limit (often 1024) is raised
+// toward the hard one so that the connection cap, not EMFILE, is what holds;
+// where the hard limit is lower, the cap comes down to fit under it.
+int fit_descriptor_limit(int connections) {
+  constexpr int kOthers = 64;  // the bridge's own files, sockets and devices
+  rlimit r{};
+  if (::getrlimit(RLIMIT_NOFILE, &r) != 0) return connections;
+  const rlim_t need = static_cast<rlim_t>(connections + kOthers);
+  if (r.rlim_cur < need) {
+    r.rlim_cur = r.rlim_max == RLIM_INFINITY || r.rlim_max > need ? need : r.rlim_max;
+    ::setrlimit(RLIMIT_NOFILE, &r);
+    ::getrlimit(RLIMIT_NOFILE, &r);
+  }
+  if (r.rlim_cur != RLIM_INFINITY && r.rlim_cur < need)
+    return std::max(8, static_cast<int>(r.rlim_cur) - kOthers);
+  return connections;
+}
+
+MHD_Response* text_response(const char* text) {
+  return MHD_create_response_from_buffer(std::strlen(text), const_cast<char*>(text),
+                                         MHD_RESPMEM_PERSISTENT);
+}
+
 }  // namespace
 
 struct WebServer::Impl {
+  // One event stream (GET /events): what is left to write and where in the ring.
+  struct Stream {
+    Impl* owner = nullptr;
+    MHD_Connection* conn = nullptr;
+    std::string peer;
+    std::uint64_t cursor = 0;
+    bool started = false;
+    bool suspended = false;  // waiting for a frame; push() or the keep-alive resumes it
+    std::string pending;
+    std::size_t off = 0;
+    Clock::time_point last_write{};
+  };
+
   WebServerOptions opt;
-  std::map<std::string, Asset> assets;
-  httplib::Server http;
-  std::thread thread;
-  int port = 0;
+  BoundSocket bound;
+  bool token_made = false;
+  std::map<std::string, std::pair<std::string, std::string>> assets;  // url -> body, type
+  std::map<std::string, MHD_Response*> responses;                     // url -> reused reply
+  MHD_Daemon* daemon = nullptr;
 
   // The ring: frame n lives at ring[n % size] while n >= next - size.
   mutable std::mutex m;
-  std::condition_variable cv;
   std::vector<std::string> ring;
   std::uint64_t next = 0;
   bool stopping = false;
+  std::vector<Stream*> streams;
 
-  std::atomic<std::uint64_t> sent{0}, dropped{0}, connections{0};
-  std::atomic<int> clients{0};
-  std::atomic<bool> listen_ended{false};  // the listening thread has returned
+  std::mutex conns_m;  // the connections' records (the sweeper reads them)
+  std::unordered_set<Conn*> conns;
+
+  std::mutex sweep_m;
+  std::condition_variable sweep_cv;
+  bool sweep_stop = false;
+  std::thread sweeper;
+
+  std::atomic<std::uint64_t> sent{0}, dropped{0}, connections{0}, refused{0}, cut{0};
+  std::atomic<int> clients{0}, open{0};
 
   void load_assets() {
     for (const auto& [url, file] : kAssets) {
@@ -92,68 +150,305 @@ struct WebServer::Impl {
             "web view: cannot read " + p.string() +
             (std::string(file).starts_with("node_modules")
                  ? " (three.js is installed by npm: run scripts/setup-web.sh, or "
-                   "`npm ci --prefix web`; scripts/test.sh does it)"
+                   "`npm ci --prefix web`; scripts/run.sh and scripts/test.sh do it)"
                  : " (the page's own files: is --web-assets / GLOVEBRIDGE_WEB_DIR right?)"));
       }
-      assets[url] = Asset{std::move(body), type_of(file)};
+      assets[url] = {std::move(body), type_of(file)};
+    }
+    for (auto& [url, a] : assets) {
+      MHD_Response* r =
+          MHD_create_response_from_buffer(a.first.size(), a.first.data(), MHD_RESPMEM_PERSISTENT);
+      MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, a.second.c_str());
+      MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-cache");
+      responses[url] = r;
     }
   }
 
-  // Copies the frames this client has not seen yet; counts the ones it lost.
-  bool take(std::uint64_t& cursor, std::vector<std::string>& out) {
-    std::unique_lock lk(m);
-    cv.wait_for(lk, std::chrono::milliseconds(500), [&] { return stopping || next > cursor; });
-    if (stopping) return false;
-    const std::uint64_t oldest = next > ring.size() ? next - ring.size() : 0;
-    if (cursor < oldest) {
-      dropped += oldest - cursor;
-      cursor = oldest;
-    }
-    for (; cursor < next; ++cursor) out.push_back(ring[cursor % ring.size()]);
-    return true;
+  MHD_Result reply(MHD_Connection* c, unsigned status, const char* text,
+                   const char* header = nullptr, const char* value = nullptr) {
+    if (status >= 400) ++refused;
+    MHD_Response* r = text_response(text);
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, "text/plain; charset=utf-8");
+    if (header) MHD_add_response_header(r, header, value);
+    const MHD_Result q = MHD_queue_response(c, status, r);
+    MHD_destroy_response(r);
+    return q;
   }
 
-  void serve_events(httplib::Response& res) {
-    if (clients.load() >= opt.max_clients) {
-      res.status = 503;
-      res.set_content("too many viewers\n", "text/plain");
-      return;
+  // The token from the address (?token=), a cookie, or an Authorization header.
+  bool authorised(MHD_Connection* c, bool& from_query) const {
+    from_query = false;
+    if (opt.token.empty()) return true;
+    if (const char* q = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, "token");
+        q && same_secret(q, opt.token)) {
+      from_query = true;
+      return true;
     }
-    ++clients;
-    ++connections;
-    res.set_header("Cache-Control", "no-cache");
-    struct Client {
-      std::uint64_t cursor = 0;
-      bool started = false;
-    };
-    auto c = std::make_shared<Client>();
-    res.set_chunked_content_provider(
-        "text/event-stream",
-        [this, c](std::size_t, httplib::DataSink& sink) {
-          if (!c->started) {
-            c->started = true;
-            {
-              std::lock_guard lk(m);
-              // A new viewer starts with the newest frame, so it draws the hand at
-              // once (and a finished `glovectl view --hold` still shows its last pose).
-              c->cursor = next > 0 ? next - 1 : 0;
-            }
-            const std::string hello = "retry: 1000\nevent: meta\ndata: " + opt.meta_json + "\n\n";
-            return sink.write(hello.data(), hello.size());
+    if (const char* k = MHD_lookup_connection_value(c, MHD_COOKIE_KIND, kTokenCookie);
+        k && same_secret(k, opt.token))
+      return true;
+    const char* a = MHD_lookup_connection_value(c, MHD_HEADER_KIND, MHD_HTTP_HEADER_AUTHORIZATION);
+    return a && std::strncmp(a, "Bearer ", 7) == 0 && same_secret(a + 7, opt.token);
+  }
+
+  MHD_Result on_request(MHD_Connection* c, const char* url, const char* method, void** req) {
+    if (*req) return MHD_YES;  // a body's later parts: GET has none worth reading
+    *req = this;
+    auto* rec = static_cast<Conn*>(
+        MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT)->socket_context);
+    if (rec) {
+      std::lock_guard lk(conns_m);
+      rec->awaiting = false;
+    }
+    if (std::strcmp(method, "GET") != 0 && std::strcmp(method, "HEAD") != 0)
+      return reply(c, MHD_HTTP_METHOD_NOT_ALLOWED, "GET or HEAD only\n", MHD_HTTP_HEADER_ALLOW,
+                   "GET, HEAD");
+    if (MHD_get_connection_values(c, MHD_HEADER_KIND, nullptr, nullptr) > opt.max_header_lines)
+      return reply(c, MHD_HTTP_REQUEST_HEADER_FIELDS_TOO_LARGE, "too many header lines\n");
+    bool from_query = false;
+    if (!authorised(c, from_query))
+      return reply(c, MHD_HTTP_UNAUTHORIZED,
+                   "glovebridge web view: this page needs the access token that glovebridge "
+                   "printed when it started: open the address it printed "
+                   "(http://HOST:PORT/?token=...), or the board's sink web token=.\n",
+                   MHD_HTTP_HEADER_WWW_AUTHENTICATE, "Bearer");
+    const std::string u = url;
+    MHD_Result q = MHD_NO;
+    if (u == "/events") {
+      q = serve_events(c, rec ? rec->peer : std::string());
+    } else if (u == "/stats") {
+      const std::string body = stats_json();
+      MHD_Response* r = MHD_create_response_from_buffer(body.size(), const_cast<char*>(body.data()),
+                                                        MHD_RESPMEM_MUST_COPY);
+      MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, "application/json");
+      add_cookie(r, from_query);
+      q = MHD_queue_response(c, MHD_HTTP_OK, r);
+      MHD_destroy_response(r);
+    } else if (const auto it = responses.find(u); it != responses.end()) {
+      if (from_query) {
+        // The reused reply has no cookie: this one, the first with ?token=, gets one.
+        const auto& a = assets.at(u);
+        MHD_Response* r = MHD_create_response_from_buffer(
+            a.first.size(), const_cast<char*>(a.first.data()), MHD_RESPMEM_PERSISTENT);
+        MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, a.second.c_str());
+        MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-cache");
+        add_cookie(r, true);
+        q = MHD_queue_response(c, MHD_HTTP_OK, r);
+        MHD_destroy_response(r);
+      } else {
+        q = MHD_queue_response(c, MHD_HTTP_OK, it->second);
+      }
+    } else {
+      q = reply(c, MHD_HTTP_NOT_FOUND, "not found\n");
+      --refused;  // a wrong address is not a refusal
+    }
+    return q;
+  }
+
+  void add_cookie(MHD_Response* r, bool from_query) const {
+    if (!from_query) return;
+    const std::string v =
+        std::string(kTokenCookie) + "=" + opt.token + "; Path=/; HttpOnly; SameSite=Strict";
+    MHD_add_response_header(r, MHD_HTTP_HEADER_SET_COOKIE, v.c_str());
+  }
+
+  std::string stats_json() const {
+    const WebStats w = snapshot();
+    return "{\"pushed\":" + std::to_string(w.pushed) + ",\"sent\":" + std::to_string(w.sent) +
+           ",\"dropped\":" + std::to_string(w.dropped) +
+           ",\"connections\":" + std::to_string(w.connections) +
+           ",\"clients\":" + std::to_string(w.clients) + ",\"open\":" + std::to_string(w.open) +
+           ",\"refused\":" + std::to_string(w.refused) + ",\"cut\":" + std::to_string(w.cut) + "}";
+  }
+
+  WebStats snapshot() const {
+    WebStats w;
+    {
+      std::lock_guard lk(m);
+      w.pushed = next;
+    }
+    w.sent = sent;
+    w.dropped = dropped;
+    w.connections = connections;
+    w.clients = clients;
+    w.open = open;
+    w.refused = refused;
+    w.cut = cut;
+    return w;
+  }
+
+  MHD_Result serve_events(MHD_Connection* c, const std::string& peer) {
+    auto* st = new Stream;
+    st->owner = this;
+    {
+      std::lock_guard lk(m);
+      const auto same = std::count_if(streams.begin(), streams.end(),
+                                      [&](const Stream* x) { return x->peer == peer; });
+      const char* full = static_cast<int>(streams.size()) >= opt.max_clients ? "too many viewers\n"
+                         : same >= opt.streams_per_address ? "too many viewers from this address\n"
+                                                           : nullptr;
+      if (full) {
+        delete st;
+        return reply(c, MHD_HTTP_SERVICE_UNAVAILABLE, full);
+      }
+      st->conn = c;
+      st->peer = peer;
+      streams.push_back(st);
+      ++clients;
+      ++connections;
+    }
+    // A stream that takes nothing is closed after stream_stall_s without a
+    // byte moved; a small send buffer makes "takes nothing" show within
+    // seconds instead of after megabytes of kernel buffering.
+    MHD_set_connection_option(c, MHD_CONNECTION_OPTION_TIMEOUT,
+                              static_cast<unsigned>(opt.stream_stall_s));
+    const int small = 16384;
+    ::setsockopt(MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD)->connect_fd,
+                 SOL_SOCKET, SO_SNDBUF, &small, sizeof small);
+    MHD_Response* r =
+        MHD_create_response_from_callback(MHD_SIZE_UNKNOWN, 4096, &read_stream, st, &end_stream);
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, "text/event-stream");
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-cache");
+    const MHD_Result q = MHD_queue_response(c, MHD_HTTP_OK, r);
+    MHD_destroy_response(r);  // freed (end_stream) when the connection is done with it
+    return q;
+  }
+
+  // MHD asks for the stream's next bytes when the socket can take them.
+  ssize_t fill(Stream& st, char* buf, std::size_t max) {
+    std::lock_guard lk(m);
+    if (st.off >= st.pending.size()) {
+      st.pending.clear();
+      st.off = 0;
+      if (stopping) return MHD_CONTENT_READER_END_OF_STREAM;
+      if (!st.started) {
+        st.started = true;
+        // A new viewer starts with the newest frame, so it draws the hand at
+        // once (and a finished `glovectl view --hold` still shows its last pose).
+        st.cursor = next > 0 ? next - 1 : 0;
+        st.pending = "retry: 1000\nevent: meta\ndata: " + opt.meta_json + "\n\n";
+      } else {
+        const std::uint64_t oldest = next > ring.size() ? next - ring.size() : 0;
+        if (st.cursor < oldest) {
+          dropped += oldest - st.cursor;
+          st.cursor = oldest;
+        }
+        sent += next - st.cursor;
+        for (; st.cursor < next; ++st.cursor)
+          st.pending += "data: " + ring[st.cursor % ring.size()] + "\n\n";
+        if (st.pending.empty()) {
+          if (Clock::now() - st.last_write < std::chrono::seconds(1)) {
+            st.suspended = true;
+            MHD_suspend_connection(st.conn);
+            return 0;
           }
-          std::vector<std::string> frames;
-          if (!take(c->cursor, frames)) {
-            sink.done();
-            return true;
+          st.pending = ": idle\n\n";  // a comment: finds closed sockets when nothing happens
+        }
+      }
+    }
+    const std::size_t n = std::min(max, st.pending.size() - st.off);
+    std::memcpy(buf, st.pending.data() + st.off, n);
+    st.off += n;
+    st.last_write = Clock::now();
+    return static_cast<ssize_t>(n);
+  }
+
+  void forget(Stream* st) {
+    {
+      std::lock_guard lk(m);
+      // Frames pushed while it was open that it never got are its drops too
+      // (a stalled stream closed for it has no later read to count them).
+      if (st->started) dropped += next - st->cursor;
+      streams.erase(std::remove(streams.begin(), streams.end(), st), streams.end());
+      --clients;
+    }
+    delete st;
+  }
+
+  void resume_all_locked(bool only_quiet) {
+    const auto now = Clock::now();
+    for (Stream* st : streams) {
+      if (!st->suspended) continue;
+      if (only_quiet && now - st->last_write < std::chrono::seconds(1)) continue;
+      st->suspended = false;
+      MHD_resume_connection(st->conn);
+    }
+  }
+
+  // Every quarter second: a connection that has not sent a whole request header
+  // by its deadline is shut (MHD then sees the end and closes it: a slow
+  // trickler cannot hold a slot by sending a byte now and then), and a stream
+  // with nothing to say for a second is woken for its keep-alive comment.
+  void sweep() {
+    std::unique_lock lk(sweep_m);
+    while (!sweep_cv.wait_for(lk, std::chrono::milliseconds(250), [&] { return sweep_stop; })) {
+      {
+        std::lock_guard cl(conns_m);
+        const auto now = Clock::now();
+        for (Conn* c : conns) {
+          if (c->awaiting && !c->cut && now > c->due) {
+            c->cut = true;
+            ++cut;
+            // The fd stays MHD's (closed by it, after our CLOSED notice, which
+            // takes conns_m): shutdown only ends the conversation.
+            ::shutdown(c->fd, SHUT_RDWR);
           }
-          if (frames.empty()) return sink.write(": idle\n\n", 9);  // finds closed sockets
-          std::string text;
-          for (const auto& f : frames) text += "data: " + f + "\n\n";
-          if (!sink.write(text.data(), text.size())) return false;
-          sent += frames.size();
-          return true;
-        },
-        [this](bool) { --clients; });
+        }
+      }
+      std::lock_guard rl(m);
+      resume_all_locked(true);
+    }
+  }
+
+  static MHD_Result request_cb(void* cls, MHD_Connection* c, const char* url, const char* method,
+                               const char*, const char*, std::size_t* upload_size, void** req) {
+    auto* s = static_cast<Impl*>(cls);
+    if (*req && upload_size) *upload_size = 0;  // a body is read and thrown away
+    return s->on_request(c, url, method, req);
+  }
+  static ssize_t read_stream(void* cls, std::uint64_t, char* buf, std::size_t max) {
+    auto* st = static_cast<Stream*>(cls);
+    return st->owner->fill(*st, buf, max);
+  }
+  static void end_stream(void* cls) {
+    auto* st = static_cast<Stream*>(cls);
+    st->owner->forget(st);
+  }
+  static void connection_cb(void* cls, MHD_Connection* c, void** ctx,
+                            MHD_ConnectionNotificationCode code) {
+    auto* s = static_cast<Impl*>(cls);
+    std::lock_guard lk(s->conns_m);
+    if (code == MHD_CONNECTION_NOTIFY_STARTED) {
+      auto* rec = new Conn;
+      const MHD_ConnectionInfo* fd = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
+      rec->fd = fd ? fd->connect_fd : -1;
+      const MHD_ConnectionInfo* a = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+      rec->peer = a && a->client_addr ? peer_name(a->client_addr) : std::string();
+      rec->due = Clock::now() + std::chrono::seconds(s->opt.header_timeout_s);
+      *ctx = rec;
+      s->conns.insert(rec);
+      ++s->open;
+    } else if (auto* rec = static_cast<Conn*>(*ctx)) {
+      s->conns.erase(rec);
+      delete rec;
+      *ctx = nullptr;
+      --s->open;
+    }
+  }
+  static void completed_cb(void* cls, MHD_Connection* c, void**, MHD_RequestTerminationCode) {
+    auto* s = static_cast<Impl*>(cls);
+    const MHD_ConnectionInfo* i = MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
+    if (auto* rec = i ? static_cast<Conn*>(i->socket_context) : nullptr) {
+      std::lock_guard lk(s->conns_m);
+      rec->awaiting = true;  // kept alive: the next request's header has the same bound
+      rec->due = Clock::now() + std::chrono::seconds(s->opt.header_timeout_s);
+    }
+  }
+  static std::string peer_name(const sockaddr* sa) {
+    char host[64] = "";
+    const socklen_t len = sa->sa_family == AF_INET6 ? sizeof(sockaddr_in6) : sizeof(sockaddr_in);
+    ::getnameinfo(sa, len, host, sizeof host, nullptr, 0, NI_NUMERICHOST);
+    return host;
   }
 };
 
@@ -163,112 +458,73 @@ WebServer::WebServer(WebServerOptions opt) : impl_(std::make_unique<Impl>()) {
   if (s.opt.queue < 2) s.opt.queue = 2;
   s.ring.resize(s.opt.queue);
   s.load_assets();
-  // Small and bounded: the event streams plus a few threads for the assets.
-  const int threads = s.opt.max_clients + 3;
-  s.http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-  // A stuck browser costs a thread for at most this long, then its stream closes.
-  s.http.set_write_timeout(5, 0);
-  for (const auto& entry : s.assets) {
-    const std::string url = entry.first;
-    s.http.Get(url, [&s, url](const httplib::Request&, httplib::Response& res) {
-      const Asset& a = s.assets.at(url);
-      res.set_header("Cache-Control", "no-cache");
-      res.set_content(a.body, a.type);
-    });
+  s.opt.max_connections = fit_descriptor_limit(s.opt.max_connections);
+  s.bound = bind_listening(s.opt.host, s.opt.port);
+  // Beyond loopback, never open: a token is made when none was given.
+  if (!s.bound.loopback && s.opt.token.empty()) {
+    s.opt.token = new_access_token();
+    s.token_made = true;
   }
-  s.http.Get("/events",
-             [&s](const httplib::Request&, httplib::Response& res) { s.serve_events(res); });
-  s.http.Get("/stats", [this](const httplib::Request&, httplib::Response& res) {
-    const WebStats w = stats();
-    res.set_content("{\"pushed\":" + std::to_string(w.pushed) + ",\"sent\":" +
-                        std::to_string(w.sent) + ",\"dropped\":" + std::to_string(w.dropped) +
-                        ",\"connections\":" + std::to_string(w.connections) +
-                        ",\"clients\":" + std::to_string(w.clients) + "}",
-                    "application/json");
-  });
-  if (s.opt.port == 0) {
-    s.port = s.http.bind_to_any_port(s.opt.host);
-    if (s.port <= 0) throw std::runtime_error("web view: cannot listen on " + s.opt.host);
-  } else {
-    if (!s.http.bind_to_port(s.opt.host, s.opt.port))
-      throw std::runtime_error("web view: cannot listen on " + s.opt.host + ":" +
-                               std::to_string(s.opt.port) + " (in use, or not an address here)");
-    s.port = s.opt.port;
+  // One polling thread (epoll here) for every connection: the page's files
+  // come from memory and a stream's bytes from the ring, so nothing blocks it.
+  s.daemon = MHD_start_daemon(
+      MHD_USE_AUTO_INTERNAL_THREAD | MHD_ALLOW_SUSPEND_RESUME, 0, nullptr, nullptr,
+      &Impl::request_cb, &s, MHD_OPTION_LISTEN_SOCKET, s.bound.fd, MHD_OPTION_CONNECTION_LIMIT,
+      static_cast<unsigned>(s.opt.max_connections), MHD_OPTION_PER_IP_CONNECTION_LIMIT,
+      static_cast<unsigned>(s.opt.connections_per_address), MHD_OPTION_CONNECTION_MEMORY_LIMIT,
+      s.opt.connection_memory, MHD_OPTION_CONNECTION_TIMEOUT,
+      static_cast<unsigned>(s.opt.idle_timeout_s), MHD_OPTION_NOTIFY_CONNECTION,
+      &Impl::connection_cb, &s, MHD_OPTION_NOTIFY_COMPLETED, &Impl::completed_cb, &s,
+      MHD_OPTION_END);
+  if (!s.daemon) {
+    ::close(s.bound.fd);
+    for (auto& [u, r] : s.responses) MHD_destroy_response(r);
+    throw std::runtime_error("web view: the HTTP server (libmicrohttpd) did not start on " +
+                             s.bound.urls.front());
   }
-  s.thread = std::thread([&s] {
-    s.http.listen_after_bind();
-    s.listen_ended = true;
-  });
+  s.sweeper = std::thread([&s] { s.sweep(); });
 }
 
 WebServer::~WebServer() {
+  Impl& s = *impl_;
   {
-    std::lock_guard lk(impl_->m);
-    impl_->stopping = true;
+    std::lock_guard lk(s.sweep_m);
+    s.sweep_stop = true;
   }
-  impl_->cv.notify_all();
-  // Let the open streams end their chunked replies properly (a browser then
-  // reconnects quietly), for at most a second, before the sockets close.
-  for (int i = 0; i < 100 && impl_->clients.load() > 0; ++i)
+  s.sweep_cv.notify_all();
+  s.sweeper.join();
+  {
+    // Streams end their chunked replies properly (a browser then reconnects
+    // quietly); MHD must not be stopped with a connection still suspended.
+    std::lock_guard lk(s.m);
+    s.stopping = true;
+    s.resume_all_locked(false);
+  }
+  for (int i = 0; i < 100 && s.clients.load() > 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  // httplib's stop() does nothing until the listening loop has started (0.11:
-  // `if (is_running_)`), so a server ended at once (`--frames 1 --fast`) left
-  // that loop running and join() waited forever, SIGTERM included. Wait for the
-  // loop to be up (or gone) first: it starts within microseconds of the thread.
-  while (!impl_->http.is_running() && !impl_->listen_ended.load())
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  impl_->http.stop();
-  if (impl_->thread.joinable()) impl_->thread.join();
+  {
+    std::lock_guard lk(s.m);
+    s.resume_all_locked(false);  // none can suspend again (stopping), but be sure
+  }
+  MHD_stop_daemon(s.daemon);  // closes the listening socket and every connection
+  for (auto& [u, r] : s.responses) MHD_destroy_response(r);
 }
 
 void WebServer::push(std::string frame_json) {
-  {
-    std::lock_guard lk(impl_->m);
-    impl_->ring[impl_->next % impl_->ring.size()] = std::move(frame_json);
-    ++impl_->next;
-  }
-  impl_->cv.notify_all();
+  std::lock_guard lk(impl_->m);
+  impl_->ring[impl_->next % impl_->ring.size()] = std::move(frame_json);
+  ++impl_->next;
+  impl_->resume_all_locked(false);
 }
 
-WebStats WebServer::stats() const {
-  WebStats w;
-  {
-    std::lock_guard lk(impl_->m);
-    w.pushed = impl_->next;
-  }
-  w.sent = impl_->sent;
-  w.dropped = impl_->dropped;
-  w.connections = impl_->connections;
-  w.clients = impl_->clients;
-  return w;
-}
-
-int WebServer::port() const { return impl_->port; }
-
-std::string WebServer::url() const {
-  const std::string& h = impl_->opt.host;
-  const std::string shown = h == "0.0.0.0" || h.empty() ? "127.0.0.1" : h;
-  return "http://" + (shown.find(':') != std::string::npos ? "[" + shown + "]" : shown) + ":" +
-         std::to_string(impl_->port) + "/";
-}
-
-void parse_listen(const std::string& text, std::string& host, int& port) {
-  std::string h = host, p = text;
-  const auto colon = text.rfind(':');
-  if (colon != std::string::npos) {
-    h = text.substr(0, colon);
-    p = text.substr(colon + 1);
-    if (h.size() >= 2 && h.front() == '[' && h.back() == ']') h = h.substr(1, h.size() - 2);
-    if (h.empty()) h = "127.0.0.1";
-  }
-  char* end = nullptr;
-  const long v = p.empty() ? -1 : std::strtol(p.c_str(), &end, 10);
-  if (p.empty() || *end != '\0' || v < 0 || v > 65535)
-    throw std::invalid_argument("listen address '" + text +
-                                "': expected HOST:PORT with PORT 0..65535");
-  host = h;
-  port = static_cast<int>(v);
-}
+WebStats WebServer::stats() const { return impl_->snapshot(); }
+int WebServer::port() const { return impl_->bound.port; }
+std::string WebServer::url() const { return impl_->bound.urls.front(); }
+const std::vector<std::string>& WebServer::urls() const { return impl_->bound.urls; }
+const std::vector<std::string>& WebServer::interfaces() const { return impl_->bound.interfaces; }
+bool WebServer::loopback_only() const { return impl_->bound.loopback; }
+const std::string& WebServer::token() const { return impl_->opt.token; }
+bool WebServer::token_made() const { return impl_->token_made; }
 
 std::string find_web_assets(const std::string& explicit_dir) {
   if (!explicit_dir.empty()) return explicit_dir;

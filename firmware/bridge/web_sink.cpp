@@ -3,6 +3,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "web_access.hpp"
 #include "web_codec.hpp"
 
 namespace glovebridge::bridge {
@@ -19,8 +20,28 @@ WebServerOptions with_meta(WebServerOptions opt, const std::vector<std::string>&
 WebSink::WebSink(WebServerOptions opt, const std::vector<std::string>& motion_names,
                  const std::string& title)
     : assets_dir_(opt.assets_dir), server_(with_meta(std::move(opt), motion_names, title)) {
-  std::cerr << "glovebridge: web view on " << server_.url() << " (page from " << assets_dir_
-            << ")\n";
+  const std::string& token = server_.token();
+  const std::string query = token.empty() ? "" : "?token=" + token;
+  if (server_.loopback_only()) {
+    std::cerr << "glovebridge: web view on " << server_.url() << query
+              << " (this machine only; page from " << assets_dir_ << ")\n";
+    return;
+  }
+  // Who can connect, said where the user looks: the addresses bound, and that
+  // the token is all that keeps the rest of those networks out.
+  std::cerr << "glovebridge: WARNING: the web view listens beyond this machine: anyone who can "
+               "reach one of these addresses and has the access token can watch the hand (the "
+               "token and the frames travel unencrypted; on a network you do not trust use "
+               "an SSH tunnel to 127.0.0.1 instead, docs/WEB_VIEW.md):\n";
+  const auto& urls = server_.urls();
+  const auto& ifs = server_.interfaces();
+  for (std::size_t i = 0; i < urls.size(); ++i)
+    std::cerr << "  " << urls[i] << query << (ifs[i].empty() ? "" : "  (" + ifs[i] + ")") << "\n";
+  std::cerr << "glovebridge: web view: page from " << assets_dir_ << "; access token "
+            << (server_.token_made() ? "made for this run (a board's `sink web token=...` keeps "
+                                       "one across runs)"
+                                     : "from the board file")
+            << "\n";
 }
 
 void WebSink::publish(const hal::Pose& pose) {
@@ -34,7 +55,7 @@ hal::SinkStats WebSink::stats() const {
 }
 
 WebServerOptions web_options(const hal::BoardEntry& e) {
-  e.check_keys({"listen", "assets", "queue", "clients"});
+  e.check_keys({"listen", "assets", "queue", "clients", "connections", "token"});
   WebServerOptions opt;
   if (const auto it = e.options.find("listen"); it != e.options.end()) {
     try {
@@ -45,7 +66,11 @@ WebServerOptions web_options(const hal::BoardEntry& e) {
   }
   opt.assets_dir = find_web_assets(e.get_or("assets", ""));
   opt.queue = static_cast<std::size_t>(e.get_int("queue", 256, 2, 4096));
-  opt.max_clients = static_cast<int>(e.get_int("clients", 4, 1, 32));
+  opt.max_clients = static_cast<int>(e.get_int("clients", opt.max_clients, 1, 32));
+  opt.max_connections = static_cast<int>(e.get_int("connections", opt.max_connections, 8, 4096));
+  opt.token = e.get_or("token", "");
+  if (const std::string why = token_problem(opt.token); !opt.token.empty() && !why.empty())
+    throw hal::BoardError(e.where() + ": sink web: token: " + why);
   return opt;
 }
 

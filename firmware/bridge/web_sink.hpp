@@ -3,7 +3,7 @@
 // WebServer. publish() formats one frame and hands it over; it never waits for
 // a browser (see web_server.hpp for the hand-off and the per-client drops).
 //
-//   sink web listen=127.0.0.1:8075 assets=DIR queue=256 clients=4
+//   sink web listen=127.0.0.1:8075 assets=DIR queue=256 clients=8 token=SECRET
 #include <memory>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 # glovectl view / record (the web view and recordings). Included by
-# host_tools/glovectl/CMakeLists.txt; needs the bridge's web sink (cpp-httplib).
+# host_tools/glovectl/CMakeLists.txt; needs the bridge's web sink (libmicrohttpd).
 if(TARGET glovebridge_bridge AND GLOVEBRIDGE_HAVE_WEB)
   list(APPEND GLOVECTL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/cmd_view.cpp
        ${CMAKE_CURRENT_LIST_DIR}/cmd_record.cpp ${CMAKE_CURRENT_LIST_DIR}/recording_writer.cpp

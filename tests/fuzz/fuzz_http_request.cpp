@@ -1,13 +1,14 @@
 // libFuzzer target: HTTP requests to the bridge's web view, as a browser (or
 // anyone on the network, with --listen) sends them. One real WebServer (the
-// class the bridge runs: cpp-httplib with the viewer's routes, the event
+// class the bridge runs: libmicrohttpd with the viewer's routes, the event
 // stream, /stats) listens on a loopback port; each input is written to a fresh
 // connection, the write side is shut, and the reply is read until the server
 // closes or 200 ms pass (the event stream never closes by itself). Frames are
 // pushed meanwhile so a stream always has something to send. The project's
 // own parsing here is the --listen address (parse_listen, fed the input's
-// first line) and the route table; the request parser is cpp-httplib's, run
-// as the viewer configures it. A crash, leak or sanitizer report is a find.
+// first line), the route table and the header-line count; the request parser
+// is libmicrohttpd's, run with the viewer's limits. A crash, leak or sanitizer
+// report is a find.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>

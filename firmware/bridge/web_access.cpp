@@ -1,0 +1,54 @@
+#include "web_access.hpp"
+
+#include <sys/random.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
+namespace glovebridge::bridge {
+
+std::string new_access_token() {
+  std::uint8_t bytes[16];
+  std::size_t got = 0;
+  while (got < sizeof bytes) {
+    const ssize_t n = ::getrandom(bytes + got, sizeof bytes - got, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw std::runtime_error(std::string("web view: getrandom: ") + std::strerror(errno));
+    got += static_cast<std::size_t>(n);
+  }
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  for (const std::uint8_t b : bytes) {
+    out += kHex[b >> 4];
+    out += kHex[b & 15];
+  }
+  return out;
+}
+
+bool same_secret(std::string_view a, std::string_view b) {
+  // Every byte of the longer is looked at whatever matched before, so the
+  // time says nothing about how much of a guess was right.
+  const std::size_t n = a.size() > b.size() ? a.size() : b.size();
+  volatile std::uint8_t diff = a.size() == b.size() ? 0 : 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t x = i < a.size() ? static_cast<std::uint8_t>(a[i]) : 0;
+    const std::uint8_t y = i < b.size() ? static_cast<std::uint8_t>(b[i]) : 0;
+    diff = static_cast<std::uint8_t>(diff | (x ^ y));
+  }
+  return diff == 0;
+}
+
+std::string token_problem(std::string_view t) {
+  if (t.size() < 16 || t.size() > 128) return "an access token is 16 to 128 characters";
+  for (const char c : t) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    if (!ok) return "an access token has only letters, digits, '_' and '-'";
+  }
+  return {};
+}
+
+}  // namespace glovebridge::bridge

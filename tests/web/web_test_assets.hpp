@@ -1,0 +1,40 @@
+#pragma once
+// A throw-away asset folder for the web server's tests (the real one needs
+// npm's three.js, which a plain build may not have; the browser test uses it).
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "web_server.hpp"
+
+namespace glovebridge::bridge::test {
+
+struct Assets {
+  std::filesystem::path dir;
+  Assets() {
+    static std::atomic<int> n{0};
+    dir = std::filesystem::temp_directory_path() /
+          ("gb-web-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
+    for (const char* f :
+         {"page/index.html", "page/app.js", "page/hand.js", "page/plot.js", "page/style.css",
+          "node_modules/three/build/three.module.js", "node_modules/three/build/three.core.js"}) {
+      std::filesystem::create_directories((dir / f).parent_path());
+      std::ofstream(dir / f) << "/* " << f << " */\n";
+    }
+  }
+  ~Assets() { std::filesystem::remove_all(dir); }
+};
+
+inline WebServerOptions options(const Assets& a, std::size_t queue = 256) {
+  WebServerOptions o;
+  o.port = 0;
+  o.assets_dir = a.dir.string();
+  o.meta_json = "{\"title\":\"t\"}";
+  o.queue = queue;
+  return o;
+}
+
+}  // namespace glovebridge::bridge::test
