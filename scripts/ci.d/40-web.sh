@@ -12,12 +12,7 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
 build=build/sim-release
-command -v npm >/dev/null || {
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO=sudo
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends npm
-}
-"$top/scripts/setup-web.sh"
+"$top/scripts/setup-web.sh"  # installs Debian's npm first where there is none
 cmake --preset sim-release >/dev/null
 cmake --build "$build" -j "$(nproc)" --target glovebridge glovectl
 t0=$(date +%s)
