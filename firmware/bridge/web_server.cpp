@@ -115,6 +115,9 @@ struct WebServer::Impl {
   bool token_made = false;
   std::map<std::string, std::pair<std::string, std::string>> assets;  // url -> body, type
   std::map<std::string, MHD_Response*> responses;                     // url -> reused reply
+  ~Impl() {  // also when the constructor throws (a port in use) after the assets
+    for (auto& [u, r] : responses) MHD_destroy_response(r);
+  }
   MHD_Daemon* daemon = nullptr;
 
   // The ring: frame n lives at ring[n % size] while n >= next - size.
@@ -478,7 +481,6 @@ WebServer::WebServer(WebServerOptions opt) : impl_(std::make_unique<Impl>()) {
       MHD_OPTION_END);
   if (!s.daemon) {
     ::close(s.bound.fd);
-    for (auto& [u, r] : s.responses) MHD_destroy_response(r);
     throw std::runtime_error("web view: the HTTP server (libmicrohttpd) did not start on " +
                              s.bound.urls.front());
   }
@@ -507,7 +509,6 @@ WebServer::~WebServer() {
     s.resume_all_locked(false);  // none can suspend again (stopping), but be sure
   }
   MHD_stop_daemon(s.daemon);  // closes the listening socket and every connection
-  for (auto& [u, r] : s.responses) MHD_destroy_response(r);
 }
 
 void WebServer::push(std::string frame_json) {
