@@ -6,7 +6,7 @@
 // fist differ clearly in a screenshot of the hand's region; >= 90 % of a
 // 75 Hz stream's frames reach the page over 10 s (frame numbers counted in the
 // page); the page reconnects by itself after the server restarts; a two-glove
-// board's hands are both drawn.
+// board's hands are both drawn; on 0.0.0.0 the page needs the printed token.
 // Debian's chromium draws WebGL headless only through ANGLE's SwiftShader
 // (--use-angle=swiftshader --enable-unsafe-swiftshader).
 import { spawn, spawnSync } from 'node:child_process';
@@ -245,6 +245,30 @@ try {
     'a two-glove board draws both hands, each from its own frames');
   await page.screenshot({ path: path.join(out, 'two-hands.png') });
   phase = 'down: two hands ends';
+  await stop(bridge);
+
+  // 5. Beyond loopback (issue 27): the bridge makes a token and prints the
+  // addresses with it; without it the page is refused, through the printed
+  // address the page, its scripts and its stream load (the cookie it sets).
+  bridge = start(glovebridge, ['--board', path.join(top, 'boards/sim.board'), '--view', 'web',
+    '--listen', `0.0.0.0:${port}`]);
+  let token = null;
+  for (let i = 0; i < 200 && !token && bridge.exitCode === null; ++i) {
+    token = (bridge.stderrText.match(/127\.0\.0\.1:\d+\/\?token=([0-9a-f]{32})/) ?? [])[1] ?? null;
+    await sleep(50);
+  }
+  check(token !== null && bridge.stderrText.includes('WARNING: the web view listens beyond this machine'),
+    'on 0.0.0.0 the bridge warns and prints each address with a token');
+  const guarded = await browser.newPage();
+  const guardedErrors = [];
+  guarded.on('pageerror', (e) => guardedErrors.push(String(e)));
+  const refused = await guarded.goto(url, { waitUntil: 'load' });
+  check(refused.status() === 401, `without the token the page is refused (${refused.status()})`);
+  const opened = await guarded.goto(`${url}?token=${token}`, { waitUntil: 'load' });
+  const live = await until(guarded, () => window.glovebridge && window.glovebridge.frames > 20, 30000);
+  check(opened.status() === 200 && live && guardedErrors.length === 0,
+    `through the printed address the page and its stream load (${opened.status()}, ${guardedErrors.join(' | ')})`);
+  await guarded.close();
   await stop(bridge);
 } finally {
   await browser.close();
