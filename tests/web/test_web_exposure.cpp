@@ -12,7 +12,7 @@
 #include "raw_http.hpp"
 #include "web_access.hpp"
 #include "web_server.hpp"
-#include "web_test_assets.hpp"
+#include "web_test_support.hpp"
 
 namespace glovebridge::bridge {
 namespace {
@@ -20,13 +20,19 @@ namespace {
 using test::get;
 using test::RawConn;
 
-TEST(WebExposure, APortInUseIsRefusedWithItsReason) {
+// A server's options on any free port over a throw-away asset folder.
+class WebExposure : public ::testing::Test {
+ protected:
   test::Assets a;
-  WebServer first(test::options(a));
   WebServerOptions o = test::options(a);
-  o.port = first.port();
+};
+
+TEST_F(WebExposure, APortInUseIsRefusedWithItsReason) {
+  WebServer first(o);
+  WebServerOptions again = o;
+  again.port = first.port();
   try {
-    WebServer second(o);
+    WebServer second(again);
     FAIL() << "a second server bound the same port";
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
@@ -36,9 +42,7 @@ TEST(WebExposure, APortInUseIsRefusedWithItsReason) {
   EXPECT_EQ(get(first.port(), "/")->status(), 200) << "the first one still serves";
 }
 
-TEST(WebExposure, NotAnAddressHereIsSaid) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebExposure, NotAnAddressHereIsSaid) {
   o.host = "192.0.2.254";  // TEST-NET-1: no machine has it
   try {
     WebServer s(o);
@@ -49,9 +53,7 @@ TEST(WebExposure, NotAnAddressHereIsSaid) {
   }
 }
 
-TEST(WebExposure, LoopbackPrintsTheAddressBoundAndNeedsNoToken) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebExposure, LoopbackPrintsTheAddressBoundAndNeedsNoToken) {
   o.host = "127.0.0.1";
   WebServer s(o);
   EXPECT_EQ(s.url(), "http://127.0.0.1:" + std::to_string(s.port()) + "/");
@@ -61,9 +63,7 @@ TEST(WebExposure, LoopbackPrintsTheAddressBoundAndNeedsNoToken) {
   EXPECT_EQ(get(s.port(), "/")->status(), 200);
 }
 
-TEST(WebExposure, EveryAddressIsPrintedForTheWildcard) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebExposure, EveryAddressIsPrintedForTheWildcard) {
   o.host = "0.0.0.0";
   WebServer s(o);
   EXPECT_FALSE(s.loopback_only());
@@ -84,9 +84,7 @@ TEST(WebExposure, EveryAddressIsPrintedForTheWildcard) {
             s.urls().end());
 }
 
-TEST(WebExposure, BeyondLoopbackEveryRequestNeedsTheToken) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebExposure, BeyondLoopbackEveryRequestNeedsTheToken) {
   o.host = "0.0.0.0";
   WebServer s(o);
   ASSERT_TRUE(s.token_made());
@@ -120,9 +118,7 @@ TEST(WebExposure, BeyondLoopbackEveryRequestNeedsTheToken) {
   EXPECT_EQ(stream.status(), 200);
 }
 
-TEST(WebExposure, AGivenTokenIsCheckedOnLoopbackToo) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebExposure, AGivenTokenIsCheckedOnLoopbackToo) {
   o.token = "board-file-token-0123";
   WebServer s(o);
   EXPECT_FALSE(s.token_made());

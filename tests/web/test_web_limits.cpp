@@ -12,26 +12,24 @@
 
 #include "raw_http.hpp"
 #include "web_server.hpp"
-#include "web_test_assets.hpp"
+#include "web_test_support.hpp"
 
 namespace glovebridge::bridge {
 namespace {
 
 using test::get;
 using test::RawConn;
+using test::wait_for;
 
-template <class F>
-bool wait_for(F done, int seconds = 60) {
-  for (int i = 0; i < seconds * 100; ++i) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return done();
-}
-
-TEST(WebLimits, AHeaderLargerThanAConnectionsMemoryIs431AndClosed) {
+// A server's options on any free port over a throw-away asset folder.
+class WebLimits : public ::testing::Test {
+ protected:
   test::Assets a;
-  WebServer s(test::options(a));
+  WebServerOptions o = test::options(a);
+};
+
+TEST_F(WebLimits, AHeaderLargerThanAConnectionsMemoryIs431AndClosed) {
+  WebServer s(o);
   RawConn c(s.port());
   // 2,000 lines of 40 bytes: 80 kB, more than the 36 kB a connection may hold.
   std::string req = "GET / HTTP/1.1\r\nHost: x\r\n";
@@ -42,9 +40,8 @@ TEST(WebLimits, AHeaderLargerThanAConnectionsMemoryIs431AndClosed) {
   EXPECT_EQ(get(s.port(), "/")->status(), 200) << "the server still answers";
 }
 
-TEST(WebLimits, TooManyHeaderLinesIs431) {
-  test::Assets a;
-  WebServer s(test::options(a));
+TEST_F(WebLimits, TooManyHeaderLinesIs431) {
+  WebServer s(o);
   std::string headers;
   for (int i = 0; i < 100; ++i) headers += "X" + std::to_string(i) + ": y\r\n";  // 1 kB
   EXPECT_EQ(get(s.port(), "/", headers)->status(), 431);
@@ -53,9 +50,7 @@ TEST(WebLimits, TooManyHeaderLinesIs431) {
   EXPECT_EQ(get(s.port(), "/", headers)->status(), 200);
 }
 
-TEST(WebLimits, ASlowTricklerIsCutAtTheHeaderDeadline) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebLimits, ASlowTricklerIsCutAtTheHeaderDeadline) {
   o.header_timeout_s = 1;
   WebServer s(o);
   RawConn c(s.port());
@@ -71,9 +66,7 @@ TEST(WebLimits, ASlowTricklerIsCutAtTheHeaderDeadline) {
   EXPECT_GE(s.stats().cut, 1u);
 }
 
-TEST(WebLimits, AnIdleConnectionIsCutToo) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebLimits, AnIdleConnectionIsCutToo) {
   o.header_timeout_s = 1;
   WebServer s(o);
   RawConn c(s.port());
@@ -81,9 +74,7 @@ TEST(WebLimits, AnIdleConnectionIsCutToo) {
   EXPECT_TRUE(wait_for([&] { return s.stats().open == 0; }));
 }
 
-TEST(WebLimits, EventStreamsFromOneAddressAreCappedNotOthers) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebLimits, EventStreamsFromOneAddressAreCappedNotOthers) {
   o.max_clients = 8;
   o.streams_per_address = 3;
   WebServer s(o);
@@ -103,9 +94,7 @@ TEST(WebLimits, EventStreamsFromOneAddressAreCappedNotOthers) {
   EXPECT_EQ(other.status(), 200);
 }
 
-TEST(WebLimits, ConnectionsFromOneAddressAreCappedNotOthers) {
-  test::Assets a;
-  WebServerOptions o = test::options(a);
+TEST_F(WebLimits, ConnectionsFromOneAddressAreCappedNotOthers) {
   o.connections_per_address = 4;
   WebServer s(o);
   std::vector<std::unique_ptr<RawConn>> idle;

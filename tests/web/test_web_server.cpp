@@ -14,22 +14,14 @@
 
 #include "raw_http.hpp"
 #include "web_server.hpp"
-#include "web_test_assets.hpp"
+#include "web_test_support.hpp"
 
 namespace glovebridge::bridge {
 namespace {
 
 using test::get;
 using test::RawConn;
-
-template <class F>
-bool wait_for(F done, int seconds = 60) {
-  for (int i = 0; i < seconds * 100; ++i) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return done();
-}
+using test::wait_for;
 
 TEST(WebServer, ServesThePageFilesFromMemory) {
   test::Assets a;

@@ -1,12 +1,15 @@
 #pragma once
-// A throw-away asset folder for the web server's tests (the real one needs
-// npm's three.js, which a plain build may not have; the browser test uses it).
+// What the web server's tests share: a throw-away asset folder (the real one
+// needs npm's three.js, which a plain build may not have; the browser test
+// uses it), the options of a server on any free port, and a bounded wait.
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "web_server.hpp"
 
@@ -35,6 +38,16 @@ inline WebServerOptions options(const Assets& a, std::size_t queue = 256) {
   o.meta_json = "{\"title\":\"t\"}";
   o.queue = queue;
   return o;
+}
+
+// Polls `done` until it holds, for a generous bound (the machine may be busy).
+template <class F>
+bool wait_for(F done, int seconds = 60) {
+  for (int i = 0; i < seconds * 100; ++i) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return done();
 }
 
 }  // namespace glovebridge::bridge::test
