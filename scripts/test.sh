@@ -8,9 +8,18 @@ cd "$top"
 jobs=$(nproc)
 "$top/scripts/install-deps.sh"
 
+# ccache (scripts/deps/base.txt): paths below the tree hashed relative to it, so a
+# later run in a fresh clone on the same machine reuses every unchanged object;
+# a cold run on a new machine pays nothing more than the compiles.
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR=$top CCACHE_NOHASHDIR=true
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
 for preset in sim-release sim-asan; do
   echo "=== build $preset"
-  cmake --preset "$preset" >/dev/null
+  cmake --preset "$preset" "${launcher[@]}" >/dev/null
   started=$SECONDS
   cmake --build --preset "$preset" -j "$jobs"
   echo "=== build $preset took $((SECONDS - started)) s"
