@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "glovebridge/evaluation/evaluate.hpp"
@@ -16,6 +17,7 @@
 #include "glovebridge/fitting/sensor_recording.hpp"
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/user_motions.hpp"
+#include "run_command.hpp"
 
 namespace glovebridge {
 namespace {
@@ -188,7 +190,7 @@ TEST_F(RealData, OneSubjectHeldOut) {
   EXPECT_NEAR(reference.dominant.share(), paper.dominant.share(), 0.01);
 }
 
-TEST_F(RealData, NaturalMethodBeatsLinearForANewUserWithACalibration) {
+TEST_F(RealData, NaturalMethodStaysBelowPaperForANewUserWithACalibration) {
   // Fold S7 with the user calibration of issue 8: S7's trial 1 lends its
   // sensor readings to the trajectories, trials 2-4 are scored for both.
   evaluation::Training train;
@@ -201,17 +203,16 @@ TEST_F(RealData, NaturalMethodBeatsLinearForANewUserWithACalibration) {
   }
   ASSERT_FALSE(test.empty());
   evaluation::RunOptions o;
-  o.method = evaluation::EvalMethod::linear;
-  const auto linear = evaluation::run_method(train, test, nullptr, o);
   o.method = evaluation::EvalMethod::default_model;
   const auto natural = evaluation::run_method(train, test, nullptr, o);
   o.reference = true;
   const auto reference = evaluation::run_method(train, test, nullptr, o);
-  EXPECT_EQ(linear.frames, natural.frames);
+  EXPECT_GT(natural.frames, 0);
   EXPECT_NEAR(reference.overall.rms(), natural.overall.rms(), 0.01);
-  // Below linear as the issues score it: the mean over the 7 held-out subjects
-  // (since issue 15's prior blend the default loses the S1 and S7 folds alone:
-  // 14.55 against 14.04 on S7, 14.83 against 15.08 over the folds).
+  // Below paper as the issues score it, the mean over the 7 held-out subjects
+  // (issue 28 must-hold 2: the default is chosen off this lab, and on this
+  // lab stays below paper's). Since issue 28's prior blend of 0.85 it no
+  // longer beats linear here (19.01 against 15.08, docs/ACCURACY.md).
   evaluation::RunOptions cv;
   cv.calibration_trial = 1;
   auto fold_mean = [&](evaluation::EvalMethod m) {
@@ -222,7 +223,7 @@ TEST_F(RealData, NaturalMethodBeatsLinearForANewUserWithACalibration) {
     return sum / static_cast<double>(folds.size());
   };
   EXPECT_LT(fold_mean(evaluation::EvalMethod::default_model),
-            fold_mean(evaluation::EvalMethod::linear));
+            fold_mean(evaluation::EvalMethod::paper));
   // No joint leaves the anatomical limits.
   model::ModelSpec spec =
       fitting::fit_natural(train.population, {}, fitting::sensor_recordings(train.calibration),
@@ -230,6 +231,27 @@ TEST_F(RealData, NaturalMethodBeatsLinearForANewUserWithACalibration) {
   for (int j = 0; j < model::kJoints; ++j) {
     EXPECT_GE(spec.angle_min[j], fitting::kAnatomicalMin[j]);
     EXPECT_LE(spec.angle_max[j], fitting::kAnatomicalMax[j]);
+  }
+}
+
+// Issue 28 must-hold 2, as docs/ACCURACY.md's "Off the training lab" measures
+// it: fitted on west-hogan-r2g with glovectl's defaults (the shipped model's
+// options), scored on another lab's CyberGlove and on optical mocap through
+// the BVH reader, the default is at most 0.3 degree above the best of equal
+// split, paper and linear over 14 joints.
+TEST_F(RealData, OffTheTrainingLabTheDefaultIsWithinTheBoundOfTheBaselines) {
+  const std::string data = std::filesystem::path(kData).parent_path().string();
+  for (const std::string& test :
+       {data + "/graspdb14-cyberglove", data + "/manipnet-mocap/source"}) {
+    if (!std::filesystem::is_directory(test)) GTEST_SKIP() << "no " << test;
+    auto rms14 = [&](const char* method) {
+      const auto r = testing::run_command(std::string(GLOVECTL_PATH) + " eval --fit-data " + kData +
+                                          " --data " + test + " --method " + method + " --json");
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      return r.exit_code == 0 ? nlohmann::json::parse(r.output)["rms14_deg"].get<double>() : 1e9;
+    };
+    const double best = std::min({rms14("equal-split"), rms14("paper"), rms14("linear")});
+    EXPECT_LE(rms14("default"), best + 0.3) << test;
   }
 }
 

@@ -52,7 +52,9 @@ METHODS = [("equal-split", ["--method", "equal-split", "--label-source", "column
            ("paper", ["--method", "paper", "--clamp", "--label-source", "column"],
             "paper (clamped cubics)"),
            # The shipped configuration: one trajectory per object (PROVENANCE.md).
-           ("default", ["--method", "default", "--label-source", "variant"],
+           # --prior-blend 0.2: the default of 2026-12-23 the SVGs show (the
+           # shipped blend is 0.85 since issue 28; docs/ACCURACY.md).
+           ("default", ["--method", "default", "--label-source", "variant", "--prior-blend", "0.2"],
             "default (shipped natural method)")]
 PROTOCOL = ["--cross-validate", "subject", "--calibration-trial", "1"]
 COLOURS = {"equal-split": "#9e9e9e", "linear": "#e69f00", "paper": "#56b4e9",
@@ -266,7 +268,7 @@ def heldout(args, results):
     # trajectory per object, --clamp).
     model = os.path.join(work, "model.gbm")
     run([args.glovectl, "fit", "--data", os.path.join(work, "train"), "--calibration-data",
-         os.path.join(work, "calibration"), "--label-source", "variant", "--clamp", "--out", model,
+         os.path.join(work, "calibration"), "--label-source", "variant", "--clamp", "--prior-blend", "0.2", "--out", model,
          "--name", f"without-{subject}"], stdout=subprocess.DEVNULL)
     check = eval_json(args.glovectl, os.path.join(work, "rest"), ["--model", model],
                       os.path.join(work, "check-default.json"))

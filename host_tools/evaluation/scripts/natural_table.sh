@@ -26,8 +26,11 @@ run() {  # name, then glovectl eval arguments
 # Issue 8's protocols. Motions come from the `motion` column with each object
 # as a variant of its motion (--label-source variant: the harness tied and
 # untied are two trajectories of `harness`), and every score is by motion.
-new_user=(--cross-validate subject --calibration-trial 1 --label-source variant)
-personal=(--cross-validate trial --label-source variant)
+# --prior-blend 0.2: the tables of docs/ACCURACY.md's "The natural method" were
+# measured with the default of 2026-12-23; the shipped blend is 0.85 since
+# issue 28 ("Off the training lab"; a personal model is not blended).
+new_user=(--cross-validate subject --calibration-trial 1 --label-source variant --prior-blend 0.2)
+personal=(--cross-validate trial --label-source variant --prior-blend 0.2)
 jobs=()
 batch() {  # runs its jobs two at a time (the machine has two cores); any failure stops it
   local pids=() job pid
@@ -64,7 +67,7 @@ jobs+=("user-default-continuous --method default --continuous ${new_user[*]}")
 jobs+=("personal-default-continuous --method default --continuous ${personal[*]}")
 jobs+=("user-default-tuned-dominant-continuous --method default --tune --tune-by dominant --continuous ${new_user[*]}")
 # Without the user calibration (the population's trajectories), every trial scored.
-jobs+=("user-default-nocal --method default --cross-validate subject --label-source variant")
+jobs+=("user-default-nocal --method default --cross-validate subject --label-source variant --prior-blend 0.2")
 jobs+=("user-linear-nocal --method linear --cross-validate subject --label-source column")
 # Ablations: what each part adds (no noise; smoothing also with 2 degrees).
 for p in user personal; do
@@ -82,7 +85,7 @@ for p in user personal; do
   jobs+=("$p-variant-maps --method default --variant-maps $cv")
   jobs+=("$p-reference --method default --reference $cv")
 done
-jobs+=("user-default-column --method default --cross-validate subject --calibration-trial 1 --label-source column")
+jobs+=("user-default-column --method default --cross-validate subject --calibration-trial 1 --label-source column --prior-blend 0.2")
 jobs+=("personal-default-column --method default --cross-validate trial --label-source column")
 batch
 if [ ! -s "$out/response.json" ]; then

@@ -40,11 +40,14 @@ struct NaturalOptions {
   // what the data leaves uncertain; one lab's split of S and its joints'
   // zeros are certain in that lab and still do not carry to another glove
   // (docs/ACCURACY.md, "Across labs"). A personal model is not moved: its own
-  // recordings are the user's split. 0.2: the largest blend, in steps of
-  // 0.05, whose leave-one-subject-out new-user figure on west-hogan-r2g stays
-  // within issue 15's 14.9 degrees (0.25 gives 15.04): as much anatomy as the
-  // training lab's own accuracy bound affords, chosen without another lab.
-  double prior_blend = 0.2;
+  // recordings are the user's split. 0.85 (issue 28): fitted on west-hogan-r2g,
+  // the blend in steps of 0.05 with the least mean 14-joint error on the two
+  // sources it was not fitted on (graspdb14, another lab's CyberGlove, and
+  // manipnet-mocap, optical markers read by the BVH reader); each source
+  // alone would choose 0.75 or 0.95, and either choice meets issue 28's bound
+  // on the other (docs/ACCURACY.md, "Off the training lab"). 0.2 before,
+  // chosen on west-hogan-r2g alone.
+  double prior_blend = 0.85;
   double range_margin_deg = 5.0;  // beyond the 0.5 / 99.5 percentiles of the fitted angles
   // With motion variants ("harness/tied", model::key_motion): false fits one
   // map per key motion (every variant of it shares the map), true one per
