@@ -52,7 +52,7 @@ if(CMAKE_CROSSCOMPILING)
   # target's package, so the dependencies are named (Debian 12's sonames).
   set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE ${GLOVEBRIDGE_DEB_ARCH})
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "libc6 (>= 2.36), libstdc++6 (>= 12), libgcc-s1, zlib1g, libusb-1.0-0, libgpiod2, libusbgx2, libhidapi-hidraw0, libsystemd0")
+      "libc6 (>= 2.36), libstdc++6 (>= 12), libgcc-s1, zlib1g, libusb-1.0-0, libgpiod2, libusbgx2, libhidapi-hidraw0, libsystemd0, libtinfo6")
 else()
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 endif()

@@ -6,12 +6,14 @@ add_library(glovebridge_bridge STATIC
   hand_run.cpp
   json_sink.cpp
   live_view.cpp
+  live_view_layout.cpp
   model_loader.cpp
   pipeline.cpp
   pose_convert.cpp
   service_notifier.cpp
   source_hub.cpp
-  source_reporter.cpp)
+  source_reporter.cpp
+  terminal.cpp)
 target_include_directories(glovebridge_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glovebridge_bridge PUBLIC glovebridge_core glovebridge_model
                       glovebridge_hal_common glovebridge_sim_motion)
@@ -23,6 +25,12 @@ if(TARGET glovebridge_hal_outputs)
   target_link_libraries(glovebridge_bridge PUBLIC glovebridge_hal_outputs)
   target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_OUTPUTS)
 endif()
+
+# The live view's terminal (terminal.cpp): its cursor and clearing sequences
+# from terminfo, through ncurses' libtinfo (libncurses-dev; libtinfo6 at run time).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINFO REQUIRED IMPORTED_TARGET tinfo)
+target_link_libraries(glovebridge_bridge PUBLIC PkgConfig::TINFO)
 
 # sd_notify (READY=1, WATCHDOG=1) for the systemd unit: libsystemd from Debian
 # (libsystemd-dev). Without it the bridge cannot run under the shipped unit,

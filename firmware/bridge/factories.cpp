@@ -20,42 +20,11 @@
 #endif
 
 namespace glovebridge::bridge {
-namespace {
-
-// The live view draws one hand: on a two-glove board, the first source line's
-// (the other's poses are not its to show). The web view draws both.
-class OneHandSink final : public hal::PoseSink {
- public:
-  OneHandSink(std::unique_ptr<hal::PoseSink> inner, core::Hand hand)
-      : inner_(std::move(inner)), hand_(hand) {}
-  void publish(const hal::Pose& pose) override {
-    if (pose.hand == hand_) inner_->publish(pose);
-  }
-  void poll() override { inner_->poll(); }
-  hal::SinkStats stats() const override { return inner_->stats(); }
-  std::string describe() const override {
-    return inner_->describe() + " (" + core::hand_name(hand_) + " hand)";
-  }
-  bool closed() const override { return inner_->closed(); }
-
- private:
-  std::unique_ptr<hal::PoseSink> inner_;
-  core::Hand hand_;
-};
-
-std::unique_ptr<hal::PoseSink> first_hand_only(const hal::Board& board,
-                                               std::unique_ptr<hal::PoseSink> sink) {
-  if (board.sources().size() < 2) return sink;
-  return std::make_unique<OneHandSink>(std::move(sink), hal::source_hand(board.source()));
-}
-
-}  // namespace
 
 #ifdef GLOVEBRIDGE_HAVE_WEB
 namespace {
-std::unique_ptr<hal::PoseSink> web_sink(const hal::Board& board,
-                                        const std::vector<std::string>& names, WebServerOptions opt,
-                                        const WebViewOptions& web) {
+std::unique_ptr<WebSink> web_sink(const hal::Board& board, const std::vector<std::string>& names,
+                                  WebServerOptions opt, const WebViewOptions& web) {
   if (!web.listen.empty()) parse_listen(web.listen, opt.host, opt.port);
   if (!web.assets.empty() || opt.assets_dir.empty()) opt.assets_dir = find_web_assets(web.assets);
   return std::make_unique<WebSink>(std::move(opt), names, "glovebridge " + board.name);
@@ -108,13 +77,17 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
   std::vector<std::string> names;
   for (const auto& m : model.motions) names.push_back(m.name);
   std::vector<std::unique_ptr<hal::PoseSink>> sinks;
-  [[maybe_unused]] const core::HandMask hands = board_hands(board);
+  const core::HandMask hands = board_hands(board);
   bool have_web = false;
+  LiveView* live_view = nullptr;
+  std::string web_url;  // for the live view's header
   for (const hal::BoardEntry* e : board.all("sink")) {
     if (e->type == "web") {
 #ifdef GLOVEBRIDGE_HAVE_WEB
       have_web = true;
-      sinks.push_back(web_sink(board, names, web_options(*e), web));
+      auto sink = web_sink(board, names, web_options(*e), web);
+      web_url = sink->server().url();
+      sinks.push_back(std::move(sink));
       continue;
 #else
       throw hal::BoardError(e->where() +
@@ -126,11 +99,14 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
       e->check_keys({});
       if (view == View::none || view == View::web) continue;
       const bool live = view == View::live || (view == View::automatic && isatty(STDOUT_FILENO));
-      if (live)
-        sinks.push_back(first_hand_only(
-            board, std::make_unique<LiveView>(stdout, names, "glovebridge " + board.name)));
-      else
+      if (live) {
+        auto view_sink =
+            std::make_unique<LiveView>(stdout, names, "glovebridge " + board.name, hands);
+        live_view = view_sink.get();
+        sinks.push_back(std::move(view_sink));
+      } else {
         sinks.push_back(std::make_unique<JsonLinesSink>(stdout, names));
+      }
       continue;
     }
 #ifdef GLOVEBRIDGE_HAVE_OUTPUTS
@@ -141,6 +117,7 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
 #endif
     throw hal::BoardError(e->where() + ": sink type '" + e->type + "' is not known to this build");
   }
+  if (live_view && !web_url.empty()) live_view->set_web_url(web_url);
   if (view == View::web && !have_web) {
 #ifdef GLOVEBRIDGE_HAVE_WEB
     sinks.push_back(web_sink(board, names, WebServerOptions{}, web));

@@ -163,6 +163,21 @@ JsonLinesSink::JsonLinesSink(std::FILE* out, std::vector<std::string> motion_nam
   line_.resize(pose_json_room(motions_) + 1);
 }
 
+int write_whole(int fd, const char* p, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w > 0) {
+      p += w;
+      n -= static_cast<std::size_t>(w);
+    } else if (w < 0 && errno == EINTR) {
+      continue;
+    } else {
+      return w < 0 ? errno : EIO;
+    }
+  }
+  return 0;
+}
+
 bool output_gone(std::FILE* out, int err, const char* what) {
   std::clearerr(out);
   if (err != EPIPE && err != EIO && err != ENXIO) return false;
@@ -182,20 +197,11 @@ void JsonLinesSink::publish(const hal::Pose& pose) {
   // anyway, and fwrite's copy into its buffer and the flush cost more than
   // the line's 25 numbers (docs/PERFORMANCE.md, the whole frame). Nothing
   // else writes this stream through stdio (the live view replaces this sink).
-  const char* p = line_.data();
-  auto left = static_cast<std::size_t>(end - p);
-  while (left > 0) {
-    const ssize_t w = ::write(fd_, p, left);
-    if (w > 0) {
-      p += w;
-      left -= static_cast<std::size_t>(w);
-    } else if (w < 0 && errno == EINTR) {
-      continue;
-    } else {
-      ++stats_.errors;
-      closed_ = output_gone(out_, w < 0 ? errno : EIO, "JSON sink");
-      return;
-    }
+  if (const int err =
+          write_whole(fd_, line_.data(), static_cast<std::size_t>(end - line_.data()))) {
+    ++stats_.errors;
+    closed_ = output_gone(out_, err, "JSON sink");
+    return;
   }
   ++stats_.sent;
 }

@@ -35,6 +35,9 @@ class JsonLinesSink final : public hal::PoseSink {
 // reader exited, e.g. `| head -1`), EIO or ENXIO (the terminal was closed).
 // Other errors (EAGAIN, EINTR, ENOSPC on a file) are counted and retried.
 bool output_gone(std::FILE* out, int err, const char* what);
+// Writes all n bytes at p to fd (retrying after EINTR and partial writes):
+// 0, or the errno of the write that failed (EIO for one that wrote nothing).
+int write_whole(int fd, const char* p, std::size_t n);
 
 // Formats one pose as a JSON object (no newline) at the end of `out`; the sink
 // reuses one buffer, so a pose allocates nothing once it is large enough.

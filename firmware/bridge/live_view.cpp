@@ -1,69 +1,33 @@
 #include "live_view.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <cmath>
+#include <unistd.h>
 
-#include "glovebridge/model/model_spec.hpp"
+#include <cerrno>
+
 #include "json_sink.hpp"
 
 namespace glovebridge::bridge {
-namespace {
 
-std::string bar(double value, double full, int width) {
-  const int n = static_cast<int>(std::lround(std::clamp(value / full, 0.0, 1.0) * width));
-  return std::string(static_cast<std::size_t>(n), '#') +
-         std::string(static_cast<std::size_t>(width - n), '.');
+LiveView::LiveView(std::FILE* out, std::vector<std::string> motion_names, std::string title,
+                   core::HandMask hands)
+    : out_(out), fd_(::fileno(out)), term_(fd_) {
+  std::fflush(out_);  // anything already buffered goes first
+  content_.title = std::move(title);
+  content_.motions = std::move(motion_names);
+  for (const core::Hand h : {core::Hand::right, core::Hand::left})
+    if (hands & core::hand_bit(h)) content_.hands.push_back(h);
+  if (content_.hands.empty()) content_.hands.push_back(core::Hand::right);
+  size_ = term_.size();
+  resizes_seen_ = resize_.resizes();
 }
-
-}  // namespace
-
-std::string render_live_view(const hal::Pose& p, const std::vector<std::string>& motions,
-                             const std::string& title) {
-  static const char* kSlotNames[2][3] = {{"cmc", "mcp", "ip "}, {"mcp", "pip", "dip"}};
-  std::string s = title + "   frame " + std::to_string(p.seq) + "\n";
-  char line[160];
-  for (int f = 0; f < model::kFingers; ++f) {
-    std::snprintf(line, sizeof line, "%-7s", model::kFingerNames[f]);
-    s += line;
-    for (int k = 0; k < 3; ++k) {
-      const double a = p.angle_deg[f * 3 + k];
-      std::snprintf(line, sizeof line, " %s %6.1f %s", kSlotNames[f == 0 ? 0 : 1][k], a,
-                    bar(a, 110.0, 10).c_str());
-      s += line;
-    }
-    s += "\n";
-  }
-  s += "mix   ";
-  for (int m = 0; m < p.motion_count; ++m) {
-    const std::string name = m < static_cast<int>(motions.size()) ? motions[m] : "?";
-    std::snprintf(line, sizeof line, " %s %3.0f%% %s", name.c_str(), p.ratio[m] * 100.0,
-                  bar(p.ratio[m], 1.0, 8).c_str());
-    s += line;
-  }
-  if (p.motion_count == 0) s += " (baseline: one motion)";
-  // The recognised motion: the largest ratio (the first of equals).
-  int top = -1;
-  for (int m = 0; m < p.motion_count; ++m)
-    if (top < 0 || p.ratio[m] > p.ratio[top]) top = m;
-  if (top >= 0)
-    s += "  -> " + (top < static_cast<int>(motions.size()) ? motions[top] : std::string("?"));
-  s += "\n";
-  std::string st;
-  if (p.status & hal::kStatusSourceOk) st += " glove-ok";
-  if (p.status & hal::kStatusSourceLost) st += " GLOVE-LOST";
-  if (p.status & hal::kStatusCalibrating) st += " calibrating";
-  if (p.status & hal::kStatusClamped) st += " clamped";
-  if (p.status & hal::kStatusDefaultModel) st += " default-model";
-  s += "status" + st + "\n";
-  return s;
-}
-
-LiveView::LiveView(std::FILE* out, std::vector<std::string> motion_names, std::string title)
-    : out_(out), motions_(std::move(motion_names)), title_(std::move(title)) {}
 
 LiveView::~LiveView() {
-  if (drawn_ && !closed_) std::fputs("\n", out_);
+  if (closed_ || !drawn_) return;
+  // Back to the shell's screen, with the last state on one line.
+  std::string out = entered_ ? term_.leave() : std::string("\n");
+  if (entered_) out += compact_live_line(content_, size_.columns) + "\n";
+  std::fputs(out.c_str(), out_);
+  std::fflush(out_);
 }
 
 void LiveView::publish(const hal::Pose& pose) {
@@ -71,24 +35,82 @@ void LiveView::publish(const hal::Pose& pose) {
     ++stats_.dropped;
     return;
   }
-  // Draw at most every 50 ms of glove time; the rest are not shown.
-  if (drawn_ && pose.t_us < last_draw_us_ + 50000 && pose.t_us >= last_draw_us_) {
+  // A pose of a hand the board did not name still shows (a board's `hand`
+  // may differ from what a recording says).
+  bool known = false;
+  for (const core::Hand h : content_.hands) known = known || h == pose.hand;
+  if (!known) content_.hands.push_back(pose.hand);
+  content_.last[static_cast<std::size_t>(pose.hand)] = pose;
+  // Draw at most every 50 ms of glove time, and at once after a resize.
+  const bool resized = resize_.resizes() != resizes_seen_;
+  if (drawn_ && !resized && pose.t_us < last_draw_us_ + 50000 && pose.t_us >= last_draw_us_) {
     ++stats_.dropped;
     return;
   }
   last_draw_us_ = pose.t_us;
-  const std::string text = render_live_view(pose, motions_, title_);
-  const int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-  if (drawn_) std::fprintf(out_, "\x1b[%dA", lines);  // back to the top of the view
+  draw();
+}
+
+void LiveView::poll() {
+  if (!closed_ && drawn_ && resize_.resizes() != resizes_seen_) draw();
+}
+
+std::string LiveView::full_screen_frame(const LiveViewFrame& frame, bool clear) {
   std::string out;
-  for (char c : text) {
-    if (c == '\n') out += "\x1b[K";  // clear what is left of the old line
-    out += c;
+  if (!entered_) {
+    out += term_.enter();
+    entered_ = true;
+    clear = true;
   }
-  errno = 0;
-  if (std::fputs(out.c_str(), out_) < 0 || std::fflush(out_) != 0) {
+  if (clear) out += term_.clear_screen();
+  const auto columns = static_cast<std::size_t>(size_.columns);
+  int row = 0;
+  for (const std::string& line : frame.lines) {
+    out += term_.move_to(row++, 0);
+    out += line;
+    // A line of the full width leaves the cursor past the last column, where
+    // an erase would take the last character with it; it has nothing to clear.
+    if (line.size() < columns) out += term_.clear_to_line_end();
+  }
+  if (row < size_.rows) {
+    out += term_.move_to(row, 0);
+    if (!term_.clear_to_screen_end().empty()) {
+      out += term_.clear_to_screen_end();
+    } else {
+      for (int r = row; r < size_.rows; ++r) out += term_.move_to(r, 0) + term_.clear_to_line_end();
+      out += term_.move_to(row, 0);
+    }
+  }
+  return out;
+}
+
+std::string LiveView::carriage_return_line(const LiveViewFrame& frame) {
+  // One column short of the width: a terminal that wraps at the last column
+  // (no "xenl") would otherwise start a new line.
+  std::string line = frame.lines.empty() ? std::string() : frame.lines.front();
+  const auto width = static_cast<std::size_t>(size_.columns > 1 ? size_.columns - 1 : 1);
+  if (line.size() > width) line.resize(width);
+  const std::size_t shown = line.size();
+  if (shown < compact_width_) line.append(compact_width_ - shown, ' ');  // over the last one
+  compact_width_ = shown;
+  return "\r" + line;
+}
+
+void LiveView::draw() {
+  const std::uint32_t resizes = resize_.resizes();
+  const bool resized = resizes != resizes_seen_;
+  resizes_seen_ = resizes;
+  if (resized || !drawn_) size_ = term_.size();
+  const LiveViewFrame frame =
+      layout_live_view(content_, size_.columns, size_.rows, term_.can_address());
+  const std::string out =
+      term_.can_address() ? full_screen_frame(frame, resized) : carriage_return_line(frame);
+  // The whole frame in one write(2), not through stdio (a terminal's stdout
+  // is flushed every kilobyte or so): the terminal gets it in one piece, and
+  // shows a half-drawn frame for as short a time as it can.
+  if (const int err = write_whole(fd_, out.data(), out.size())) {
     ++stats_.errors;
-    closed_ = output_gone(out_, errno, "live view");
+    closed_ = output_gone(out_, err, "live view");
     return;
   }
   drawn_ = true;

@@ -45,7 +45,7 @@ declare -A toolchain=([aarch64]=aarch64-linux-gnu [armhf]=arm-linux-gnueabihf)
 
 # --- the target architectures' libraries (multiarch) -----------------------
 target_pkgs=(libusb-1.0-0-dev libgpiod-dev libusbgx-dev libconfig-dev libhidapi-dev zlib1g-dev libsystemd-dev
-  libgtest-dev)
+  libncurses-dev libgtest-dev)
 missing=()
 for a in $arches; do
   d=${deb_arch[$a]}

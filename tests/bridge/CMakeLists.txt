@@ -28,6 +28,13 @@ add_test(NAME bridge_main_job
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_main_job.sh $<TARGET_FILE:glovebridge>
           ${CMAKE_SOURCE_DIR}/boards/sim.board ${GLOVEBRIDGE_SHARED_DIR}/data/west-hogan-r2g)
 
+# The live view in a real terminal: the real binary inside tmux at 80x24, 120x40,
+# 200x50 and resized while running, one and two hands, TERM=dumb (about 10 s).
+add_test(NAME bridge_live_view_tmux
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_view_tmux.sh $<TARGET_FILE:glovebridge>
+          ${CMAKE_SOURCE_DIR}/boards ${CMAKE_CURRENT_BINARY_DIR}/live-view-tmux)
+set_tests_properties(bridge_live_view_tmux PROPERTIES TIMEOUT 300)
+
 # Two gloves, one bridge: unplugging the left glove never stalls the right
 # (the real binary, two simulated DG5 serial gloves on ptys; about 15 s).
 if(TARGET glovebridge-sim-serial-glove)

@@ -7,7 +7,7 @@
 
 #include "glovebridge/model/model_spec.hpp"
 #include "json_sink.hpp"
-#include "live_view.hpp"
+#include "live_view_layout.hpp"
 
 using namespace glovebridge;
 
@@ -107,16 +107,120 @@ TEST(JsonLines, TheLineIsExactlyItsDocumentedText) {
   }
 }
 
-TEST(LiveView, ShowsEveryFingerAndTheMix) {
+namespace {
+
+const std::vector<std::string> kShippedMotions = {"grip/screwdriver", "harness/harness_tied",
+                                                  "harness/harness_untied", "pinch/ziptie",
+                                                  "scissors/scissors"};
+
+hal::Pose mixed_pose(core::Hand hand) {
   hal::Pose p;
-  p.motion_count = 3;
-  p.ratio = {0.5f, 0.3f, 0.2f};
+  p.seq = 1234;
+  p.hand = hand;
+  p.status = hal::kStatusSourceOk | hal::kStatusDefaultModel;
+  p.motion_count = 5;
+  p.ratio = {0.1f, 0.15f, 0.3f, 0.2f, 0.25f};
   p.angle_deg[3] = 55;
-  const std::string s = bridge::render_live_view(p, {"grip", "pinch", "clamp"}, "t");
-  for (const char* word : {"thumb", "index", "middle", "ring", "little", "grip  50%", "55.0"})
-    EXPECT_NE(s.find(word), std::string::npos) << word << "\n" << s;
-  EXPECT_NE(s.find("-> grip"), std::string::npos) << "the recognised motion is named\n" << s;
-  p.ratio = {0.2f, 0.3f, 0.5f};
-  EXPECT_NE(bridge::render_live_view(p, {"grip", "pinch", "clamp"}, "t").find("-> clamp"),
-            std::string::npos);
+  p.gesture = 2;
+  p.buttons = hal::kButtonGrab;
+  return p;
+}
+
+bridge::LiveViewContent content(std::vector<core::Hand> hands, std::string url = "") {
+  bridge::LiveViewContent c;
+  c.title = "glovebridge sim";
+  c.web_url = std::move(url);
+  c.motions = kShippedMotions;
+  c.hands = hands;
+  for (const core::Hand h : hands) c.last[static_cast<std::size_t>(h)] = mixed_pose(h);
+  return c;
+}
+
+// How many lines start with `prefix` (after a side-by-side separator too).
+int lines_with(const bridge::LiveViewFrame& f, const std::string& text) {
+  int n = 0;
+  for (const auto& l : f.lines)
+    for (std::size_t at = l.find(text); at != std::string::npos; at = l.find(text, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(LiveView, TheMixIsByKeyMotionWithItsLeadingVariant) {
+  const auto mix = bridge::mix_by_key_motion(mixed_pose(core::Hand::right), kShippedMotions);
+  ASSERT_EQ(mix.size(), 4u);
+  EXPECT_EQ(mix[1].key, "harness");
+  EXPECT_NEAR(mix[1].share, 0.45, 1e-6) << "tied 15% + untied 30%";
+  EXPECT_EQ(mix[1].leading_variant, "harness_untied");
+  EXPECT_EQ(mix[3].key, "scissors");
+  EXPECT_EQ(mix[3].leading_variant, "") << "a variant named as its key is not repeated";
+}
+
+TEST(LiveView, EveryLineFitsAndEverythingShowsFrom60x20) {
+  for (const auto& hands :
+       {std::vector<core::Hand>{core::Hand::right}, {core::Hand::right, core::Hand::left}}) {
+    for (const auto& [w, h] : std::vector<std::pair<int, int>>{
+             {60, 20}, {80, 24}, {110, 30}, {120, 40}, {123, 20}, {200, 50}}) {
+      const auto c = content(hands, "http://127.0.0.1:8075/");
+      const auto f = bridge::layout_live_view(c, w, h);
+      const std::string at =
+          std::to_string(w) + "x" + std::to_string(h) + " hands " + std::to_string(hands.size());
+      ASSERT_FALSE(f.compact) << at;
+      EXPECT_LE(static_cast<int>(f.lines.size()), h) << at;
+      for (const auto& l : f.lines) EXPECT_LE(static_cast<int>(l.size()), w) << at << ": " << l;
+      EXPECT_EQ(f.lines[0].rfind("glovebridge sim   frame 1234   web http://127.0.0.1:8075/", 0),
+                0u)
+          << at;
+      const int n = static_cast<int>(hands.size());
+      for (const char* finger :
+           {"thumb  cmc", "index  mcp", "middle mcp", "ring   mcp", "little mcp"})
+        EXPECT_EQ(lines_with(f, finger), n) << at << " " << finger;
+      EXPECT_EQ(lines_with(f, "right hand: glove-ok default-model"), 1) << at;
+      EXPECT_EQ(lines_with(f, "left hand:"), n - 1) << at;
+      EXPECT_EQ(lines_with(f, "gesture 2  grab yes  pinch no"), n) << at;
+      EXPECT_EQ(lines_with(f, "> harness   45%"), n) << at << ": the variants summed, leading";
+      EXPECT_EQ(lines_with(f, "untied"), n) << at << ": the leading variant named";
+      for (const char* key : {"  grip     ", "  pinch    ", "  scissors "})
+        EXPECT_EQ(lines_with(f, key), n) << at;
+      // Side by side once two 60-column blocks fit.
+      EXPECT_EQ(f.lines[1].find(" | left hand:") != std::string::npos, n == 2 && w >= 123) << at;
+    }
+  }
+}
+
+TEST(LiveView, BelowOrWithoutCursorMovesOneCompactLine) {
+  const auto c = content({core::Hand::right, core::Hand::left});
+  const std::string whole =
+      "glovebridge sim frame 1234 | R ok harness 45% g2 grab | L ok harness 45% g2 grab";
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{59, 40}, {200, 19}, {40, 10}}) {
+    const auto f = bridge::layout_live_view(c, w, h);
+    ASSERT_TRUE(f.compact) << w << "x" << h;
+    ASSERT_EQ(f.lines.size(), 1u);
+    EXPECT_EQ(f.lines[0], whole.substr(0, static_cast<std::size_t>(w))) << w << "x" << h;
+  }
+  const auto f = bridge::layout_live_view(c, 200, 50, false);
+  EXPECT_TRUE(f.compact) << "a terminal that cannot move the cursor";
+  EXPECT_EQ(f.lines[0], whole);
+}
+
+TEST(LiveView, ExtremePosesAndLongNamesStillFit) {
+  auto c = content({core::Hand::right, core::Hand::left});
+  c.motions.clear();
+  for (int m = 0; m < hal::kMaxMotionsOut; ++m)
+    c.motions.push_back("a_very_long_key_motion_" + std::to_string(m) + "/variant_name_" +
+                        std::to_string(m));
+  for (auto& p : c.last) {
+    p->motion_count = 255;
+    p->angle_deg.fill(-3.0e38f);
+    p->ratio.fill(1.0e30f);
+    p->status = 0xff;
+    p->gesture = -128;
+    p->buttons = 7;
+  }
+  for (int w = 1; w <= 210; w += 11)
+    for (int h = 1; h <= 55; h += 6) {
+      const auto f = bridge::layout_live_view(c, w, h);
+      EXPECT_LE(static_cast<int>(f.lines.size()), std::max(h, 1));
+      for (const auto& l : f.lines) EXPECT_LE(static_cast<int>(l.size()), w) << w << "x" << h;
+    }
 }
