@@ -12,7 +12,7 @@
 # number is past the one seen once the pane's terminal had its new size (stty
 # reads it back, so the bridge has had its SIGWINCH), polling the pane
 # (a 0.1 s pause between polls only spaces them), at most 60 s a wait. Bound:
-# ctest's TIMEOUT 300 s (tests/bridge/CMakeLists.txt); measured about 10 s.
+# ctest's TIMEOUT 300 s (tests/bridge/CMakeLists.txt); measured 8.5 s.
 # Usage: live_view_tmux.sh GLOVEBRIDGE BOARDS_DIR WORK_DIR
 set -euo pipefail
 bridge=$1

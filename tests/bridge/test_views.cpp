@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
+#include <pty.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 #include <charconv>
+#include <csignal>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -8,6 +13,7 @@
 #include "glovebridge/model/model_spec.hpp"
 #include "json_sink.hpp"
 #include "live_view_layout.hpp"
+#include "terminal.hpp"
 
 using namespace glovebridge;
 
@@ -223,4 +229,84 @@ TEST(LiveView, ExtremePosesAndLongNamesStillFit) {
       EXPECT_LE(static_cast<int>(f.lines.size()), std::max(h, 1));
       for (const auto& l : f.lines) EXPECT_LE(static_cast<int>(l.size()), w) << w << "x" << h;
     }
+}
+
+namespace {
+
+// A terminal for the Terminal class: a real pty of the given size.
+struct Pty {
+  int master = -1, slave = -1;
+  Pty(int columns, int rows) {
+    winsize w{};
+    w.ws_col = static_cast<unsigned short>(columns);
+    w.ws_row = static_cast<unsigned short>(rows);
+    if (::openpty(&master, &slave, nullptr, nullptr, &w) != 0) master = slave = -1;
+  }
+  ~Pty() {
+    for (int fd : {master, slave})
+      if (fd >= 0) ::close(fd);
+  }
+};
+
+// $TERM for one scope.
+struct TermIs {
+  std::string old;
+  bool had;
+  explicit TermIs(const char* term) : had(std::getenv("TERM") != nullptr) {
+    if (had) old = std::getenv("TERM");
+    ::setenv("TERM", term, 1);
+  }
+  ~TermIs() {
+    if (had)
+      ::setenv("TERM", old.c_str(), 1);
+    else
+      ::unsetenv("TERM");
+  }
+};
+
+}  // namespace
+
+TEST(Terminal, SequencesAndSizeFromTerminfoAndTheKernel) {
+  Pty pty(100, 30);
+  ASSERT_GE(pty.slave, 0);
+  {
+    TermIs term("xterm");
+    const bridge::Terminal t(pty.slave);
+    ASSERT_TRUE(t.can_address());
+    EXPECT_EQ(t.move_to(3, 4), "\x1b[4;5H") << "terminfo's cup for xterm, 1-based";
+    EXPECT_EQ(t.clear_to_line_end(), "\x1b[K");
+    EXPECT_EQ(t.size().columns, 100);
+    EXPECT_EQ(t.size().rows, 30);
+    winsize w{};
+    w.ws_col = 61;
+    w.ws_row = 21;
+    ASSERT_EQ(::ioctl(pty.master, TIOCSWINSZ, &w), 0);
+    EXPECT_EQ(t.size().columns, 61) << "read again, not remembered";
+    EXPECT_EQ(t.size().rows, 21);
+  }
+  {
+    TermIs term("dumb");
+    EXPECT_FALSE(bridge::Terminal(pty.slave).can_address()) << "TERM=dumb has no cup";
+  }
+  {
+    TermIs term("no-such-terminal-glovebridge");
+    EXPECT_FALSE(bridge::Terminal(pty.slave).can_address());
+  }
+  int p[2];
+  ASSERT_EQ(::pipe(p), 0);
+  {
+    TermIs term("xterm");
+    const bridge::Terminal t(p[1]);
+    EXPECT_FALSE(t.can_address()) << "not a terminal";
+    EXPECT_EQ(t.size().columns, 80);
+  }
+  ::close(p[0]);
+  ::close(p[1]);
+}
+
+TEST(Terminal, ResizeWatchCountsSigwinch) {
+  const bridge::ResizeWatch watch;
+  const std::uint32_t before = watch.resizes();
+  ASSERT_EQ(::raise(SIGWINCH), 0);  // delivered before raise returns (this thread)
+  EXPECT_EQ(watch.resizes(), before + 1);
 }
