@@ -20,6 +20,7 @@ boards=$2
 work=$3
 command -v tmux >/dev/null || { echo "live_view_tmux: tmux is not installed (scripts/deps/base.txt)" >&2; exit 1; }
 mkdir -p "$work"
+: >"$work/stderr" # the bridges' stderr: checked for sanitizer reports at the end
 sock=""
 t() { tmux -L "$sock" -f /dev/null "$@"; }
 trap '[ -z "$sock" ] || t kill-server 2>/dev/null || true' EXIT
@@ -156,4 +157,8 @@ size 120 40
 check_compact sim
 
 if grep -q EXITED <(capture); then fail "the bridge exited"; fi
+if grep -qE 'runtime error|Sanitizer' "$work/stderr"; then
+  grep -E -A5 'runtime error|Sanitizer' "$work/stderr" >&2
+  fail "a sanitizer report on the bridge's stderr"
+fi
 echo "live_view_tmux: all checks hold"
