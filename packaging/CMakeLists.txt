@@ -22,9 +22,11 @@ install(FILES ${pkg}/systemd/glovebridge.service ${pkg}/systemd/glovebridge-gadg
 install(FILES ${pkg}/systemd/glovebridge.sysusers DESTINATION lib/sysusers.d RENAME glovebridge.conf)
 install(FILES ${pkg}/udev/60-glovebridge.rules DESTINATION /lib/udev/rules.d)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/glovebridge)
-if(EXISTS ${CMAKE_SOURCE_DIR}/docs/BOARDS.md)
-  install(FILES ${CMAKE_SOURCE_DIR}/docs/BOARDS.md DESTINATION share/doc/glovebridge)
-endif()
+foreach(doc BOARDS.md FLASHING.md)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/docs/${doc})
+    install(FILES ${CMAKE_SOURCE_DIR}/docs/${doc} DESTINATION share/doc/glovebridge)
+  endif()
+endforeach()
 
 # Every file under /etc is a conffile: dpkg keeps a user's edits on upgrade.
 set(conffiles "/etc/glovebridge/glovebridge.conf\n")
