@@ -31,6 +31,7 @@ while [ $# -gt 0 ]; do
 done
 img_log() { echo "build-image: $*" >&2; }
 img_die() { echo "build-image: error: $*" >&2; exit 1; }
+. "$IMG_HERE/lib/qemu.sh"
 . "$IMG_HERE/lib/stage2.sh"
 . "$IMG_HERE/lib/disk.sh"
 

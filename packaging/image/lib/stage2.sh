@@ -60,19 +60,10 @@ img_stage2_initramfs() {
 # fails unless it printed "IMAGE-STAGE2: ok".
 img_run_stage2() {
   local rootimg=$1 bootimg=$2 initrd=$3 log=$4 limit=$5
-  set +e
-  timeout -k 10 "$limit" nice -n 10 qemu-system-aarch64 \
-    -M virt -cpu cortex-a72 -smp 2 -m 2048 -accel tcg,thread=multi \
-    -nographic -no-reboot -nodefaults -serial stdio -nic none \
-    -kernel "$IMG_KDIR/boot/vmlinuz-$IMG_KABI" -initrd "$initrd" \
-    -append "console=ttyAMA0 panic=-1 loglevel=4 rdinit=/init" \
-    -drive "file=$rootimg,if=none,format=raw,id=root,cache=unsafe" -device virtio-blk-device,drive=root \
-    -drive "file=$bootimg,if=none,format=raw,id=boot,cache=unsafe" -device virtio-blk-device,drive=boot \
-    </dev/null 2>&1 | stdbuf -o0 tr -d '\r' >"$log"
-  local rc=${PIPESTATUS[0]}
-  set -e
+  img_qemu "$log" "$limit" 2048 "$IMG_KDIR/boot/vmlinuz-$IMG_KABI" "$initrd" \
+    "console=ttyAMA0 panic=-1 loglevel=4 rdinit=/init" "$rootimg" "$bootimg"
   grep -q '^IMAGE-STAGE2: ok$' "$log" && return 0
   tail -n 40 "$log" >&2
-  [ "$rc" -eq 124 ] && img_die "the build guest did not finish within $limit s (log: $log)"
+  [ "$IMG_QEMU_RC" -eq 124 ] && img_die "the build guest did not finish within $limit s (log: $log)"
   img_die "the build guest failed (log: $log)"
 }
