@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The CI stage for the SD-card image, not yet in scripts/ci.d/ (issue 26): its
+# cold image build was measured only on a machine shared by five builds (see
+# docs/FLASHING.md, "Figures"); once measured cold on an idle CI machine within
+# the budget, it moves to scripts/ci.d/55-image.sh unchanged. It builds
+# the SD-card image (packaging/image/build-image.sh) from the arm64
+# package that 32-package-arm.sh leaves in build/package-arm64, booted with
+# systemd as PID 1 under qemu-system-aarch64 (tests/image/run.sh, two boots).
+# The image is cached outside the clone by its inputs (the package's files,
+# packaging/image/, and the Debian versions of the kernel, systemd and
+# raspi-firmware), in $GB_IMAGE_CACHE (default /var/cache/glovebridge/image/KEY),
+# so a warm run only boots it; the two newest images are kept.
+# Bounds: the image build 3900 s (its build guest 3600 s), each boot 600 s.
+# Measured on the 2-core CI machine, busy: see docs/FLASHING.md ("CI").
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$top"
+stage_start=$(date +%s)
+cache_root=${GB_IMAGE_CACHE:-/var/cache/glovebridge/image}
+deb=$(ls build/package-arm64/glovebridge_*_arm64.deb 2>/dev/null | head -n1 || true)
+[ -n "$deb" ] || { echo "55-image: no build/package-arm64/glovebridge_*_arm64.deb (32-package-arm.sh)"; exit 1; }
+
+# The key: what goes into the image. The .deb itself carries build times, so
+# its files' contents and its control fields are hashed instead.
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+dpkg-deb -x "$deb" "$scratch/deb"
+versions=$(apt-cache show --no-all-versions linux-image-arm64:arm64 systemd:arm64 raspi-firmware 2>/dev/null |
+  grep -E '^(Package|Version):' || true)
+key=$({
+  (cd "$scratch/deb" && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum)
+  dpkg-deb -f "$deb" Package Version Depends
+  (cd packaging/image && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum)
+  sha256sum firmware/model/default/default.gbm
+  echo "$versions"
+} | sha256sum | cut -c1-16)
+image=$cache_root/$key
+if [ -s "$image/glovebridge-arm64.img" ] && [ -s "$image/SIZES" ]; then
+  echo "--- 55-image: cached image $image"
+else
+  echo "--- 55-image: building the image (key $key)"
+  mkdir -p "$cache_root"
+  rm -rf "$image.tmp"
+  timeout -k 30 3900 packaging/image/build-image.sh --deb "$deb" --out "$image.tmp" --timeout 3600
+  rm -rf "$image" && mv "$image.tmp" "$image"
+  # Keep the two newest images.
+  ls -1dt "$cache_root"/*/ 2>/dev/null | tail -n +3 | xargs -r rm -rf
+fi
+cat "$image/SIZES"
+t1=$(date +%s)
+echo "--- 55-image: image ready after $((t1 - stage_start)) s"
+timeout -k 30 1500 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 600
+echo "--- 55-image: boots $(($(date +%s) - t1)) s, $(($(date +%s) - stage_start)) s in all"

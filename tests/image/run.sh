@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Boots the SD-card image (packaging/image/build-image.sh) under
+# qemu-system-aarch64 (virt, TCG) with the image's own kernel and initramfs and
+# its partitions as the disk; systemd is PID 1. The checks run inside the booted
+# system (guest/checks.sh), on two boots of the same disk. See tests/image/README.md.
+#
+# Usage: tests/image/run.sh --image DIR [--work DIR] [--timeout SEC]
+#   --image DIR    build-image.sh's --out (glovebridge-arm64.img, kernel/)
+#   --work DIR     scratch space for the test copy (default DIR/test)
+#   --timeout SEC  bound of each boot (default 600)
+# Exit status 0 if both boots reported "N passed, 0 failed" with N > 0.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+repo=$(cd "$here/../.." && pwd)
+image='' work='' limit=600
+while [ $# -gt 0 ]; do
+  case $1 in
+    --image) image=$(realpath "$2"); shift 2 ;;
+    --work) work=$2; shift 2 ;;
+    --timeout) limit=$2; shift 2 ;;
+    -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "image-test: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+done
+die() { echo "image-test: error: $*" >&2; exit 1; }
+. "$repo/packaging/image/lib/qemu.sh"
+[ -n "$image" ] && [ -f "$image/glovebridge-arm64.img" ] || die "--image DIR: no glovebridge-arm64.img in '${image:-}'"
+work=$(realpath -m "${work:-$image/test}")
+rm -rf "$work" && mkdir -p "$work"
+kernel=$(ls "$image"/kernel/vmlinuz-* | head -n1)
+initrd=$(ls "$image"/kernel/initrd.img-* | head -n1)
+
+# The test copy, edited as a user edits the card on a PC: glovebridge.txt
+# names the CI board (copied next to it) and a host name; the checks go in ci/.
+disk=$work/disk.img
+cp --sparse=always "$image/glovebridge-arm64.img" "$disk"
+start=$(sfdisk -d "$disk" | sed -n 's/^[^ ]*1 : start= *\([0-9]*\),.*/\1/p')
+[ -n "$start" ] || die "no first partition in $disk"
+fat="$disk@@$((start * 512))"
+mcopy -n -i "$fat" ::glovebridge.txt "$work/glovebridge.txt"
+sed -i 's/^board=.*/board=ci.board/; s/^hostname=.*/hostname=gb-ci/' "$work/glovebridge.txt"
+mcopy -o -i "$fat" "$work/glovebridge.txt" ::glovebridge.txt
+mcopy -o -i "$fat" "$here/guest/ci.board" ::ci.board
+mmd -i "$fat" ::ci
+mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
+  "$repo/tests/vm/guest/poses.awk" ::ci/
+
+# The image's own kernel command line (cmdline.txt), with qemu's console for
+# the Pi's; dummy_hcd gives the gadget a UDC (two, as on the x86 tests).
+cmdline=$(sed 's/console=[^ ]*//g' "$image/kernel/cmdline.txt" | tr -s ' ')
+total_p=0 total_f=0
+for phase in 1 2; do
+  log=$work/boot$phase.log
+  t0=$(date +%s)
+  img_qemu "$log" "$limit" 1024 "$kernel" "$initrd" \
+    "console=ttyAMA0 $cmdline panic=-1 modules_load=dummy_hcd dummy_hcd.num=2 systemd.run=\"/bin/sh /boot/firmware/ci/checks.sh $phase\" systemd.run_success_action=poweroff systemd.run_failure_action=poweroff" \
+    "$disk"
+  rc=$IMG_QEMU_RC
+  grep -E '^(PASS|FAIL|skipped|imagetest|IMAGETEST)' "$log" || true
+  echo "image-test: boot $phase: $(($(date +%s) - t0)) s (log: $log)"
+  [ "$rc" -eq 124 ] && echo "image-test: boot $phase killed after $limit s"
+  line=$(grep -E "^IMAGETEST PHASE $phase: [0-9]+ passed, [0-9]+ failed" "$log" | tail -n1 || true)
+  [ -n "$line" ] || { tail -n 30 "$log"; die "boot $phase: no summary line (hang, panic or no systemd.run)"; }
+  read -r p f < <(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed.*/\1 \2/')
+  total_p=$((total_p + p)) total_f=$((total_f + f))
+done
+echo "image: $total_p passed, $total_f failed"
+[ "$total_f" -eq 0 ] && [ "$total_p" -gt 0 ]
