@@ -107,6 +107,12 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
                                                        [[maybe_unused]] const WebViewOptions& web) {
   std::vector<std::string> names;
   for (const auto& m : model.motions) names.push_back(m.name);
+  // A board without a sink would run for ever and show nothing. (--view none
+  // on a board with a json sink is a choice: a service that only calibrates.)
+  if (board.all("sink").empty() && view != View::web)
+    throw hal::BoardError(board.file +
+                          ": no sink line: the poses would go nowhere (add one, such as 'sink "
+                          "json'; docs/BOARD_FILES.md lists them)");
   std::vector<std::unique_ptr<hal::PoseSink>> sinks;
   [[maybe_unused]] const core::HandMask hands = board_hands(board);
   bool have_web = false;

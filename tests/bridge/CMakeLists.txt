@@ -1,7 +1,7 @@
 add_executable(bridge_tests test_pipeline.cpp test_views.cpp test_method_override.cpp
                             test_default_simulation.cpp test_loud_once.cpp test_model_loader.cpp
                             test_service_notify.cpp test_two_hands.cpp test_user_calibration.cpp
-                            test_board_io.cpp test_terminal_watch.cpp)
+                            test_board_io.cpp test_factories.cpp test_terminal_watch.cpp)
 target_compile_definitions(bridge_tests PRIVATE GLOVEBRIDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            GLOVEBRIDGE_BRIDGE_EXE="$<TARGET_FILE:glovebridge>")
 # The service tests start the real program.
