@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <set>
+#include <string>
 
 #include "glovebridge/hal/inputs/button_led.hpp"
 #include "glovebridge/hal/inputs/gpio_line.hpp"
@@ -97,19 +100,24 @@ TEST(TerminalButton, EachLineIsAPressThenARelease) {
   ::close(p[0]);
 }
 
-TEST(GpioLine, MissingChipIsAClearError) {
-  // No GPIO chips here; this checks the error path of the real libgpiod calls.
-  GpioLineConfig c;
-  c.chip = "gpiochip-that-does-not-exist";
-  c.line = "17";
-  try {
-    GpioButton b(c);
-    FAIL() << "opened a chip that does not exist";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("gpio chip 'gpiochip-that-does-not-exist'"),
-              std::string::npos);
+TEST(GpioLine, MissingChipIsAClearErrorNamingTheBoardLine) {
+  // No GPIO chips here; this checks the error path of the real libgpiod calls,
+  // from a board file's line (issue 25: the message named no line).
+  const auto board = parse_board(
+      "board t\nsource x\ngpio button chip=gpiochip-that-does-not-exist line=17\n", "t.board");
+  const GpioLineConfig c = parse_gpio_entry(*board.all("gpio").front());
+  for (const bool led : {false, true}) {
+    try {
+      if (led)
+        GpioLed l(c);
+      else
+        GpioButton b(c);
+      FAIL() << "opened a chip that does not exist";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), "t.board:3: gpio chip 'gpiochip-that-does-not-exist': " +
+                                           std::string(std::strerror(ENOENT)));
+    }
   }
-  EXPECT_THROW(GpioLed{c}, std::runtime_error);
 }
 
 TEST(GpioLine, EntryParsing) {

@@ -14,6 +14,12 @@ namespace {
   throw std::runtime_error(what + ": " + std::strerror(errno));
 }
 
+// Opening: FILE:LINE of the board's gpio line (a config built by hand has none), what
+// failed and errno's reason.
+[[noreturn]] void gpio_fail(const GpioLineConfig& c, const std::string& what) {
+  gpio_fail((c.where.empty() ? "" : c.where + ": ") + what);
+}
+
 int bias_flag(const std::string& bias) {
   if (bias == "disable") return GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE;
   if (bias == "pull-up") return GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP;
@@ -49,12 +55,12 @@ GpioLineConfig parse_gpio_entry(const BoardEntry& e) {
 
 GpioLine::GpioLine(const GpioLineConfig& c, bool output) {
   chip_ = gpiod_chip_open_lookup(c.chip.c_str());
-  if (!chip_) gpio_fail("gpio chip '" + c.chip + "'");
+  if (!chip_) gpio_fail(c, "gpio chip '" + c.chip + "'");
   line_ = all_digits(c.line) ? gpiod_chip_get_line(chip_, static_cast<unsigned>(std::stoul(c.line)))
                              : gpiod_chip_find_line(chip_, c.line.c_str());
   if (!line_) {
     gpiod_chip_close(chip_);
-    gpio_fail("gpio line '" + c.line + "' on " + c.chip);
+    gpio_fail(c, "gpio line '" + c.line + "' on " + c.chip);
   }
   int flags = c.active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0;
   int r = output ? gpiod_line_request_output_flags(line_, c.consumer.c_str(), flags, 0)
@@ -64,7 +70,7 @@ GpioLine::GpioLine(const GpioLineConfig& c, bool output) {
     const int saved = errno;
     gpiod_chip_close(chip_);
     errno = saved;
-    gpio_fail("request gpio " + c.chip + " line " + c.line);
+    gpio_fail(c, "request gpio " + c.chip + " line " + c.line);
   }
   describe_ = std::string(gpiod_chip_name(chip_)) + " line " +
               std::to_string(gpiod_line_offset(line_)) + (c.active_low ? " (active low)" : "");
