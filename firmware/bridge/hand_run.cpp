@@ -1,6 +1,7 @@
 #include "hand_run.hpp"
 
 #include <iostream>
+#include <stdexcept>
 
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
@@ -13,23 +14,41 @@ model::ModelSpec read_spec(const std::string& path) {
   return path.empty() ? model::default_model() : model::read_model_file(path);
 }
 
+model::ModelSpec read_first_spec(const std::string& path, const std::string& where) {
+  try {
+    return read_spec(path);
+  } catch (const std::exception& e) {
+    if (where.empty()) throw;
+    throw std::runtime_error(where + ": " + e.what());
+  }
+}
+
 }  // namespace
 
-std::string model_path_for(const hal::Board& board, core::Hand hand, const ModelChoice& cli) {
+std::string model_path_for(const hal::Board& board, core::Hand hand, const ModelChoice& cli,
+                           std::string* where) {
+  if (where) where->clear();
   const bool left = hand == core::Hand::left;
   const std::string& own = left ? cli.left : cli.right;
   if (!own.empty()) return own;
   if (!cli.any.empty()) return cli.any;
-  if (auto p = board.setting(left ? "left_model" : "right_model")) return *p;
-  return board.setting("model").value_or("");
+  for (const char* key : {left ? "left_model" : "right_model", "model"}) {
+    if (const hal::BoardEntry* e = board.setting_entry(key)) {
+      const std::string path = *e->get(key);
+      if (where) *where = e->where() + ": set " + key + "=" + path;
+      return path;
+    }
+  }
+  return "";
 }
 
-HandRun::HandRun(core::Hand hand, std::string model_path, std::string method, bool two_hands)
+HandRun::HandRun(core::Hand hand, std::string model_path, std::string method, bool two_hands,
+                 const std::string& where)
     : hand_(hand),
       model_path_(std::move(model_path)),
       method_(std::move(method)),
       label_(two_hands ? std::string(core::hand_name(hand)) + " hand: " : ""),
-      stored_(read_spec(model_path_)),
+      stored_(read_first_spec(model_path_, where)),
       running_(stored_),
       reporter_(std::cerr, "glovebridge: " + label_) {
   apply_method(method_, running_);

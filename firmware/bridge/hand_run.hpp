@@ -26,13 +26,18 @@ struct ModelChoice {
   std::string left;   // --left-model
   std::string right;  // --right-model
 };
-std::string model_path_for(const hal::Board& board, core::Hand hand, const ModelChoice& cli);
+// `where`, when given, is set to "FILE:LINE: set KEY=PATH" when the path is the
+// board's (so a model that fails to load names the board line), "" otherwise.
+std::string model_path_for(const hal::Board& board, core::Hand hand, const ModelChoice& cli,
+                           std::string* where = nullptr);
 
 class HandRun {
  public:
   // Reads the model (the file, or the compiled-in one when `model_path` is
-  // empty) and applies --method; throws on a bad file.
-  HandRun(core::Hand hand, std::string model_path, std::string method, bool two_hands);
+  // empty) and applies --method; throws on a bad file, its message prefixed
+  // with `where` (model_path_for's board line) when that is given.
+  HandRun(core::Hand hand, std::string model_path, std::string method, bool two_hands,
+          const std::string& where = "");
 
   // The pipeline, once the source is known (make_source needs the spec).
   void start(std::unique_ptr<hal::GloveSource> source);

@@ -95,8 +95,9 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<bridge::HandRun>> hands;
     for (const hal::BoardEntry* line : source_lines) {
       const core::Hand hand = hal::source_hand(*line);
-      hands.push_back(std::make_unique<bridge::HandRun>(
-          hand, bridge::model_path_for(board, hand, models), method, two_hands));
+      std::string where;
+      const std::string path = bridge::model_path_for(board, hand, models, &where);
+      hands.push_back(std::make_unique<bridge::HandRun>(hand, path, method, two_hands, where));
     }
 
     bridge::SourceOptions sopt{play, fast, noise};

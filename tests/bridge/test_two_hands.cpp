@@ -44,6 +44,32 @@ TEST(TwoHands, EachHandsModelComesFromItsOwnLineFirst) {
   EXPECT_EQ(bridge::model_path_for(one, core::Hand::right, none), "");  // the compiled-in model
 }
 
+// A model named by the board that does not load names the board's line
+// (issue 25: the message named only the model file).
+TEST(TwoHands, AModelFromTheBoardThatFailsNamesTheBoardLine) {
+  const hal::Board b = hal::parse_board(
+      "board b\nsource x hand=left\nsource y hand=right\n\nset left_model=/no/such/l.gbm\n"
+      "set model=/no/such/all.gbm\n",
+      "b.board");
+  std::string where = "stale";
+  bridge::ModelChoice none;
+  EXPECT_EQ(bridge::model_path_for(b, core::Hand::left, none, &where), "/no/such/l.gbm");
+  EXPECT_EQ(where, "b.board:5: set left_model=/no/such/l.gbm");
+  const std::string path = bridge::model_path_for(b, core::Hand::right, none, &where);
+  EXPECT_EQ(where, "b.board:6: set model=/no/such/all.gbm");
+  try {
+    bridge::HandRun run(core::Hand::right, path, "default", true, where);
+    FAIL() << "a missing model file loaded";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "b.board:6: set model=/no/such/all.gbm: /no/such/all.gbm: "
+              "cannot open: No such file or directory");
+  }
+  bridge::ModelChoice cli{"cli.gbm", "", ""};
+  EXPECT_EQ(bridge::model_path_for(b, core::Hand::right, cli, &where), "cli.gbm");
+  EXPECT_EQ(where, "");  // --model: the user typed it, no board line to name
+}
+
 TEST(TwoHands, EachHandRunsItsOwnModelAndReloadsAlone) {
   // The left hand's file: the default model with its own calibration (eq. 4).
   model::ModelSpec spec = model::default_model();

@@ -193,11 +193,15 @@ const BoardEntry* Board::find(const std::string& keyword, const std::string& typ
   return nullptr;
 }
 
-std::optional<std::string> Board::setting(const std::string& key) const {
+const BoardEntry* Board::setting_entry(const std::string& key) const {
   for (const auto& e : entries)
-    if (e.keyword == "set")
-      if (auto v = e.get(key)) return v;
-  return std::nullopt;
+    if (e.keyword == "set" && e.get(key)) return &e;
+  return nullptr;
+}
+
+std::optional<std::string> Board::setting(const std::string& key) const {
+  const BoardEntry* e = setting_entry(key);
+  return e ? e->get(key) : std::nullopt;
 }
 
 Board parse_board(const std::string& text, const std::string& file) {

@@ -75,6 +75,8 @@ struct Board {
   const BoardEntry* find(const std::string& keyword, const std::string& type) const;
   // Value of `set key=value`, if any.
   std::optional<std::string> setting(const std::string& key) const;
+  // The `set` line that gives `key` (for its FILE:LINE), nullptr when none does.
+  const BoardEntry* setting_entry(const std::string& key) const;
 };
 
 // A source line's hand: its hand= (left or right, checked by parse_board),
