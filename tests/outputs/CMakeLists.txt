@@ -1,6 +1,7 @@
 # tests/outputs: the sinks' encoders, write policies and simulator stand-ins.
 add_executable(outputs_tests
   test_fd_writer.cpp
+  test_usb_gadget.cpp
   test_finger_curl.cpp
   test_wire_units.cpp
   test_hid_report.cpp

@@ -1,9 +1,12 @@
 #include "glovebridge/hal/outputs/usb_gadget.hpp"
 
+#include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <usbg/function/hid.h>
 #include <usbg/usbg.h>
 
+#include <cerrno>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -21,13 +24,17 @@ using State = std::unique_ptr<usbg_state, StateCloser>;
 }
 
 State open_state(const GadgetConfig& c) {
+  const std::string why = "cannot open configfs at " + c.configfs +
+                          " (is it mounted and is the libcomposite module loaded?)";
+  // usbg_init prints its own "usbg_init() ... couldn't init gadget state" to
+  // stderr before it fails on a missing usb_gadget folder: look first, and
+  // say it once, ourselves.
+  struct stat st {};
+  if (::stat((c.configfs + "/usb_gadget").c_str(), &st) != 0)
+    throw GadgetError("usb gadget: " + why + ": " + std::strerror(errno));
   usbg_state* s = nullptr;
   const int rc = usbg_init(c.configfs.c_str(), &s);
-  if (rc != USBG_SUCCESS) {
-    fail("cannot open configfs at " + c.configfs +
-             " (is it mounted and is the libcomposite module loaded?)",
-         rc);
-  }
+  if (rc != USBG_SUCCESS) fail(why, rc);
   return State(s);
 }
 
