@@ -149,3 +149,16 @@ TEST(NumberText, ShortestReadsBackAndIsPrintfsGForShortValues) {
   append_shortest(s, -INFINITY);
   EXPECT_EQ(s, "00");
 }
+
+TEST(NumberText, HexIsPrintfsZeroPaddedLowercase) {
+  for (unsigned long long v : {0ull, 0xfull, 0x5d70ull, 0x10000ull, 0xffffffffffffffffull}) {
+    std::string s;
+    glovebridge::hal::append_hex(s, v);
+    char want[32];
+    std::snprintf(want, sizeof want, "0x%04llx", v);
+    EXPECT_EQ(s, want);
+  }
+  std::string eight;
+  glovebridge::hal::append_hex(eight, 0x1f, 8);
+  EXPECT_EQ(eight, "0x0000001f");
+}

@@ -77,7 +77,9 @@ TEST(HidrawSource, WaitsForTheGloveThenDecodes) {
   Rig rig;
   RawFrame f;
   EXPECT_EQ(rig.src->read(f, 0), ReadResult::timeout);  // nothing plugged: not a loss
-  EXPECT_NE(rig.src->last_error().find("no hidraw node"), std::string::npos);
+  // The vendor in hex, as lsusb and the board file write it (it said 23920).
+  EXPECT_EQ(rig.src->last_error(),
+            "no hidraw node with vendor 0x5d70 under " + rig.tree.sysfs_root() + "/class/hidraw");
   EXPECT_EQ(rig.src->stats().losses, 0u);
 
   rig.tree.plug("hidraw2", 0x5D70, 0x0010);

@@ -184,6 +184,17 @@ void append_shortest(std::string& s, double v) {
   s.append(buf, r.ptr);
 }
 
+void append_hex(std::string& s, unsigned long long v, int digits) {
+  char buf[16];
+  int n = 0;
+  do {
+    buf[n++] = "0123456789abcdef"[v & 15];
+    v >>= 4;
+  } while (v != 0 || n < digits);
+  s += "0x";
+  while (n > 0) s += buf[--n];
+}
+
 void append_unsigned(std::string& s, unsigned long long v) {
   char buf[kNumberRoom];
   s.append(buf, write_unsigned(buf, v));

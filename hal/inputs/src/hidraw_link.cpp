@@ -9,6 +9,7 @@
 
 #include "glovebridge/hal/inputs/fivedt_usb.hpp"
 #include "glovebridge/hal/inputs/hidraw_lookup.hpp"
+#include "glovebridge/hal/number_text.hpp"
 
 namespace glovebridge::hal::inputs {
 
@@ -33,8 +34,9 @@ bool HidrawLink::open(std::string& why) {
       }
     }
     if (nodes.empty()) {
-      why = "no hidraw node with vendor " + std::to_string(opt_.vendor) + " under " +
-            opt_.sysfs_root + "/class/hidraw";
+      why = "no hidraw node with vendor ";
+      append_hex(why, opt_.vendor);
+      why += " under " + opt_.sysfs_root + "/class/hidraw";
       return false;
     }
     path = nodes.front().dev_path;

@@ -17,6 +17,10 @@ void append_fixed(std::string& s, double v, int decimals, int width = 0);
 // written as 0, as above.
 void append_shortest(std::string& s, double v);
 
+// v as "0x" and at least `digits` lowercase hex digits, as lsusb and the
+// board files spell USB ids ("0x5d70").
+void append_hex(std::string& s, unsigned long long v, int digits = 4);
+
 // v in decimal, no padding (sequence numbers, counts, status bits).
 void append_unsigned(std::string& s, unsigned long long v);
 
