@@ -17,6 +17,7 @@
 
 #include "glovebridge/core/capacity.hpp"
 #include "glovebridge/files/atomic_file.hpp"
+#include "glovebridge/files/number_parse.hpp"
 #include "glovebridge/model/compile.hpp"
 
 namespace glovebridge::model {
@@ -93,11 +94,9 @@ class Parser {
 
  private:
   double number(const std::string& tok) const {
-    double v = 0;
-    auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
-    if (ec != std::errc() || p != tok.data() + tok.size() || !std::isfinite(v))
-      fail("'" + tok + "' is not a number");
-    return v;
+    const auto v = files::parse_finite(tok);
+    if (!v) fail("'" + tok + "' is not a number");
+    return *v;
   }
   void expect_count(const std::vector<std::string>& t, std::size_t n, const char* form) const {
     if (t.size() != n) fail(std::string("expected '") + form + "'");

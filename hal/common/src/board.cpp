@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "glovebridge/core/hand.hpp"
+#include "glovebridge/files/number_parse.hpp"
 
 namespace glovebridge::hal {
 namespace {
@@ -146,11 +147,9 @@ double BoardEntry::get_double(const std::string& key, double fallback, double mi
                               double max) const {
   auto v = get(key);
   if (!v) return fallback;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(v->c_str(), &end);
-  if (v->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-    refuse(key + "=" + *v + " is not a finite number");
+  const auto parsed = files::parse_finite(*v);
+  if (!parsed) refuse(key + "=" + *v + " is not a finite number");
+  const double x = *parsed;
   if (x < min || x > max) {
     char range[64];
     std::snprintf(range, sizeof range, "%g..%g", min, max);

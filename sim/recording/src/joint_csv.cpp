@@ -1,13 +1,13 @@
 #include "glovebridge/sim/joint_csv.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "glovebridge/files/number_parse.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
 namespace glovebridge::sim {
@@ -42,17 +42,16 @@ std::string_view trim(std::string_view s) {
 double parse_number(std::string_view cell, const std::string& path, int line,
                     const std::string& column) {
   cell = trim(cell);
-  double v = 0;
-  auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (cell.empty()) fail(path, line, column, "empty cell");
-  if (ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v)) {
+  const auto v = files::parse_finite(cell);
+  if (!v) {
     // Built by appending: GCC 12's -Wrestrict misfires on "'" + std::string at -O2.
     std::string why(1, '\'');
     why.append(cell);
     why.append("' is not a number");
     fail(path, line, column, why);
   }
-  return v;
+  return *v;
 }
 
 }  // namespace
