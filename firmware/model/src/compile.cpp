@@ -64,8 +64,6 @@ void add_map(core::Model& m, std::size_t p, const core::JointMap& map,
 
 }  // namespace
 
-double q16_to_deg(std::int32_t q) { return std::ldexp(static_cast<double>(q), -16); }
-
 CompileResult compile(const ModelSpec& spec) {
   CompileResult res;
   if (std::string why = validate_structure(spec); !why.empty()) {

@@ -242,12 +242,6 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
   return o;
 }
 
-const std::vector<std::string>& input_source_types() {
-  static const std::vector<std::string> t = {"5dt-usb-hidraw", "5dt-usb-libusb", "5dt-usb-replay",
-                                             "5dt-serial", "iio-adc"};
-  return t;
-}
-
 static std::unique_ptr<GloveSource> make_source(const Board* board, const BoardEntry& e) {
   if (e.keyword != "source") return nullptr;
   if (e.type == "5dt-usb-hidraw") return make_usb(e, true);

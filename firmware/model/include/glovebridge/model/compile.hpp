@@ -18,7 +18,4 @@ struct CompileResult {
 
 CompileResult compile(const ModelSpec& spec);
 
-// Back from the core's fixed-point formats (for tests and diagnostics).
-double q16_to_deg(std::int32_t q);
-
 }  // namespace glovebridge::model

@@ -21,9 +21,6 @@
 
 namespace glovebridge::hal::inputs {
 
-// The source types this factory builds.
-const std::vector<std::string>& input_source_types();
-
 // For `iio-adc` this form needs channels=a,b,c,d,e on the source line; the
 // Board form below takes them (and open=/fist=) from the board's adc lines.
 std::unique_ptr<GloveSource> make_input_source(const BoardEntry& entry);
