@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <stdexcept>
+#include <utility>
 
 #include "glovebridge/hal/inputs/serial_port.hpp"
 #include "glovebridge/hal/serial_speed.hpp"
@@ -160,17 +161,8 @@ ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
       start_handshake(now);
     }
     if (state_ == State::streaming) {
-      if (silent && expired) {
-        last_error_ = "no good packet for " + std::to_string(opt_.silence_ms) + " ms";
-        const bool was_delivering = delivered_;
-        close_port();
-        next_retry_us_ = now + ms_to_us(opt_.retry_ms);
-        if (was_delivering) {
-          ++losses_;
-          return ReadResult::lost;
-        }
-        return ReadResult::timeout;
-      }
+      if (silent && expired)
+        return give_up_port("no good packet for " + std::to_string(opt_.silence_ms) + " ms", now);
       if (opt_.poll_mode && framer_.layout().command_protocol &&
           now - last_packet_us_ >= kPollResendUs && now - state_since_us_ >= kPollResendUs) {
         send('C');
@@ -199,19 +191,19 @@ ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
     } else if (r < 0 && errno != EINTR) {
       gone = true;
     }
-    if (gone) {
-      last_error_ = opt_.device + ": hung up";
-      const bool was_delivering = delivered_;
-      close_port();
-      next_retry_us_ = now + ms_to_us(opt_.retry_ms);
-      if (was_delivering) {
-        ++losses_;
-        return ReadResult::lost;
-      }
-      return ReadResult::timeout;
-    }
+    if (gone) return give_up_port(opt_.device + ": hung up", now);
     if (now >= deadline) return ReadResult::timeout;
   }
+}
+
+ReadResult SerialGloveSource::give_up_port(std::string why, std::uint64_t now) {
+  last_error_ = std::move(why);
+  const bool was_delivering = delivered_;
+  close_port();
+  next_retry_us_ = now + ms_to_us(opt_.retry_ms);
+  if (!was_delivering) return ReadResult::timeout;
+  ++losses_;
+  return ReadResult::lost;
 }
 
 std::string SerialGloveSource::notice() const {

@@ -70,6 +70,9 @@ class SerialGloveSource final : public GloveSource {
  private:
   enum class State { closed, wait_reset, wait_info, streaming };
   void close_port();
+  // Gives the port up (silent, or gone) with `why`, to be opened again after
+  // retry_ms: lost when the glove was delivering, else still a timeout.
+  ReadResult give_up_port(std::string why, std::uint64_t now);
   void start_handshake(std::uint64_t now);
   bool input_waiting() const;  // a byte is readable now (poll with no wait)
   void send(char c);
