@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "glovebridge/core/hand.hpp"
+#include "glovebridge/files/number_parse.hpp"
 
 namespace glovebridge::hal {
 namespace {
@@ -146,11 +147,9 @@ double BoardEntry::get_double(const std::string& key, double fallback, double mi
                               double max) const {
   auto v = get(key);
   if (!v) return fallback;
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(v->c_str(), &end);
-  if (v->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
-    refuse(key + "=" + *v + " is not a finite number");
+  const auto parsed = files::parse_finite(*v);
+  if (!parsed) refuse(key + "=" + *v + " is not a finite number");
+  const double x = *parsed;
   if (x < min || x > max) {
     char range[64];
     std::snprintf(range, sizeof range, "%g..%g", min, max);
@@ -193,11 +192,15 @@ const BoardEntry* Board::find(const std::string& keyword, const std::string& typ
   return nullptr;
 }
 
-std::optional<std::string> Board::setting(const std::string& key) const {
+const BoardEntry* Board::setting_entry(const std::string& key) const {
   for (const auto& e : entries)
-    if (e.keyword == "set")
-      if (auto v = e.get(key)) return v;
-  return std::nullopt;
+    if (e.keyword == "set" && e.get(key)) return &e;
+  return nullptr;
+}
+
+std::optional<std::string> Board::setting(const std::string& key) const {
+  const BoardEntry* e = setting_entry(key);
+  return e ? e->get(key) : std::nullopt;
 }
 
 Board parse_board(const std::string& text, const std::string& file) {
