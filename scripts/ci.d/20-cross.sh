@@ -92,11 +92,14 @@ wrap() {
 # libusb's event thread (libusb_init), the model loader's thread (ModelLoader.*),
 # or start the ARM program from the ARM test (ServiceNotify.*, the two-glove
 # unplug test: no binfmt_misc here; TwoHands' reload runs the model loader); the frame rig (bridge_allocation_tests) drains a PTY on a thread and is
-# not built. They run natively in the amd64 builds.
+# not built. TerminalWatch.* start the ARM bridge from the ARM test on a PTY,
+# and bridge_live_view_tmux starts it inside tmux (no binfmt_misc here either);
+# the terminal code's own tests (Terminal.*, LiveView.*) run here.
+# They run natively in the amd64 builds.
 # Tests that start a program from a shell or CMake script cannot use CMake's
 # emulator hook (below); the bridge's one runs here with a wrapper.
 declare -A qemu_cannot=(
-  [bridge]='^(bridge_main_job|bridge_two_hands_unplug|bridge_allocation_tests_NOT_BUILT|ModelLoader\..*|ServiceNotify\..*|TwoHands\.EachHandRunsItsOwnModelAndReloadsAlone)$'
+  [bridge]='^(bridge_main_job|bridge_two_hands_unplug|bridge_live_view_tmux|TerminalWatch\..*|bridge_allocation_tests_NOT_BUILT|ModelLoader\..*|ServiceNotify\..*|TwoHands\.EachHandRunsItsOwnModelAndReloadsAlone)$'
   [inputs]='^(SerialPty\.(Dg5HandshakeThenStream|LateReaderIsNotALostGlove|Dg5PollModeAsksForEachPacket|Dg5WithPadByte|WirelessStreamsWithoutCommands|Dg16WithInterleavedInfoPackets|NoisyLineIsCountedAndNeverStops|UnplugIsLostReplugRedoesTheHandshake|SilentGloveIsLostAfterTheSilenceTime)|LibusbSource\.NoGloveOnThisMachineIsATimeoutWithAReason|CalibrationFlow\.EndToEndOnAPtyGloveWithAPipeButton|inputs_probe_cli)$'
   [outputs]='^outputs\.(can_dbc_canmatrix|candump_log2asc|cli_roundtrip)$')
 
