@@ -24,6 +24,10 @@ common=(-std=c++20 -g -O1 -fno-sanitize-recover=all -fno-omit-frame-pointer)
 # The web view's HTTP library (libmicrohttpd): its include flags, if any.
 read -r -a mhd_flags <<< "$(pkg-config --cflags libmicrohttpd)"
 common+=("${mhd_flags[@]}")
+# Eigen (the joint CSV target reaches fitting's dataset.cpp, whose BVH reader
+# includes it).
+read -r -a eigen_flags <<< "$(pkg-config --cflags eigen3)"
+common+=("${eigen_flags[@]}")
 for inc in "$top"/hal/*/include "$top"/sim/*/include "$top"/firmware/*/include \
   "$top"/host_tools/*/include "$top"/firmware/bridge; do common+=(-I "$inc"); done
 
