@@ -36,6 +36,8 @@ all_targets=(model_file joint_csv serial_framer candump opengloves_line board_fi
 # The parsers and what they call (one list: the binary links them all).
 cd "$top"
 srcs=(firmware/model/src/model_file.cpp firmware/files/src/atomic_file.cpp
+  firmware/files/src/number_parse.cpp firmware/model/src/eq4.cpp
+  host_tools/fitting/src/bvh_parse.cpp host_tools/fitting/src/bvh_flexion.cpp
   firmware/model/src/model_spec.cpp firmware/model/src/compile.cpp firmware/model/src/user_motions.cpp
   firmware/core/src/*.cpp
   firmware/core/src/search_backend/coarse_pass_sse2.cpp
