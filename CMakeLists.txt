@@ -34,6 +34,11 @@ add_subdirectory(firmware)
 if(NOT GLOVEBRIDGE_CORE_ONLY)
   add_subdirectory(hal)
   add_subdirectory(sim)
+  # The calibration workflow and the probe program sit on the glove inputs.
+  if(TARGET glovebridge_hal_inputs)
+    add_subdirectory(firmware/calibration)
+    add_subdirectory(firmware/probe)
+  endif()
   # The bridge program comes after the HAL parts so it can see which exist.
   add_subdirectory(firmware/bridge)
   add_subdirectory(host_tools)

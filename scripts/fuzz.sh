@@ -44,7 +44,7 @@ srcs=(firmware/model/src/model_file.cpp firmware/files/src/atomic_file.cpp
   sim/recording/src/joint_csv.cpp sim/recording/src/sensor_model.cpp
   hal/common/src/*.cpp
   # The inputs the board check builds (source_factory.cpp makes every source type).
-  $(ls hal/inputs/src/*.cpp | grep -v -E '/(calibration_fit|calibration_flow|capture)\.cpp$')
+  $(ls hal/inputs/src/*.cpp | grep -v -E '/capture\.cpp$')
   hal/outputs/src/candump.cpp hal/outputs/src/opengloves_codec.cpp
   host_tools/fitting/src/sensor_recording.cpp host_tools/fitting/src/dataset.cpp
   firmware/bridge/web_server.cpp firmware/bridge/web_listen.cpp firmware/bridge/web_access.cpp)

@@ -19,7 +19,7 @@ target_include_directories(glovebridge_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(glovebridge_bridge PUBLIC glovebridge_core glovebridge_model
                       glovebridge_hal_common glovebridge_sim_motion)
 if(TARGET glovebridge_hal_inputs)
-  target_link_libraries(glovebridge_bridge PUBLIC glovebridge_hal_inputs)
+  target_link_libraries(glovebridge_bridge PUBLIC glovebridge_hal_inputs glovebridge_calibration)
   target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_INPUTS)
 endif()
 if(TARGET glovebridge_hal_outputs)

@@ -3,8 +3,8 @@
 #include <iostream>
 
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
+#include "glovebridge/calibration/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/button_led.hpp"
-#include "glovebridge/hal/inputs/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
 #endif
 
@@ -69,9 +69,9 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
           names[1].clear();
         }
         for (int h = 0; h < hands_; ++h) {
-          hal::inputs::CalibrationOptions o;
+          calibration::CalibrationOptions o;
           o.motions = names[h];
-          flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>(o);
+          flows_[h] = std::make_unique<calibration::CalibrationFlow>(o);
         }
         std::cerr << "glovebridge: button pressed: calibration started" << both << "\n";
       } else {
@@ -83,7 +83,7 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
       }
     }
   }
-  using Phase = hal::inputs::CalibrationFlow::Phase;
+  using Phase = calibration::CalibrationFlow::Phase;
   for (int h = 0; h < hands_; ++h) {
     auto& flow = flows_[h];
     if (!flow) continue;

@@ -2,7 +2,7 @@
 // The board's button and status LED around the pipeline (`gpio button`,
 // `gpio led` in the board file). The LED shows the state at a glance (running,
 // calibrating step N, capturing, fault); a button press starts the calibration
-// flow (hal/inputs/calibration_flow.hpp): the eq. 4 steps, then one capture of
+// flow (firmware/calibration/.../calibration_flow.hpp): the eq. 4 steps, then one capture of
 // each of the model's motions (its trajectories become the user's, issue 15;
 // `set calibrate_motions=no` in the board file keeps the eq. 4 steps alone),
 // and further presses step through it. A finished calibration is handed back
@@ -28,8 +28,10 @@ namespace glovebridge::hal::inputs {
 class Button;
 class StatusLed;
 class LedDriver;
-class CalibrationFlow;
 }  // namespace glovebridge::hal::inputs
+namespace glovebridge::calibration {
+class CalibrationFlow;
+}  // namespace glovebridge::calibration
 
 namespace glovebridge::bridge {
 
@@ -78,9 +80,9 @@ class BoardIo {
   int hands_ = 1;  // the board's gloves, in its order
   std::string hand_names_[2];
   MotionNames motions_;
-  std::unique_ptr<hal::inputs::CalibrationFlow> flows_[2];
+  std::unique_ptr<calibration::CalibrationFlow> flows_[2];
   // The flows run in step: the first running one speaks (prompts, LED) for all.
-  hal::inputs::CalibrationFlow* lead() const {
+  calibration::CalibrationFlow* lead() const {
     return flows_[0] ? flows_[0].get() : flows_[1].get();
   }
   std::string last_prompt_, last_error_;

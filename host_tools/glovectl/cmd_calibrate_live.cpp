@@ -9,8 +9,8 @@
 #include <csignal>
 #include <iostream>
 
+#include "glovebridge/calibration/calibration_flow.hpp"
 #include "glovebridge/hal/board.hpp"
-#include "glovebridge/hal/inputs/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
 #include "glovebridge/model/eq4_fit.hpp"
 #include "inputs_commands.hpp"
@@ -65,15 +65,15 @@ void add_calibrate_live_command(CLI::App& app) {
       } else {
         button = std::make_unique<hal::inputs::TerminalButton>(STDIN_FILENO);
       }
-      hal::inputs::CalibrationOptions o;
+      calibration::CalibrationOptions o;
       o.settle_ms = args->settle_ms;
       o.capture_ms = args->capture_ms;
       std::cerr << "calibrating with " << src->describe() << "\n";
-      auto r = hal::inputs::run_calibration(
+      auto r = calibration::run_calibration(
           *src, *button, led.get(), o, [](const std::string& s) { std::cerr << s << "\n"; },
           &g_calibrate_stop);
-      hal::inputs::save_calibration_readings(r, args->readings_out);
-      if (!args->result_out.empty()) hal::inputs::save_calibration(r, args->result_out);
+      calibration::save_calibration_readings(r, args->readings_out);
+      if (!args->result_out.empty()) calibration::save_calibration(r, args->result_out);
       std::cout << "finger   gain_deg_per_count  offset_deg  rms_deg\n";
       const auto& names = model::kFingerNames;
       for (std::size_t f = 0; f < names.size(); ++f)

@@ -17,7 +17,7 @@
 #    docs/BOARDS.md). The packaged programs are built from the same build trees
 #    by 32-package-arm.sh.
 # Environment: CROSS_ARCHES (default "aarch64 armhf"), CROSS_SUITES (default
-# "core model common sim bridge inputs outputs": the tests/<suite> folders built and run; the
+# "core model common sim bridge inputs calibration outputs": the tests/<suite> folders built and run; the
 # rest of the tree is configured but not built, to keep the stage inside its
 # time budget), CROSS_HAL_ARCHES (default "armhf": where the bridge, inputs and
 # outputs suites of the default CROSS_SUITES run).
@@ -25,7 +25,7 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
 arches=${CROSS_ARCHES:-aarch64 armhf}
-suites=${CROSS_SUITES:-core model common sim bridge inputs outputs}
+suites=${CROSS_SUITES:-core model common sim bridge inputs calibration outputs}
 # The hal suites parse and encode bytes (serial packets, USB reports, CAN
 # frames). What ARM can change there against the amd64 builds is an unsigned
 # char, 32-bit sizes and longs, and alignment: armhf has all of them, aarch64
@@ -100,7 +100,8 @@ wrap() {
 # emulator hook (below); the bridge's one runs here with a wrapper.
 declare -A qemu_cannot=(
   [bridge]='^(bridge_main_job|bridge_two_hands_unplug|bridge_live_view_tmux|TerminalWatch\..*|bridge_allocation_tests_NOT_BUILT|ModelLoader\..*|ServiceNotify\..*|TwoHands\.EachHandRunsItsOwnModelAndReloadsAlone)$'
-  [inputs]='^(SerialPty\.(Dg5HandshakeThenStream|LateReaderIsNotALostGlove|Dg5PollModeAsksForEachPacket|Dg5WithPadByte|WirelessStreamsWithoutCommands|Dg16WithInterleavedInfoPackets|NoisyLineIsCountedAndNeverStops|UnplugIsLostReplugRedoesTheHandshake|SilentGloveIsLostAfterTheSilenceTime)|LibusbSource\.NoGloveOnThisMachineIsATimeoutWithAReason|CalibrationFlow\.EndToEndOnAPtyGloveWithAPipeButton|inputs_probe_cli)$'
+  [inputs]='^(SerialPty\.(Dg5HandshakeThenStream|LateReaderIsNotALostGlove|Dg5PollModeAsksForEachPacket|Dg5WithPadByte|WirelessStreamsWithoutCommands|Dg16WithInterleavedInfoPackets|NoisyLineIsCountedAndNeverStops|UnplugIsLostReplugRedoesTheHandshake|SilentGloveIsLostAfterTheSilenceTime)|LibusbSource\.NoGloveOnThisMachineIsATimeoutWithAReason|inputs_probe_cli)$'
+  [calibration]='^CalibrationFlow\.EndToEndOnAPtyGloveWithAPipeButton$'
   [outputs]='^outputs\.(can_dbc_canmatrix|candump_log2asc|cli_roundtrip)$')
 
 for a in $arches; do
@@ -120,8 +121,9 @@ for a in $arches; do
       common) targets+=(common_tests) ;;
       sim) targets+=(sim_tests) ;;
       bridge) targets+=(bridge_tests glovebridge) ;;
-      inputs) targets+=(inputs_usb_tests inputs_serial_tests inputs_iio_tests inputs_calibration_tests
+      inputs) targets+=(inputs_usb_tests inputs_serial_tests inputs_iio_tests inputs_button_led_tests
         inputs_board_tests) ;;
+      calibration) targets+=(calibration_tests) ;;
       outputs) targets+=(outputs_tests) ;;
       *) echo "20-cross: unknown suite $s" >&2; exit 2 ;;
     esac

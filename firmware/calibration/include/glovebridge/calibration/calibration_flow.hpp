@@ -19,12 +19,19 @@
 #include <string>
 #include <vector>
 
+#include "glovebridge/calibration/calibration_fit.hpp"
 #include "glovebridge/hal/glove_source.hpp"
 #include "glovebridge/hal/inputs/button_led.hpp"
-#include "glovebridge/hal/inputs/calibration_fit.hpp"
 #include "glovebridge/hal/inputs/flex_range.hpp"
 
-namespace glovebridge::hal::inputs {
+namespace glovebridge::calibration {
+
+// The drivers the flow runs on (hal/inputs): the glove, the button, the LED.
+using hal::GloveSource;
+using hal::inputs::Button;
+using hal::inputs::LedPattern;
+using hal::inputs::PoseAverager;
+using hal::inputs::StatusLed;
 
 struct CalibrationOptions {
   std::vector<double> angles_deg{0, 30, 60, 90};
@@ -98,4 +105,4 @@ CalibrationResult run_calibration(GloveSource& source, Button& button, StatusLed
                                   const std::function<void(const std::string&)>& say,
                                   const std::atomic<bool>* stop = nullptr);
 
-}  // namespace glovebridge::hal::inputs
+}  // namespace glovebridge::calibration

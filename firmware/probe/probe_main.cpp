@@ -14,9 +14,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "glovebridge/calibration/calibration_flow.hpp"
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/clock.hpp"
-#include "glovebridge/hal/inputs/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/capture.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
 
@@ -207,13 +207,13 @@ int main(int argc, char** argv) {
       std::unique_ptr<in::StatusLed> led;
       if (const auto* e = board.find("gpio", "led")) led = hal::inputs::make_gpio_led(*e);
       try {
-        auto r = in::run_calibration(
+        auto r = glovebridge::calibration::run_calibration(
             *src, *button, led.get(), {},
             [](const std::string& s) {
               emit({{"event", "prompt"}, {"text", s}});
             },
             &g_stop);
-        in::save_calibration(r, cal_out);
+        glovebridge::calibration::save_calibration(r, cal_out);
         emit({{"event", "calibrated"},
               {"out", cal_out},
               {"gain", r.gain},

@@ -14,15 +14,17 @@
 #include <mutex>
 #include <thread>
 
-#include "glovebridge/hal/inputs/calibration_flow.hpp"
-#include "glovebridge/hal/inputs/calibration_model.hpp"
+#include "glovebridge/calibration/calibration_flow.hpp"
+#include "glovebridge/calibration/calibration_model.hpp"
 #include "glovebridge/hal/inputs/serial_glove_source.hpp"
 #include "glovebridge/sim/serial_glove_pty.hpp"
 #include "temp_dir.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
-using glovebridge::testing::TempDir;
+namespace glovebridge::calibration {
+
+using namespace hal;
+using namespace hal::inputs;
+using testing::TempDir;
 
 namespace {
 // A glove whose finger f reads counts = base[f] + slope[f] * angle.
@@ -466,3 +468,5 @@ TEST(CalibrationModel, ResultBecomesTheModelsEq4Block) {
     EXPECT_NEAR(c.gain[f] * at(60).counts[f] + c.offset[f], 60.0, 1e-9);
   }
 }
+
+}  // namespace glovebridge::calibration

@@ -1,10 +1,10 @@
 #pragma once
 // The calibration result as the model's eq. 4 block, for code that writes model
 // files (the fitting tool does the same from the readings CSV).
-#include "glovebridge/hal/inputs/calibration_fit.hpp"
+#include "glovebridge/calibration/calibration_fit.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
-namespace glovebridge::hal::inputs {
+namespace glovebridge::calibration {
 
 static_assert(model::kFingers == kFingers, "the model and the frames agree on five fingers");
 
@@ -15,4 +15,4 @@ inline model::Calibration to_model_calibration(const CalibrationResult& r) {
   return c;
 }
 
-}  // namespace glovebridge::hal::inputs
+}  // namespace glovebridge::calibration

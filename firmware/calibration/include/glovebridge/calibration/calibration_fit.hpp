@@ -10,7 +10,11 @@
 
 #include "glovebridge/hal/raw_frame.hpp"
 
-namespace glovebridge::hal::inputs {
+namespace glovebridge::calibration {
+
+// The frames come from the HAL (a glove source); a calibration is per finger.
+using hal::kFingers;
+using hal::RawFrame;
 
 struct CalibrationPoint {
   double angle_deg = 0;                   // the MCP angle held
@@ -44,4 +48,4 @@ CalibrationResult load_calibration(const std::string& path);
 // fitting tool can put the calibration into a model file.
 void save_calibration_readings(const CalibrationResult& result, const std::string& path);
 
-}  // namespace glovebridge::hal::inputs
+}  // namespace glovebridge::calibration

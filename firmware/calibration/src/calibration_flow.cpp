@@ -1,10 +1,10 @@
-#include "glovebridge/hal/inputs/calibration_flow.hpp"
+#include "glovebridge/calibration/calibration_flow.hpp"
 
 #include <stdexcept>
 
 #include "glovebridge/hal/clock.hpp"
 
-namespace glovebridge::hal::inputs {
+namespace glovebridge::calibration {
 
 CalibrationFlow::CalibrationFlow(CalibrationOptions options) : opt_(std::move(options)) {
   if (opt_.angles_deg.size() < 2)
@@ -152,9 +152,9 @@ CalibrationResult run_calibration(GloveSource& source, Button& button, StatusLed
                                   const CalibrationOptions& options,
                                   const std::function<void(const std::string&)>& say,
                                   const std::atomic<bool>* stop) {
-  const MonotonicClock clock;
+  const hal::MonotonicClock clock;
   CalibrationFlow flow(options);
-  LedDriver driver(led);
+  hal::inputs::LedDriver driver(led);
   std::string last_prompt;
   RawFrame f;
   while (flow.phase() != CalibrationFlow::Phase::done &&
@@ -167,11 +167,11 @@ CalibrationResult run_calibration(GloveSource& source, Button& button, StatusLed
       say(last_prompt);
     }
     // Drain the glove, then look at the button briefly; both bounded.
-    ReadResult r = source.read(f, 10);
-    if (r == ReadResult::frame) flow.frame(f);
-    if (r == ReadResult::ended)
+    hal::ReadResult r = source.read(f, 10);
+    if (r == hal::ReadResult::frame) flow.frame(f);
+    if (r == hal::ReadResult::ended)
       throw std::runtime_error("the glove source ended during calibration");
-    if (r == ReadResult::lost) say("glove lost; waiting for it to come back");
+    if (r == hal::ReadResult::lost) say("glove lost; waiting for it to come back");
     if (auto ev = button.wait(0); ev && ev->pressed) flow.press(clock.now_us());
     const std::uint64_t now = clock.now_us();
     flow.tick(now);
@@ -185,4 +185,4 @@ CalibrationResult run_calibration(GloveSource& source, Button& button, StatusLed
   return *flow.result();
 }
 
-}  // namespace glovebridge::hal::inputs
+}  // namespace glovebridge::calibration

@@ -1,4 +1,4 @@
-#include "glovebridge/hal/inputs/calibration_fit.hpp"
+#include "glovebridge/calibration/calibration_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "glovebridge/hal/number_text.hpp"
 #include "glovebridge/model/eq4_fit.hpp"
 
-namespace glovebridge::hal::inputs {
+namespace glovebridge::calibration {
 
 CalibrationResult fit_calibration(const std::vector<CalibrationPoint>& points, double min_span) {
   std::vector<model::Eq4Point> eq4;
@@ -44,10 +44,10 @@ void save_calibration_readings(const CalibrationResult& r, const std::string& pa
   std::string csv = "# eq. 4 readings captured by the glovebridge calibration flow\n";
   csv += "mcp_deg,thumb,index,middle,ring,little\n";
   for (const auto& p : r.points) {
-    append_shortest(csv, p.angle_deg);
+    hal::append_shortest(csv, p.angle_deg);
     for (double c : p.counts) {
       csv += ',';
-      append_fixed(csv, c, 3);
+      hal::append_fixed(csv, c, 3);
     }
     csv += "\n";
   }
@@ -83,4 +83,4 @@ CalibrationResult load_calibration(const std::string& path) {
   return r;
 }
 
-}  // namespace glovebridge::hal::inputs
+}  // namespace glovebridge::calibration
