@@ -25,7 +25,7 @@ stage() {
 stage "source read (frames from memory)" "glovebridge::bridge::testing::(anonymous namespace)::SweepSource::read"
 stage "Estimator::step (shipped model)" "glovebridge::core::Estimator::step"
 stage "pose conversion (to_pose)" "glovebridge::bridge::to_pose"
-stage "JSON lines sink: publish" "glovebridge::bridge::JsonLinesSink::publish"
+stage "JSON lines sink: publish" "glovebridge::hal::outputs::JsonLinesSink::publish"
 stage "HID sink: publish" "glovebridge::hal::outputs::HidSink::publish"
 stage "HID sink: poll" "glovebridge::hal::outputs::HidSink::poll"
 stage "CAN sink: publish" "glovebridge::hal::outputs::CanSink::publish"

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "glovebridge/hal/outputs/json_sink.hpp"
+#include "glovebridge/hal/outputs/live_view.hpp"
 #include "glovebridge/sim/sim_glove.hpp"
-#include "json_sink.hpp"
-#include "live_view.hpp"
 #ifdef GLOVEBRIDGE_HAVE_WEB
-#include "web_sink.hpp"
+#include "glovebridge/hal/outputs/web_sink.hpp"
 #endif
 
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
@@ -20,6 +20,16 @@
 #endif
 
 namespace glovebridge::bridge {
+
+using hal::outputs::JsonLinesSink;
+using hal::outputs::LiveView;
+#ifdef GLOVEBRIDGE_HAVE_WEB
+using hal::outputs::find_web_assets;
+using hal::outputs::parse_listen;
+using hal::outputs::web_options;
+using hal::outputs::WebServerOptions;
+using hal::outputs::WebSink;
+#endif
 
 #ifdef GLOVEBRIDGE_HAVE_WEB
 namespace {

@@ -16,11 +16,11 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "glovebridge/hal/outputs/web_server.hpp"
+#include "glovebridge/hal/outputs/web_sink.hpp"
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/model/model_file.hpp"
 #include "pose_stream.hpp"
-#include "web_server.hpp"
-#include "web_sink.hpp"
 
 namespace glovebridge::glovectl {
 namespace {
@@ -33,13 +33,13 @@ struct ViewArgs {
 int run_view(const ViewArgs& a) {
   const model::ModelSpec spec =
       a.model.empty() ? model::default_model() : model::read_model_file(a.model);
-  bridge::WebServerOptions opt;
-  bridge::parse_listen(a.listen, opt.host, opt.port);
-  opt.assets_dir = bridge::find_web_assets(a.assets);
+  hal::outputs::WebServerOptions opt;
+  hal::outputs::parse_listen(a.listen, opt.host, opt.port);
+  opt.assets_dir = hal::outputs::find_web_assets(a.assets);
   std::vector<std::string> names;
   for (const auto& m : spec.motions) names.push_back(m.name);
   // The server is up before the first pose so a browser can be waiting for it.
-  bridge::WebSink sink(opt, names, "glovectl view " + (a.file == "-" ? "stdin" : a.file));
+  hal::outputs::WebSink sink(opt, names, "glovectl view " + (a.file == "-" ? "stdin" : a.file));
   const PoseStreamOptions so = pose_stream_options(a.from, a.file, !a.fast, a.reader);
   const auto stream = open_pose_stream(so, spec);
   std::uint64_t n = 0;

@@ -11,9 +11,9 @@
 
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/glove_source.hpp"
+#include "glovebridge/hal/outputs/json_sink.hpp"
 #include "glovebridge/hal/outputs/output_factory.hpp"
 #include "glovebridge/model/default_model.hpp"
-#include "json_sink.hpp"
 
 namespace glovebridge::bridge::testing {
 namespace {
@@ -57,7 +57,7 @@ FrameRig::FrameRig(const std::string& dir) : shared_(std::make_unique<Shared>())
   if (!json_) throw std::runtime_error("frame rig: cannot write " + json_path);
   std::vector<std::string> names;
   for (const auto& m : spec.motions) names.push_back(m.name);
-  pipeline_->add_sink(std::make_unique<JsonLinesSink>(json_, names));
+  pipeline_->add_sink(std::make_unique<hal::outputs::JsonLinesSink>(json_, names));
 
   const std::string board_text = "board frame-rig\nsource sim\nsink hid-file path=" + dir +
                                  "/hid.bin\nsink can-log path=" + dir +

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "json_sink.hpp"
+#include "glovebridge/hal/outputs/json_sink.hpp"
 #include "source_reporter.hpp"
 
 using namespace glovebridge;
@@ -133,7 +133,7 @@ TEST(JsonLinesSink, AReaderThatExitedClosesTheSink) {
   ::close(p[0]);  // `| head -1` has exited
   std::FILE* f = ::fdopen(p[1], "w");
   ASSERT_NE(f, nullptr);
-  bridge::JsonLinesSink sink(f, {});
+  hal::outputs::JsonLinesSink sink(f, {});
   hal::Pose pose{};
   EXPECT_FALSE(sink.closed());
   sink.publish(pose);
@@ -148,7 +148,7 @@ TEST(JsonLinesSink, AReaderThatExitedClosesTheSink) {
 TEST(JsonLinesSink, AFullDiskIsAnErrorNotAClosedReader) {
   std::FILE* f = std::fopen("/dev/full", "w");
   if (f == nullptr) GTEST_SKIP() << "no /dev/full";
-  bridge::JsonLinesSink sink(f, {});
+  hal::outputs::JsonLinesSink sink(f, {});
   hal::Pose pose{};
   sink.publish(pose);
   sink.publish(pose);

@@ -10,10 +10,10 @@
 #include <random>
 #include <string>
 
+#include "glovebridge/hal/outputs/json_sink.hpp"
+#include "glovebridge/hal/outputs/live_view_layout.hpp"
+#include "glovebridge/hal/outputs/terminal.hpp"
 #include "glovebridge/model/model_spec.hpp"
-#include "json_sink.hpp"
-#include "live_view_layout.hpp"
-#include "terminal.hpp"
 
 using namespace glovebridge;
 
@@ -26,7 +26,7 @@ TEST(JsonLines, OnePoseIsOneValidObject) {
   p.ratio[0] = 0.25f;
   p.ratio[1] = 0.75f;
   p.status = hal::kStatusSourceOk;
-  const auto j = nlohmann::json::parse(bridge::pose_json(p, {"grip", "pinch"}));
+  const auto j = nlohmann::json::parse(hal::outputs::pose_json(p, {"grip", "pinch"}));
   EXPECT_EQ(j["seq"], 7);
   EXPECT_DOUBLE_EQ(j["t"].get<double>(), 1.5);
   EXPECT_DOUBLE_EQ(j["angles"]["little_dip"].get<double>(), 21.0);
@@ -34,7 +34,7 @@ TEST(JsonLines, OnePoseIsOneValidObject) {
   EXPECT_EQ(j["status"], 1);
   EXPECT_EQ(j["hand"], "right");
   p.hand = core::Hand::left;  // a two-glove board's other hand
-  EXPECT_EQ(nlohmann::json::parse(bridge::pose_json(p, {"grip", "pinch"}))["hand"], "left");
+  EXPECT_EQ(nlohmann::json::parse(hal::outputs::pose_json(p, {"grip", "pinch"}))["hand"], "left");
 }
 
 namespace {
@@ -103,10 +103,10 @@ TEST(JsonLines, TheLineIsExactlyItsDocumentedText) {
     p.status = static_cast<std::uint8_t>(byte(rng));
     p.hand = i % 2 ? core::Hand::left : core::Hand::right;
     std::string s = "prefix";  // appends, never replaces
-    bridge::append_pose_json(s, p, names);
+    hal::outputs::append_pose_json(s, p, names);
     ASSERT_EQ(s, "prefix" + expected_line(p, names)) << i;
-    std::vector<char> buf(bridge::pose_json_room(names));
-    char* end = bridge::write_pose_json(buf.data(), p, names);
+    std::vector<char> buf(hal::outputs::pose_json_room(names));
+    char* end = hal::outputs::write_pose_json(buf.data(), p, names);
     ASSERT_EQ(std::string(buf.data(), static_cast<std::size_t>(end - buf.data())),
               expected_line(p, names))
         << i;
@@ -132,8 +132,8 @@ hal::Pose mixed_pose(core::Hand hand) {
   return p;
 }
 
-bridge::LiveViewContent content(std::vector<core::Hand> hands, std::string url = "") {
-  bridge::LiveViewContent c;
+hal::outputs::LiveViewContent content(std::vector<core::Hand> hands, std::string url = "") {
+  hal::outputs::LiveViewContent c;
   c.title = "glovebridge sim";
   c.web_url = std::move(url);
   c.motions = kShippedMotions;
@@ -143,7 +143,7 @@ bridge::LiveViewContent content(std::vector<core::Hand> hands, std::string url =
 }
 
 // How many lines start with `prefix` (after a side-by-side separator too).
-int lines_with(const bridge::LiveViewFrame& f, const std::string& text) {
+int lines_with(const hal::outputs::LiveViewFrame& f, const std::string& text) {
   int n = 0;
   for (const auto& l : f.lines)
     for (std::size_t at = l.find(text); at != std::string::npos; at = l.find(text, at + 1)) ++n;
@@ -153,7 +153,7 @@ int lines_with(const bridge::LiveViewFrame& f, const std::string& text) {
 }  // namespace
 
 TEST(LiveView, TheMixIsByKeyMotionWithItsLeadingVariant) {
-  const auto mix = bridge::mix_by_key_motion(mixed_pose(core::Hand::right), kShippedMotions);
+  const auto mix = hal::outputs::mix_by_key_motion(mixed_pose(core::Hand::right), kShippedMotions);
   ASSERT_EQ(mix.size(), 4u);
   EXPECT_EQ(mix[1].key, "harness");
   EXPECT_NEAR(mix[1].share, 0.45, 1e-6) << "tied 15% + untied 30%";
@@ -168,7 +168,7 @@ TEST(LiveView, EveryLineFitsAndEverythingShowsFrom60x20) {
     for (const auto& [w, h] : std::vector<std::pair<int, int>>{
              {60, 20}, {80, 24}, {110, 30}, {120, 40}, {123, 20}, {200, 50}}) {
       const auto c = content(hands, "http://127.0.0.1:8075/");
-      const auto f = bridge::layout_live_view(c, w, h);
+      const auto f = hal::outputs::layout_live_view(c, w, h);
       const std::string at =
           std::to_string(w) + "x" + std::to_string(h) + " hands " + std::to_string(hands.size());
       ASSERT_FALSE(f.compact) << at;
@@ -199,12 +199,12 @@ TEST(LiveView, BelowOrWithoutCursorMovesOneCompactLine) {
   const std::string whole =
       "glovebridge sim frame 1234 | R ok harness 45% g2 grab | L ok harness 45% g2 grab";
   for (const auto& [w, h] : std::vector<std::pair<int, int>>{{59, 40}, {200, 19}, {40, 10}}) {
-    const auto f = bridge::layout_live_view(c, w, h);
+    const auto f = hal::outputs::layout_live_view(c, w, h);
     ASSERT_TRUE(f.compact) << w << "x" << h;
     ASSERT_EQ(f.lines.size(), 1u);
     EXPECT_EQ(f.lines[0], whole.substr(0, static_cast<std::size_t>(w))) << w << "x" << h;
   }
-  const auto f = bridge::layout_live_view(c, 200, 50, false);
+  const auto f = hal::outputs::layout_live_view(c, 200, 50, false);
   EXPECT_TRUE(f.compact) << "a terminal that cannot move the cursor";
   EXPECT_EQ(f.lines[0], whole);
 }
@@ -225,7 +225,7 @@ TEST(LiveView, ExtremePosesAndLongNamesStillFit) {
   }
   for (int w = 1; w <= 210; w += 11)
     for (int h = 1; h <= 55; h += 6) {
-      const auto f = bridge::layout_live_view(c, w, h);
+      const auto f = hal::outputs::layout_live_view(c, w, h);
       EXPECT_LE(static_cast<int>(f.lines.size()), std::max(h, 1));
       for (const auto& l : f.lines) EXPECT_LE(static_cast<int>(l.size()), w) << w << "x" << h;
     }
@@ -271,7 +271,7 @@ TEST(Terminal, SequencesAndSizeFromTerminfoAndTheKernel) {
   ASSERT_GE(pty.slave, 0);
   {
     TermIs term("xterm");
-    const bridge::Terminal t(pty.slave);
+    const hal::outputs::Terminal t(pty.slave);
     ASSERT_TRUE(t.can_address());
     EXPECT_EQ(t.move_to(3, 4), "\x1b[4;5H") << "terminfo's cup for xterm, 1-based";
     EXPECT_EQ(t.clear_to_line_end(), "\x1b[K");
@@ -286,17 +286,17 @@ TEST(Terminal, SequencesAndSizeFromTerminfoAndTheKernel) {
   }
   {
     TermIs term("dumb");
-    EXPECT_FALSE(bridge::Terminal(pty.slave).can_address()) << "TERM=dumb has no cup";
+    EXPECT_FALSE(hal::outputs::Terminal(pty.slave).can_address()) << "TERM=dumb has no cup";
   }
   {
     TermIs term("no-such-terminal-glovebridge");
-    EXPECT_FALSE(bridge::Terminal(pty.slave).can_address());
+    EXPECT_FALSE(hal::outputs::Terminal(pty.slave).can_address());
   }
   int p[2];
   ASSERT_EQ(::pipe(p), 0);
   {
     TermIs term("xterm");
-    const bridge::Terminal t(p[1]);
+    const hal::outputs::Terminal t(p[1]);
     EXPECT_FALSE(t.can_address()) << "not a terminal";
     EXPECT_EQ(t.size().columns, 80);
   }
@@ -305,7 +305,7 @@ TEST(Terminal, SequencesAndSizeFromTerminfoAndTheKernel) {
 }
 
 TEST(Terminal, ResizeWatchCountsSigwinch) {
-  const bridge::ResizeWatch watch;
+  const hal::outputs::ResizeWatch watch;
   const std::uint32_t before = watch.resizes();
   ASSERT_EQ(::raise(SIGWINCH), 0);  // delivered before raise returns (this thread)
   EXPECT_EQ(watch.resizes(), before + 1);

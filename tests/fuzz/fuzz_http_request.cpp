@@ -28,13 +28,13 @@
 #include <string>
 #include <thread>
 
-#include "web_server.hpp"
+#include "glovebridge/hal/outputs/web_server.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using glovebridge::bridge::WebServer;
-using glovebridge::bridge::WebServerOptions;
+using glovebridge::hal::outputs::WebServer;
+using glovebridge::hal::outputs::WebServerOptions;
 
 struct Viewer {
   fs::path dir;
@@ -123,7 +123,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string host = "127.0.0.1";
   int port = 0;
   try {
-    glovebridge::bridge::parse_listen(text.substr(0, text.find('\n')), host, port);
+    glovebridge::hal::outputs::parse_listen(text.substr(0, text.find('\n')), host, port);
     if (port < 0 || port > 65535) __builtin_trap();
   } catch (const std::invalid_argument&) {
   }

@@ -1,4 +1,4 @@
-# The web view's server and codec (firmware/bridge/web_*), over real sockets
+# The web view's server and codec (hal/outputs/src/web_*), over real sockets
 # with a plain-socket client that can send broken and hostile requests too
 # (raw_http.hpp). The page itself is tested in a real browser by
 # scripts/ci.d/40-web.sh (web/test/browser.test.mjs).

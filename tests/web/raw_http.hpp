@@ -16,7 +16,7 @@
 #include <memory>
 #include <string>
 
-namespace glovebridge::bridge::test {
+namespace glovebridge::hal::outputs::test {
 
 class RawConn {
  public:
@@ -94,4 +94,4 @@ inline std::unique_ptr<RawConn> get(int port, const std::string& path,
   return c;
 }
 
-}  // namespace glovebridge::bridge::test
+}  // namespace glovebridge::hal::outputs::test

@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "web_codec.hpp"
-#include "web_server.hpp"
+#include "glovebridge/hal/outputs/web_codec.hpp"
+#include "glovebridge/hal/outputs/web_server.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 TEST(WebCodec, FrameCarriesThePose) {
@@ -57,4 +57,4 @@ TEST(WebListen, ParsesHostAndPortAndRefusesNonsense) {
 }
 
 }  // namespace
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "glovebridge/hal/outputs/web_access.hpp"
+#include "glovebridge/hal/outputs/web_server.hpp"
 #include "raw_http.hpp"
-#include "web_access.hpp"
-#include "web_server.hpp"
 #include "web_test_support.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 using test::get;
@@ -144,4 +144,4 @@ TEST(WebAccess, ATokenIsCheckedForWhatGoesInAnAddress) {
 }
 
 }  // namespace
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -10,11 +10,11 @@
 #include <thread>
 #include <vector>
 
+#include "glovebridge/hal/outputs/web_server.hpp"
 #include "raw_http.hpp"
-#include "web_server.hpp"
 #include "web_test_support.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 using test::get;
@@ -109,4 +109,4 @@ TEST_F(WebLimits, ConnectionsFromOneAddressAreCappedNotOthers) {
 }
 
 }  // namespace
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

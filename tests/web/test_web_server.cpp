@@ -12,11 +12,11 @@
 #include <string>
 #include <thread>
 
+#include "glovebridge/hal/outputs/web_server.hpp"
 #include "raw_http.hpp"
-#include "web_server.hpp"
 #include "web_test_support.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 using test::get;
@@ -138,4 +138,4 @@ TEST(WebServer, AnEventStreamWithNothingToSayKeepsItsConnectionAlive) {
 }
 
 }  // namespace
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -11,9 +11,9 @@
 #include <string>
 #include <thread>
 
-#include "web_server.hpp"
+#include "glovebridge/hal/outputs/web_server.hpp"
 
-namespace glovebridge::bridge::test {
+namespace glovebridge::hal::outputs::test {
 
 struct Assets {
   std::filesystem::path dir;
@@ -50,4 +50,4 @@ bool wait_for(F done, int seconds = 60) {
   return done();
 }
 
-}  // namespace glovebridge::bridge::test
+}  // namespace glovebridge::hal::outputs::test

@@ -1,4 +1,4 @@
-#include "json_sink.hpp"
+#include "glovebridge/hal/outputs/json_sink.hpp"
 
 #include <unistd.h>
 
@@ -7,11 +7,11 @@
 #include <cstring>
 #include <string>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/number_text.hpp"
 #include "glovebridge/hal/pose_curl.hpp"
-#include "glovebridge/model/model_spec.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 // Constant text of a line: the keys, quoted and with their colon (and the comma
@@ -24,7 +24,7 @@ struct Key {
 };
 struct JsonKeys {
   std::array<Key, hal::kJoints> joint;
-  std::array<Key, model::kFingers> finger;
+  std::array<Key, core::kFingers> finger;
 };
 
 Key make_key(bool comma, const char* name) {
@@ -39,8 +39,8 @@ Key make_key(bool comma, const char* name) {
 const JsonKeys& json_keys() {
   static const JsonKeys keys = [] {
     JsonKeys k;
-    for (int j = 0; j < hal::kJoints; ++j) k.joint[j] = make_key(j > 0, model::kJointNames[j]);
-    for (int f = 0; f < model::kFingers; ++f) k.finger[f] = make_key(f > 0, model::kFingerNames[f]);
+    for (int j = 0; j < hal::kJoints; ++j) k.joint[j] = make_key(j > 0, core::kJointNames[j]);
+    for (int f = 0; f < core::kFingers; ++f) k.finger[f] = make_key(f > 0, core::kFingerNames[f]);
     return k;
   }();
   return keys;
@@ -63,7 +63,7 @@ char* put_bool(char* out, bool v) { return v ? put(out, "true") : put(out, "fals
 // The largest line for these motion names: the constant text (about 400
 // characters) and every number at its largest (hal::kNumberRoom).
 std::size_t line_room(const std::vector<std::string>& motions, int motion_count) {
-  std::size_t room = 512 + (hal::kJoints + 2 * model::kFingers + 2) * (kKeyRoom + hal::kNumberRoom);
+  std::size_t room = 512 + (hal::kJoints + 2 * core::kFingers + 2) * (kKeyRoom + hal::kNumberRoom);
   for (int m = 0; m < motion_count; ++m) {
     const std::size_t name = m < static_cast<int>(motions.size()) ? motions[m].size() : 8;
     room += name + 8 + hal::kNumberRoom;
@@ -112,12 +112,12 @@ char* write_pose_json(char* out, const hal::Pose& p, const std::vector<std::stri
   // Gestures (docs/GESTURES.md): finger curls 0..1 from the open hand, each
   // finger's state, the 5DT number, OpenGloves' grab / pinch / trigger.
   out = put(out, "},\"curl\":{");
-  for (int f = 0; f < model::kFingers; ++f) {
+  for (int f = 0; f < core::kFingers; ++f) {
     out = put_key(out, keys.finger[f]);
     out = hal::write_fixed(out, hal::finger_curl<double>(p, f), 4);
   }
   out = put(out, "},\"fingers\":{");
-  for (int f = 0; f < model::kFingers; ++f) {
+  for (int f = 0; f < core::kFingers; ++f) {
     out = put_key(out, keys.finger[f]);
     out = (p.fingers_open >> f & 1u)     ? put(out, "\"open\"")
           : (p.fingers_closed >> f & 1u) ? put(out, "\"closed\"")
@@ -206,4 +206,4 @@ void JsonLinesSink::publish(const hal::Pose& pose) {
   ++stats_.sent;
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

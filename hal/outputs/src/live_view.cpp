@@ -1,12 +1,12 @@
-#include "live_view.hpp"
+#include "glovebridge/hal/outputs/live_view.hpp"
 
 #include <unistd.h>
 
 #include <cerrno>
 
-#include "json_sink.hpp"
+#include "glovebridge/hal/outputs/json_sink.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 LiveView::LiveView(std::FILE* out, std::vector<std::string> motion_names, std::string title,
                    core::HandMask hands)
@@ -117,4 +117,4 @@ void LiveView::draw() {
   ++stats_.sent;
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

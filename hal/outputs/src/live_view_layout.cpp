@@ -1,4 +1,4 @@
-#include "live_view_layout.hpp"
+#include "glovebridge/hal/outputs/live_view_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "glovebridge/hal/number_text.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 constexpr int kSideGap = 3;       // " | " between two hands side by side
@@ -268,4 +268,4 @@ LiveViewFrame layout_live_view(const LiveViewContent& c, int columns, int rows, 
   return frame;
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

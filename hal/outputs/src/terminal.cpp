@@ -1,4 +1,4 @@
-#include "terminal.hpp"
+#include "glovebridge/hal/outputs/terminal.hpp"
 
 #include <curses.h>
 #include <signal.h>
@@ -11,7 +11,7 @@
 #undef columns
 #undef lines
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 // A capability's string, or "" when the entry has none (0) or it is not a
@@ -86,4 +86,4 @@ ResizeWatch::~ResizeWatch() { ::sigaction(SIGWINCH, &old_, nullptr); }
 
 std::uint32_t ResizeWatch::resizes() const { return static_cast<std::uint32_t>(g_resizes); }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -1,4 +1,4 @@
-#include "web_access.hpp"
+#include "glovebridge/hal/outputs/web_access.hpp"
 
 #include <sys/random.h>
 
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 std::string new_access_token() {
   std::uint8_t bytes[16];
@@ -51,4 +51,4 @@ std::string token_problem(std::string_view t) {
   return {};
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

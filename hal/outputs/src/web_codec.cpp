@@ -1,11 +1,11 @@
-#include "web_codec.hpp"
+#include "glovebridge/hal/outputs/web_codec.hpp"
 
 #include <cstdio>
 
+#include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/number_text.hpp"
-#include "glovebridge/model/model_spec.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 // Names come from the model file and board file; keep the JSON valid whatever they hold.
@@ -34,7 +34,7 @@ std::string web_meta_json(const std::string& title, const std::vector<std::strin
   s += ",\"joints\":[";
   for (int j = 0; j < hal::kJoints; ++j) {
     if (j) s += ',';
-    append_string(s, model::kJointNames[j]);
+    append_string(s, core::kJointNames[j]);
   }
   s += "],\"motions\":[";
   for (std::size_t m = 0; m < motions.size(); ++m) {
@@ -64,4 +64,4 @@ std::string web_frame_json(const hal::Pose& p) {
   return s;
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -1,4 +1,4 @@
-#include "web_listen.hpp"
+#include "glovebridge/hal/outputs/web_listen.hpp"
 
 #include <arpa/inet.h>
 #include <ifaddrs.h>
@@ -13,7 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 std::string numeric(const sockaddr* sa, socklen_t len) {
@@ -137,4 +137,4 @@ BoundSocket bind_listening(const std::string& host, int port) {
   return b;
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -1,4 +1,4 @@
-#include "web_server.hpp"
+#include "glovebridge/hal/outputs/web_server.hpp"
 
 #include <microhttpd.h>
 #include <netdb.h>
@@ -21,13 +21,13 @@
 #include <thread>
 #include <unordered_set>
 
-#include "web_access.hpp"
+#include "glovebridge/hal/outputs/web_access.hpp"
 
 #ifndef GLOVEBRIDGE_WEB_SOURCE_DIR
 #define GLOVEBRIDGE_WEB_SOURCE_DIR ""
 #endif
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 namespace fs = std::filesystem;
@@ -541,4 +541,4 @@ std::string find_web_assets(const std::string& explicit_dir) {
   return GLOVEBRIDGE_WEB_SOURCE_DIR;
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

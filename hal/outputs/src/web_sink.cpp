@@ -1,12 +1,12 @@
-#include "web_sink.hpp"
+#include "glovebridge/hal/outputs/web_sink.hpp"
 
 #include <iostream>
 #include <stdexcept>
 
-#include "web_access.hpp"
-#include "web_codec.hpp"
+#include "glovebridge/hal/outputs/web_access.hpp"
+#include "glovebridge/hal/outputs/web_codec.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 namespace {
 
 WebServerOptions with_meta(WebServerOptions opt, const std::vector<std::string>& motions,
@@ -74,4 +74,4 @@ WebServerOptions web_options(const hal::BoardEntry& e) {
   return opt;
 }
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

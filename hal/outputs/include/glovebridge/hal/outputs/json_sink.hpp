@@ -11,7 +11,7 @@
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/pose_sink.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 class JsonLinesSink final : public hal::PoseSink {
  public:
@@ -51,4 +51,4 @@ char* write_pose_json(char* out, const hal::Pose& pose,
 // The same as a new string; for tests and other callers.
 std::string pose_json(const hal::Pose& pose, const std::vector<std::string>& motion_names);
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

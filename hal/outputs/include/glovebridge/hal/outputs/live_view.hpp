@@ -16,11 +16,11 @@
 #include <vector>
 
 #include "glovebridge/core/hand.hpp"
+#include "glovebridge/hal/outputs/live_view_layout.hpp"
+#include "glovebridge/hal/outputs/terminal.hpp"
 #include "glovebridge/hal/pose_sink.hpp"
-#include "live_view_layout.hpp"
-#include "terminal.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 class LiveView final : public hal::PoseSink {
  public:
@@ -56,4 +56,4 @@ class LiveView final : public hal::PoseSink {
   bool closed_ = false;
 };
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -20,7 +20,7 @@
 #include "glovebridge/core/hand.hpp"
 #include "glovebridge/hal/pose.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 inline constexpr int kFullColumns = 60;
 inline constexpr int kFullRows = 20;
@@ -60,4 +60,4 @@ LiveViewFrame layout_live_view(const LiveViewContent& content, int columns, int 
 // The compact line alone, at most `columns` characters.
 std::string compact_live_line(const LiveViewContent& content, int columns);
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 struct TerminalSize {
   int columns = 80;
@@ -61,4 +61,4 @@ class ResizeWatch {
   struct sigaction old_ {};
 };
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

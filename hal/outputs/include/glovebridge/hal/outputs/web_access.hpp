@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 // 128 random bits from the kernel (getrandom), as 32 hex digits.
 std::string new_access_token();
@@ -21,4 +21,4 @@ std::string token_problem(std::string_view token);
 
 inline constexpr const char* kTokenCookie = "glovebridge_token";
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -8,9 +8,9 @@
 
 #include "glovebridge/hal/pose.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 std::string web_meta_json(const std::string& title, const std::vector<std::string>& motions);
 std::string web_frame_json(const hal::Pose& pose);
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 // "HOST:PORT" (or ":PORT", or "PORT", or "[V6]:PORT") into host and port;
 // throws std::invalid_argument with the reason.
@@ -26,4 +26,4 @@ struct BoundSocket {
 // address and why (in use, not an address of this machine, no permission).
 BoundSocket bind_listening(const std::string& host, int port);
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "web_listen.hpp"  // parse_listen
+#include "glovebridge/hal/outputs/web_listen.hpp"  // parse_listen
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 struct WebServerOptions {
   std::string host = "127.0.0.1";  // loopback only unless --listen says otherwise
@@ -89,4 +89,4 @@ class WebServer {
 // source tree's web/ folder (compiled in).
 std::string find_web_assets(const std::string& explicit_dir);
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/outputs/web_server.hpp"
 #include "glovebridge/hal/pose_sink.hpp"
-#include "web_server.hpp"
 
-namespace glovebridge::bridge {
+namespace glovebridge::hal::outputs {
 
 class WebSink final : public hal::PoseSink {
  public:
@@ -33,4 +33,4 @@ class WebSink final : public hal::PoseSink {
 // Options of a board's `sink web` line; keys are checked (FILE:LINE on error).
 WebServerOptions web_options(const hal::BoardEntry& entry);
 
-}  // namespace glovebridge::bridge
+}  // namespace glovebridge::hal::outputs
