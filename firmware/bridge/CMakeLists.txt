@@ -14,14 +14,10 @@ add_library(glovebridge_bridge STATIC
 target_include_directories(glovebridge_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glovebridge_bridge PUBLIC glovebridge_core glovebridge_model
                       glovebridge_hal_common glovebridge_sim_motion)
-if(TARGET glovebridge_hal_inputs)
-  target_link_libraries(glovebridge_bridge PUBLIC glovebridge_hal_inputs glovebridge_calibration)
-  target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_INPUTS)
-endif()
-if(TARGET glovebridge_hal_outputs)
-  target_link_libraries(glovebridge_bridge PUBLIC glovebridge_hal_outputs)
-  target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_OUTPUTS)
-endif()
+# Every part the board file can name, through the one registry (factories.cpp).
+target_link_libraries(glovebridge_bridge PUBLIC glovebridge_hal_inputs glovebridge_calibration
+                      glovebridge_hal_outputs)
+target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_INPUTS)
 
 # sd_notify (READY=1, WATCHDOG=1) for the systemd unit: libsystemd from Debian
 # (libsystemd-dev). Without it the bridge cannot run under the shipped unit,

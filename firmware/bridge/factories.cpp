@@ -2,45 +2,44 @@
 
 #include <unistd.h>
 
-#include <cstdio>
-#include <stdexcept>
-
-#include "glovebridge/hal/outputs/json_sink.hpp"
-#include "glovebridge/hal/outputs/live_view.hpp"
-#include "glovebridge/sim/sim_glove.hpp"
-#ifdef GLOVEBRIDGE_HAVE_WEB
-#include "glovebridge/hal/outputs/web_sink.hpp"
-#endif
-
-#ifdef GLOVEBRIDGE_HAVE_INPUTS
 #include "glovebridge/hal/inputs/source_factory.hpp"
-#endif
-#ifdef GLOVEBRIDGE_HAVE_OUTPUTS
 #include "glovebridge/hal/outputs/output_factory.hpp"
-#endif
+#include "glovebridge/hal/part_registry.hpp"
+#include "glovebridge/sim/sim_glove.hpp"
 
 namespace glovebridge::bridge {
 
-using hal::outputs::JsonLinesSink;
-using hal::outputs::LiveView;
-#ifdef GLOVEBRIDGE_HAVE_WEB
-using hal::outputs::find_web_assets;
-using hal::outputs::parse_listen;
-using hal::outputs::web_options;
-using hal::outputs::WebServerOptions;
-using hal::outputs::WebSink;
-#endif
-
-#ifdef GLOVEBRIDGE_HAVE_WEB
 namespace {
-std::unique_ptr<WebSink> web_sink(const hal::Board& board, const std::vector<std::string>& names,
-                                  WebServerOptions opt, const WebViewOptions& web) {
-  if (!web.listen.empty()) parse_listen(web.listen, opt.host, opt.port);
-  if (!web.assets.empty() || opt.assets_dir.empty()) opt.assets_dir = find_web_assets(web.assets);
-  return std::make_unique<WebSink>(std::move(opt), names, "glovebridge " + board.name);
+
+// What the parts are made with: the board, its gloves, the clock, the model's
+// motion names.
+hal::PartContext part_context(const hal::Board& board, const model::ModelSpec& model,
+                              const hal::Clock& clock) {
+  hal::PartContext c;
+  c.clock = &clock;
+  c.board = &board;
+  c.hands = board_hands(board);
+  for (const auto& m : model.motions) c.motion_names.push_back(m.name);
+  return c;
 }
+
+// A `sink web` line, or (null) the one --view web makes when the board has
+// none, with --listen / --web-assets over the line's own.
+hal::BoardEntry web_entry(const hal::BoardEntry* board_line, const WebViewOptions& web) {
+  hal::BoardEntry e;
+  if (board_line) {
+    e = *board_line;
+  } else {
+    e.keyword = "sink";
+    e.type = "web";
+    e.file = "--view web";
+  }
+  if (!web.listen.empty()) e.options["listen"] = web.listen;
+  if (!web.assets.empty()) e.options["assets"] = web.assets;
+  return e;
+}
+
 }  // namespace
-#endif
 
 core::HandMask board_hands(const hal::Board& board) {
   core::HandMask m = 0;
@@ -66,84 +65,62 @@ std::unique_ptr<hal::GloveSource> make_source(const hal::Board& board,
     const auto hand = entry.get("hand");
     entry.options.clear();
     if (hand) entry.options["hand"] = *hand;
+    entry.options["file"] = opt.play_file;
   }
   // --fast and --noise concern the simulated glove only; a real glove keeps its options.
   if (entry.type.rfind("sim-", 0) == 0) {
     if (opt.fast) entry.options["realtime"] = "no";
     if (opt.noise_deg >= 0) entry.options["noise_deg"] = std::to_string(opt.noise_deg);
   }
-  if (auto s = sim::make_sim_source(entry, model, clock, opt.play_file)) return s;
-#ifdef GLOVEBRIDGE_HAVE_INPUTS
-  if (auto s = hal::inputs::make_input_source(board, entry)) return s;
-#endif
-  throw hal::BoardError(entry.where() + ": source type '" + entry.type +
-                        "' is not known to this build");
+  const auto types = hal::join_parts(sim::source_types(model), hal::inputs::source_types());
+  return hal::make_part(types, entry, part_context(board, model, clock));
 }
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
                                                        const model::ModelSpec& model, View view,
-                                                       [[maybe_unused]] const hal::Clock& clock,
-                                                       [[maybe_unused]] const WebViewOptions& web) {
-  std::vector<std::string> names;
-  for (const auto& m : model.motions) names.push_back(m.name);
+                                                       const hal::Clock& clock,
+                                                       const WebViewOptions& web) {
   // A board without a sink would run for ever and show nothing. (--view none
   // on a board with a json sink is a choice: a service that only calibrates.)
   if (board.all("sink").empty() && view != View::web)
     throw hal::BoardError(board.file +
                           ": no sink line: the poses would go nowhere (add one, such as 'sink "
                           "json'; docs/BOARD_FILES.md lists them)");
-  std::vector<std::unique_ptr<hal::PoseSink>> sinks;
-  const core::HandMask hands = board_hands(board);
-  bool have_web = false;
-  LiveView* live_view = nullptr;
-  std::string web_url;  // for the live view's header
+  const hal::PartContext context = part_context(board, model, clock);
+  const auto& types = hal::outputs::sink_types();
+  // Each line's part, the view chosen for a json line: the JSON lines, the live
+  // view on a terminal, or none (--view none, and --view web, which shows it).
+  std::vector<hal::BoardEntry> parts;
+  const hal::BoardEntry* web_line = nullptr;
   for (const hal::BoardEntry* e : board.all("sink")) {
     if (e->type == "web") {
-#ifdef GLOVEBRIDGE_HAVE_WEB
-      have_web = true;
-      auto sink = web_sink(board, names, web_options(*e), web);
-      web_url = sink->server().url();
-      sinks.push_back(std::move(sink));
+      web_line = e;
+      parts.push_back(web_entry(e, web));
       continue;
-#else
-      throw hal::BoardError(e->where() +
-                            ": sink web: this build has no web view (it needs "
-                            "libmicrohttpd-dev at build time)");
-#endif
     }
     if (e->type == "json") {
-      e->check_keys({});
-      if (view == View::none || view == View::web) continue;
-      const bool live = view == View::live || (view == View::automatic && isatty(STDOUT_FILENO));
-      if (live) {
-        auto view_sink =
-            std::make_unique<LiveView>(stdout, names, "glovebridge " + board.name, hands);
-        live_view = view_sink.get();
-        sinks.push_back(std::move(view_sink));
-      } else {
-        sinks.push_back(std::make_unique<JsonLinesSink>(stdout, names));
+      if (view == View::none || view == View::web) {
+        e->check_keys({});
+        continue;
       }
+      hal::BoardEntry shown = *e;
+      if (view == View::live || (view == View::automatic && isatty(STDOUT_FILENO))) {
+        e->check_keys({});
+        shown.keyword = "view";
+        shown.type = "live";
+      }
+      parts.push_back(std::move(shown));
       continue;
     }
-#ifdef GLOVEBRIDGE_HAVE_OUTPUTS
-    if (auto s = hal::outputs::make_output_sink(*e, clock, hands)) {
-      sinks.push_back(std::move(s));
-      continue;
-    }
-#endif
-    throw hal::BoardError(e->where() + ": sink type '" + e->type + "' is not known to this build");
+    parts.push_back(*e);
   }
-  if (live_view && !web_url.empty()) live_view->set_web_url(web_url);
-  if (view == View::web && !have_web) {
-#ifdef GLOVEBRIDGE_HAVE_WEB
-    sinks.push_back(web_sink(board, names, WebServerOptions{}, web));
-#else
-    (void)have_web;
-    throw std::runtime_error(
-        "--view web: this build has no web view (it needs libmicrohttpd-dev "
-        "at build time)");
-#endif
-  }
+  if (view == View::web && !web_line) parts.push_back(web_entry(nullptr, web));
+  std::vector<std::unique_ptr<hal::PoseSink>> sinks;
+  for (const auto& e : parts) sinks.push_back(hal::make_part(types, e, context));
+  // A view that shows where the others can be watched (the live view's header).
+  for (const auto& s : sinks)
+    if (const std::string url = s->view_url(); !url.empty())
+      for (auto& other : sinks) other->show_view_url(url);
   return sinks;
 }
 

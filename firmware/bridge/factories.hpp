@@ -1,8 +1,9 @@
 #pragma once
-// Turns board entries into a glove source and pose sinks. Each HAL part has
-// its own factory that answers nullptr for a type it does not know; the first
-// one that knows the type builds it, and a type nobody knows is refused with
-// the board file's line.
+// Turns board entries into a glove source and pose sinks: one loop over the
+// registry of parts (hal/part_registry.hpp: the simulator's and the Linux
+// inputs' sources, hal/outputs' sinks and views), each made with the clock,
+// the board's hands and the model's motion names; a type no part knows is
+// refused with the board file's line.
 #include <memory>
 #include <string>
 #include <vector>

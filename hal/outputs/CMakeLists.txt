@@ -34,9 +34,8 @@ target_link_libraries(glovebridge_hal_outputs PUBLIC PkgConfig::TINFO)
 pkg_check_modules(MICROHTTPD QUIET IMPORTED_TARGET libmicrohttpd)
 if(MICROHTTPD_FOUND)
   target_sources(glovebridge_hal_outputs PRIVATE src/web_access.cpp src/web_codec.cpp
-                 src/web_listen.cpp src/web_server.cpp src/web_sink.cpp)
+                 src/web_listen.cpp src/web_server.cpp src/web_sink.cpp src/web_part.cpp)
   target_link_libraries(glovebridge_hal_outputs PUBLIC PkgConfig::MICROHTTPD)
-  target_compile_definitions(glovebridge_hal_outputs PUBLIC GLOVEBRIDGE_HAVE_WEB)
   set(GLOVEBRIDGE_HAVE_WEB ON CACHE INTERNAL "the build has the web view")
   # Where the page's assets are found (web_server.cpp, find_web_assets).
   target_compile_definitions(glovebridge_hal_outputs PRIVATE
@@ -51,6 +50,8 @@ if(MICROHTTPD_FOUND)
   install(FILES ${PROJECT_SOURCE_DIR}/web/node_modules/three/LICENSE
           DESTINATION share/doc/glovebridge RENAME three.js-LICENSE OPTIONAL)
 else()
+  # `sink web` is still a known type, refused with what the build lacks.
+  target_sources(glovebridge_hal_outputs PRIVATE src/web_part_absent.cpp)
   set(GLOVEBRIDGE_HAVE_WEB OFF CACHE INTERNAL "the build has the web view")
 endif()
 

@@ -33,5 +33,48 @@ TEST(Factories, ABoardWithoutASinkIsRefused) {
   EXPECT_EQ(sinks_refusal(no_sink + "sink json\n", View::none), "");
 }
 
+std::string source_refusal(const std::string& text) {
+  const hal::Board board = hal::parse_board(text, "boards/x.board");
+  hal::ManualClock clock;
+  try {
+    make_source(board, model::default_model(), clock, {});
+  } catch (const hal::BoardError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// One registry: a type no part knows, and a key its part does not take, are
+// refused with the line, whichever part it would have been.
+TEST(Factories, EveryPartsRefusalNamesItsLine) {
+  const std::string head = "board x\nsource sim-synthetic\n";
+  EXPECT_EQ(sinks_refusal(head + "sink teletype\n", View::json),
+            "boards/x.board:3: sink type 'teletype' is not known to this build");
+  EXPECT_EQ(sinks_refusal(head + "sink json color=yes\n", View::json),
+            "boards/x.board:3: sink json: unknown option color=");
+  EXPECT_EQ(sinks_refusal(head + "sink json color=yes\n", View::live),
+            "boards/x.board:3: sink json: unknown option color=");
+  EXPECT_EQ(sinks_refusal(head + "sink can-log path=/nonexistent/x.log\n", View::json),
+            "boards/x.board:3: sink can-log: cannot open /nonexistent/x.log: No such file or "
+            "directory");
+  EXPECT_EQ(source_refusal("board x\nsource teleport\nsink json\n"),
+            "boards/x.board:2: source type 'teleport' is not known to this build");
+  EXPECT_EQ(source_refusal("board x\nsource sim-synthetic speed=2\nsink json\n"),
+            "boards/x.board:2: source sim-synthetic: unknown option speed=");
+  EXPECT_EQ(source_refusal("board x\nsource 5dt-serial model=dg5 device=/dev/null bauds=9600\n"
+                           "sink json\n"),
+            "boards/x.board:2: source 5dt-serial: unknown option bauds=");
+}
+
+TEST(Factories, SinksAreMadeInTheBoardsOrder) {
+  const hal::Board board = hal::parse_board(
+      "board x\nsource sim-synthetic\nsink can-log path=/dev/null\nsink json\n", "x.board");
+  hal::ManualClock clock;
+  const auto sinks = make_sinks(board, model::default_model(), View::json, clock);
+  ASSERT_EQ(sinks.size(), 2u);
+  EXPECT_EQ(sinks[1]->describe(), "JSON lines on stdout");
+  EXPECT_TRUE(make_sinks(board, model::default_model(), View::none, clock).size() == 1u);
+}
+
 }  // namespace
 }  // namespace glovebridge::bridge

@@ -389,7 +389,10 @@ TEST(OpenGlovesSink, PacedAt115200LinesArriveAtMostTwoFramesOld) {
 }
 
 TEST(OutputFactory, UnknownTypesAndBadOptions) {
-  EXPECT_EQ(make_output_sink(sink_line("json"), factory_clock()), nullptr);
+  EXPECT_EQ(make_output_sink(sink_line("teletype"), factory_clock()), nullptr);
+  // Every sink is in the one list, the JSON lines too.
+  EXPECT_EQ(make_output_sink(sink_line("json"), factory_clock())->describe(),
+            "JSON lines on stdout");
   auto msg = [](const std::string& line) {
     try {
       make_output_sink(sink_line(line), factory_clock());

@@ -80,7 +80,10 @@ long parse_int(const BoardEntry& e, const std::string& text, const std::string& 
 
 }  // namespace
 
-std::string BoardEntry::where() const { return file + ":" + std::to_string(line); }
+// An entry made from a command line (the bridge's --view web) has no line.
+std::string BoardEntry::where() const {
+  return line > 0 ? file + ":" + std::to_string(line) : file;
+}
 
 std::optional<std::string> BoardEntry::get(const std::string& key) const {
   auto it = options.find(key);

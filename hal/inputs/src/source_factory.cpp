@@ -66,8 +66,6 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
              core::hand_name(product_hand(*product)) + "-hand glove, not " +
              core::hand_name(*hand));
   if (hidraw) {
-    e.check_keys({"vendor", "product", "device", "sysfs", "dev", "silence_ms", "retry_ms",
-                  "realtime", "left_order"});
     HidrawLinkOptions o;
     o.vendor = usb_id(e, "vendor").value_or(o.vendor);
     o.product = product;
@@ -77,7 +75,6 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
     o.dev_root = board_path(e, e.get_or("dev", o.dev_root));
     return std::make_unique<UsbGloveSource>(std::make_unique<HidrawLink>(o), so);
   }
-  e.check_keys({"vendor", "product", "silence_ms", "retry_ms", "realtime", "left_order"});
   LibusbLinkOptions o;
   o.vendor = usb_id(e, "vendor").value_or(o.vendor);
   o.product = product;
@@ -86,7 +83,6 @@ std::unique_ptr<GloveSource> make_usb(const BoardEntry& e, bool hidraw) {
 }
 
 std::unique_ptr<GloveSource> make_replay(const BoardEntry& e) {
-  e.check_keys({"file", "realtime", "loop", "silence_ms"});
   ReplayOptions o;
   o.realtime = e.get_bool("realtime", true);
   o.loop = e.get_bool("loop", false);
@@ -101,11 +97,18 @@ std::unique_ptr<GloveSource> make_replay(const BoardEntry& e) {
   return std::make_unique<UsbReplaySource>(std::move(reports), file, o);
 }
 
-std::unique_ptr<GloveSource> make_serial(const BoardEntry& e) {
+std::vector<std::string> serial_keys() {
   std::vector<std::string> keys = {"model",      "device",   "baud",     "mode",
                                    "silence_ms", "retry_ms", "realtime", "left_order"};
   keys.insert(keys.end(), kSerialLayoutKeys.begin(), kSerialLayoutKeys.end());
-  e.check_keys(keys);
+  return keys;
+}
+
+// iio_options_for() checks them too: it also reads a source line for the adc lines.
+const std::vector<std::string> kIioKeys = {"device",  "name",     "sysfs",    "bits",
+                                           "rate_hz", "channels", "retry_ms", "realtime"};
+
+std::unique_ptr<GloveSource> make_serial(const BoardEntry& e) {
   PacketLayout layout = serial_layout_for(e);
   SerialSourceOptions o;
   o.device = board_path(e, e.require("device"));
@@ -187,7 +190,7 @@ PacketLayout serial_layout_for(const BoardEntry& e) {
 }
 
 IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
-  e.check_keys({"device", "name", "sysfs", "bits", "rate_hz", "channels", "retry_ms", "realtime"});
+  e.check_keys(kIioKeys);
   IioAdcOptions o;
   // "iio:device0" is a name under the sysfs root; a path is relative to the board.
   o.device = e.get_or("device", "");
@@ -242,15 +245,36 @@ IioAdcOptions iio_options_for(const Board* board, const BoardEntry& e) {
   return o;
 }
 
-static std::unique_ptr<GloveSource> make_source(const Board* board, const BoardEntry& e) {
-  if (e.keyword != "source") return nullptr;
-  if (e.type == "5dt-usb-hidraw") return make_usb(e, true);
-  if (e.type == "5dt-usb-libusb") return make_usb(e, false);
-  if (e.type == "5dt-usb-replay") return make_replay(e);
-  if (e.type == "5dt-serial") return make_serial(e);
-  if (e.type == "iio-adc") return make_iio(board, e);
-  return nullptr;
+const PartTypes<GloveSource>& source_types() {
+  static const PartTypes<GloveSource> types = {
+      {"source",
+       "5dt-usb-hidraw",
+       {"vendor", "product", "device", "sysfs", "dev", "silence_ms", "retry_ms", "realtime",
+        "left_order"},
+       [](const BoardEntry& e, const PartContext&) { return make_usb(e, true); }},
+      {"source",
+       "5dt-usb-libusb",
+       {"vendor", "product", "silence_ms", "retry_ms", "realtime", "left_order"},
+       [](const BoardEntry& e, const PartContext&) { return make_usb(e, false); }},
+      {"source",
+       "5dt-usb-replay",
+       {"file", "realtime", "loop", "silence_ms"},
+       [](const BoardEntry& e, const PartContext&) { return make_replay(e); }},
+      {"source", "5dt-serial", serial_keys(),
+       [](const BoardEntry& e, const PartContext&) { return make_serial(e); }},
+      {"source", "iio-adc", kIioKeys,
+       [](const BoardEntry& e, const PartContext& c) { return make_iio(c.board, e); }},
+  };
+  return types;
 }
+
+namespace {
+std::unique_ptr<GloveSource> make_source(const Board* board, const BoardEntry& e) {
+  PartContext context;
+  context.board = board;
+  return make_known_part(source_types(), e, context);
+}
+}  // namespace
 
 std::unique_ptr<GloveSource> make_input_source(const BoardEntry& entry) {
   return make_source(nullptr, entry);

@@ -6,8 +6,11 @@
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/outputs/can_sink.hpp"
 #include "glovebridge/hal/outputs/hid_sink.hpp"
+#include "glovebridge/hal/outputs/json_sink.hpp"
+#include "glovebridge/hal/outputs/live_view.hpp"
 #include "glovebridge/hal/outputs/opengloves_sink.hpp"
 #include "glovebridge/hal/outputs/usb_gadget.hpp"
+#include "glovebridge/hal/outputs/web_part.hpp"
 #include "glovebridge/hal/serial_speed.hpp"
 
 namespace glovebridge::hal::outputs {
@@ -88,8 +91,6 @@ class GadgetHidSink final : public PoseSink {
 
 std::unique_ptr<PoseSink> make_hid_gadget(const BoardEntry& e, const Clock& clock,
                                           core::HandMask hands) {
-  e.check_keys({"manage", "device", "left_device", "udc", "vid", "pid", "serial", "name",
-                "configfs", "curl"});
   const bool curl = e.get_bool("curl", true);
   std::unique_ptr<HidSink> sinks[core::kMaxHands];
   auto sink_on = [&](const std::string& path) {
@@ -134,7 +135,6 @@ std::unique_ptr<PoseSink> make_hid_gadget(const BoardEntry& e, const Clock& cloc
 }
 
 std::unique_ptr<PoseSink> make_hid_file(const BoardEntry& e, const Clock& clock) {
-  e.check_keys({"path", "socket", "curl"});
   const auto path = e.get("path");
   const auto socket = e.get("socket");
   if (path.has_value() == socket.has_value()) e.refuse("give exactly one of path= or socket=");
@@ -143,7 +143,6 @@ std::unique_ptr<PoseSink> make_hid_file(const BoardEntry& e, const Clock& clock)
 }
 
 std::unique_ptr<PoseSink> make_can(const BoardEntry& e, const Clock& clock) {
-  e.check_keys({"iface", "base", "left_base", "extended", "fd", "brs", "fallback-log"});
   const std::string iface = e.require("iface");
   const can::Layout layout = can_layout(e);
   auto port = make_socketcan_port(iface, layout.fd);
@@ -164,7 +163,6 @@ std::unique_ptr<PoseSink> make_can(const BoardEntry& e, const Clock& clock) {
 }
 
 std::unique_ptr<PoseSink> make_can_log(const BoardEntry& e, const Clock& clock) {
-  e.check_keys({"path", "iface", "base", "left_base", "extended", "fd", "brs"});
   const std::string path = e.require("path");
   const can::Layout layout = can_layout(e);
   auto port = make_candump_log_port(path, e.get_or("iface", "can0"), clock);
@@ -176,7 +174,6 @@ std::unique_ptr<PoseSink> make_can_log(const BoardEntry& e, const Clock& clock) 
 
 std::unique_ptr<PoseSink> make_opengloves(const BoardEntry& e, const Clock& clock,
                                           core::HandMask hands) {
-  e.check_keys({"device", "pty", "link", "hand", "joints", "seq", "legacy", "baud", "pace"});
   OpenGlovesOptions o;
   o.create_pty = e.get_bool("pty", false);
   o.device = e.get_or("device", "");
@@ -215,17 +212,65 @@ std::unique_ptr<PoseSink> make_opengloves(const BoardEntry& e, const Clock& cloc
   }
 }
 
+// The title a view shows: the program and the board.
+std::string view_title(const PartContext& c) {
+  return c.board ? "glovebridge " + c.board->name : "glovebridge";
+}
+
 }  // namespace
+
+const PartTypes<PoseSink>& sink_types() {
+  static const PartTypes<PoseSink> types = {
+      {"sink",
+       "hid-gadget",
+       {"manage", "device", "left_device", "udc", "vid", "pid", "serial", "name", "configfs",
+        "curl"},
+       [](const BoardEntry& e, const PartContext& c) {
+         return make_hid_gadget(e, *c.clock, c.hands);
+       }},
+      {"sink",
+       "hid-file",
+       {"path", "socket", "curl"},
+       [](const BoardEntry& e, const PartContext& c) { return make_hid_file(e, *c.clock); }},
+      {"sink",
+       "can",
+       {"iface", "base", "left_base", "extended", "fd", "brs", "fallback-log"},
+       [](const BoardEntry& e, const PartContext& c) { return make_can(e, *c.clock); }},
+      {"sink",
+       "can-log",
+       {"path", "iface", "base", "left_base", "extended", "fd", "brs"},
+       [](const BoardEntry& e, const PartContext& c) { return make_can_log(e, *c.clock); }},
+      {"sink",
+       "opengloves",
+       {"device", "pty", "link", "hand", "joints", "seq", "legacy", "baud", "pace"},
+       [](const BoardEntry& e, const PartContext& c) {
+         return make_opengloves(e, *c.clock, c.hands);
+       }},
+      // The JSON lines on stdout; on a terminal the bridge shows the live view
+      // (a `view live` entry) in its place.
+      {"sink",
+       "json",
+       {},
+       [](const BoardEntry&, const PartContext& c) -> std::unique_ptr<PoseSink> {
+         return std::make_unique<JsonLinesSink>(stdout, c.motion_names);
+       }},
+      {"view",
+       "live",
+       {},
+       [](const BoardEntry&, const PartContext& c) -> std::unique_ptr<PoseSink> {
+         return std::make_unique<LiveView>(stdout, c.motion_names, view_title(c), c.hands);
+       }},
+      web_sink_type(),
+  };
+  return types;
+}
 
 std::unique_ptr<PoseSink> make_output_sink(const BoardEntry& entry, const Clock& clock,
                                            core::HandMask hands) {
-  if (entry.keyword != "sink") return nullptr;
-  if (entry.type == "hid-gadget") return make_hid_gadget(entry, clock, hands);
-  if (entry.type == "hid-file") return make_hid_file(entry, clock);
-  if (entry.type == "can") return make_can(entry, clock);
-  if (entry.type == "can-log") return make_can_log(entry, clock);
-  if (entry.type == "opengloves") return make_opengloves(entry, clock, hands);
-  return nullptr;
+  PartContext context;
+  context.clock = &clock;
+  context.hands = hands;
+  return make_known_part(sink_types(), entry, context);
 }
 
 }  // namespace glovebridge::hal::outputs

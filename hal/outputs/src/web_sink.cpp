@@ -5,6 +5,7 @@
 
 #include "glovebridge/hal/outputs/web_access.hpp"
 #include "glovebridge/hal/outputs/web_codec.hpp"
+#include "glovebridge/hal/outputs/web_part.hpp"
 
 namespace glovebridge::hal::outputs {
 namespace {
@@ -55,7 +56,7 @@ hal::SinkStats WebSink::stats() const {
 }
 
 WebServerOptions web_options(const hal::BoardEntry& e) {
-  e.check_keys({"listen", "assets", "queue", "clients", "connections", "token"});
+  e.check_keys(web_sink_keys());
   WebServerOptions opt;
   if (const auto it = e.options.find("listen"); it != e.options.end()) {
     try {

@@ -70,15 +70,17 @@ std::string SimGlove::last_label() const {
 
 namespace {
 
+const std::vector<std::string> kSimKeys = {"rate_hz",  "noise_deg", "period_s",
+                                           "realtime", "seed",      "file",
+                                           "cycle",    "loss_rate", "loss_frames"};
+
 std::unique_ptr<hal::GloveSource> make_source(const hal::BoardEntry& e,
                                               const model::Calibration& cal,
                                               const model::ModelSpec* spec, const hal::Clock& clock,
                                               const std::string& play_override) {
   const bool play = !play_override.empty() || e.type == "sim-play";
   if (play_override.empty() && e.type != "sim-synthetic" && e.type != "sim-play") return nullptr;
-  if (e.type == "sim-synthetic" || e.type == "sim-play")
-    e.check_keys({"rate_hz", "noise_deg", "period_s", "realtime", "seed", "file", "cycle",
-                  "loss_rate", "loss_frames"});
+  if (e.type == "sim-synthetic" || e.type == "sim-play") e.check_keys(kSimKeys);
   SimGloveConfig cfg;
   cfg.calibration = cal;
   cfg.rate_hz = e.get_double("rate_hz", 75.0, 1.0, 10000.0);
@@ -117,6 +119,16 @@ std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& e,
                                                   const hal::Clock& clock,
                                                   const std::string& play_override) {
   return make_source(e, model.calibration, &model, clock, play_override);
+}
+
+hal::PartTypes<hal::GloveSource> source_types(const model::ModelSpec& model) {
+  hal::PartTypes<hal::GloveSource> types;
+  for (const char* type : {"sim-synthetic", "sim-play"})
+    types.push_back(
+        {"source", type, kSimKeys, [&model](const hal::BoardEntry& e, const hal::PartContext& c) {
+           return make_source(e, model.calibration, &model, *c.clock, "");
+         }});
+  return types;
 }
 
 }  // namespace glovebridge::sim

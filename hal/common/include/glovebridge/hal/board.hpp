@@ -36,7 +36,7 @@ struct BoardEntry {
   std::string file;
   int line = 0;
 
-  // "boards/rpi4.board:7" for messages.
+  // "boards/rpi4.board:7" for messages (FILE alone for line 0: a command line's).
   std::string where() const;
   // The one refusal: throws BoardError "FILE:LINE: KEYWORD TYPE: why".
   [[noreturn]] void refuse(const std::string& why) const;

@@ -25,6 +25,11 @@ class PoseSink {
   // True once the sink's output is gone for good (stdout's reader exited:
   // EPIPE; its terminal closed: EIO). The bridge stops when every sink is.
   virtual bool closed() const { return false; }
+  // Views: where a person can watch this one (the web view's address; empty:
+  // nowhere else), and a view that shows the others' addresses (the live
+  // view's header) is told them.
+  virtual std::string view_url() const { return {}; }
+  virtual void show_view_url(const std::string& url) { (void)url; }
 };
 
 }  // namespace glovebridge::hal

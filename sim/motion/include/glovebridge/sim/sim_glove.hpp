@@ -9,6 +9,7 @@
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/glove_source.hpp"
+#include "glovebridge/hal/part_registry.hpp"
 #include "glovebridge/sim/hand_motion.hpp"
 #include "glovebridge/sim/sensor_model.hpp"
 
@@ -67,5 +68,9 @@ std::unique_ptr<hal::GloveSource> make_sim_source(const hal::BoardEntry& entry,
                                                   const model::ModelSpec& model,
                                                   const hal::Clock& clock,
                                                   const std::string& play_override = "");
+
+// The simulated sources in the registry of parts (hal/part_registry.hpp), made
+// knowing `model` (which must outlive the list).
+hal::PartTypes<hal::GloveSource> source_types(const model::ModelSpec& model);
 
 }  // namespace glovebridge::sim

@@ -1,7 +1,9 @@
 #pragma once
-// Board entries -> input objects. The bridge asks each part's factory in turn;
-// this one returns nullptr for a source type it does not know, and throws
-// BoardError naming the entry's file:line for a type it knows with a bad option.
+// Board entries -> input objects. source_types() is this part's entry in the
+// one registry of parts (hal/part_registry.hpp): each source type, its keys
+// and its make. make_input_source() returns nullptr for a source type it does
+// not know, and throws BoardError naming the entry's file:line for a type it
+// knows with a bad option.
 // Nothing is opened here: every source connects (and reconnects) in read(), so
 // a board file can be checked on a machine without the hardware.
 //
@@ -18,8 +20,13 @@
 #include "glovebridge/hal/inputs/gpio_line.hpp"
 #include "glovebridge/hal/inputs/iio_adc_source.hpp"
 #include "glovebridge/hal/inputs/serial_layout.hpp"
+#include "glovebridge/hal/part_registry.hpp"
 
 namespace glovebridge::hal::inputs {
+
+// Every glove source type of the Linux inputs (the context's board supplies an
+// iio-adc source's adc lines).
+const PartTypes<GloveSource>& source_types();
 
 // For `iio-adc` this form needs channels=a,b,c,d,e on the source line; the
 // Board form below takes them (and open=/fist=) from the board's adc lines.

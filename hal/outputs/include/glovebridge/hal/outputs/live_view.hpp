@@ -35,6 +35,7 @@ class LiveView final : public hal::PoseSink {
   std::string describe() const override { return "live view on the terminal"; }
   // The web view's address, shown in the header while it is on.
   void set_web_url(std::string url) { content_.web_url = std::move(url); }
+  void show_view_url(const std::string& url) override { set_web_url(url); }
 
  private:
   void draw();

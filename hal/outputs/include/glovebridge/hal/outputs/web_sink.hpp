@@ -23,6 +23,7 @@ class WebSink final : public hal::PoseSink {
   hal::SinkStats stats() const override;
   std::string describe() const override { return "web view on " + server_.url(); }
   const WebServer& server() const { return server_; }
+  std::string view_url() const override { return server_.url(); }
 
  private:
   std::string assets_dir_;  // said at start: which page a viewer gets
