@@ -4,7 +4,7 @@
 # The paper's methods (eqs. 1-8): left out of a natural-only build
 # (GLOVEBRIDGE_PAPER_METHODS 0, core/capacity.hpp; firmware/mcu sets it), whose
 # model has no room for their coefficients.
-set(glovebridge_core_paper_sources src/baseline.cpp src/joint_curves.cpp)
+set(glovebridge_core_paper_sources src/baseline.cpp src/joint_curves.cpp src/distal_coupling.cpp)
 if(DEFINED GLOVEBRIDGE_PAPER_METHODS AND NOT GLOVEBRIDGE_PAPER_METHODS)
   set(glovebridge_core_paper_sources "")
 endif()

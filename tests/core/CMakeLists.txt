@@ -5,6 +5,12 @@ add_executable(core_tests
   test_reference_match.cpp
   test_allocations.cpp
   test_natural.cpp
+  test_normalise.cpp
+  test_smoothing.cpp
+  test_mix_filter.cpp
+  test_joint_map.cpp
+  test_anatomical_clamp.cpp
+  test_distal_coupling.cpp
   test_distance_search.cpp
   test_gestures.cpp)
 target_link_libraries(core_tests PRIVATE glovebridge_core glovebridge_model glovebridge_reference

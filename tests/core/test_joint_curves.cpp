@@ -62,18 +62,6 @@ TEST(JointCurves, ClampHoldsEachCubicInsideItsFittedRange) {
   EXPECT_NEAR(deg(out[2 * 3 + 0]), at_max, 0.01);
 }
 
-TEST(JointCurves, DistalFollowsEquation3) {
-  model::ModelSpec spec = test_models::curved_model(2, 8, 2);
-  spec.dip.ratio.fill(2.0 / 3);
-  spec.dip.offset.fill(0.0);
-  const auto res = model::compile(spec);
-  core::Estimator est(res.model);
-  core::Output out;
-  est.step({1000, 2000, 3000, 500, 2500}, out);
-  for (int f = 0; f < 5; ++f)
-    EXPECT_NEAR(deg(out.angle[f * 3 + 2]), deg(out.angle[f * 3 + 1]) * 2 / 3, 1e-3);
-}
-
 TEST(JointCurves, BaselineFollowsEquations1To3) {
   model::ModelSpec spec = test_models::curved_model(1, 4, 8);
   spec.method = model::Method::baseline;

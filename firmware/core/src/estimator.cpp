@@ -1,6 +1,7 @@
 #include "glovebridge/core/estimator.hpp"
 
 #include "glovebridge/core/baseline.hpp"
+#include "glovebridge/core/distal_coupling.hpp"
 #include "glovebridge/core/joint_curves.hpp"
 #include "glovebridge/core/motion_mix.hpp"
 

@@ -2,6 +2,7 @@
 
 #include <type_traits>
 
+#include "glovebridge/core/anatomical_clamp.hpp"
 #include "glovebridge/core/int_math.hpp"
 
 namespace glovebridge::core {
@@ -21,10 +22,9 @@ bool map_joints(const Model& m, const Ratios& r, const Sensors& s, Angles& out) 
   auto finish = [&](int j, std::int64_t acc) {
     // acc: ratio Q16 * angle Q16 summed over the motions, Q32. The ratios sum
     // to 1, so acc / 2^16 lies between the motions' angles.
-    const Q16 v = Q16::from_raw(saturate32(round_shift(acc, 16)));
-    const Q16 c = clamp(v, m.angle_min[j], m.angle_max[j]);
-    held |= c != v;
-    out[j] = c;
+    Q16 v = Q16::from_raw(saturate32(round_shift(acc, 16)));
+    held |= clamp_anatomically(m, j, v);
+    out[j] = v;
   };
   if constexpr (kMapSquares) {
     // Motion by motion, so each map is read once and in order, with S and

@@ -1,7 +1,7 @@
 #pragma once
 // Step 3: joint angles from the mix. Per motion, finger and joint a cubic maps S
 // to the angle (eqs. 6, 7); the mixed coefficients are the ratio-weighted sums
-// (eq. 8); joint 1 follows joint 2 by eq. 3.
+// (eq. 8); the distal joint then follows by eq. 3 (distal_coupling.hpp).
 #include <array>
 
 #include "glovebridge/core/model.hpp"
@@ -23,8 +23,5 @@ void blend_coefficients(const Model& model, const Ratios& r, const Sensors& s, A
 // inside its own fitted range. Equal to blend_coefficients when nothing clamps
 // (eq. 8 is linear). Returns true when some S was clamped.
 bool blend_angles(const Model& model, const Ratios& r, const Sensors& s, Angles& out);
-
-// Eq. 3 (per finger): joint 1 = ratio * joint 2 + offset.
-void couple_distal(const Model& model, Angles& out);
 
 }  // namespace glovebridge::core
