@@ -12,5 +12,5 @@ add_library(glovebridge_fitting STATIC
   src/resample.cpp
   src/sensor_recording.cpp)
 target_include_directories(glovebridge_fitting PUBLIC include)
-target_link_libraries(glovebridge_fitting PUBLIC glovebridge_model glovebridge_recording Eigen3::Eigen
+target_link_libraries(glovebridge_fitting PUBLIC glovebridge_model glovebridge_recording glovebridge_files Eigen3::Eigen
   nlohmann_json::nlohmann_json)

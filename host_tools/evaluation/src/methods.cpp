@@ -1,5 +1,6 @@
 #include "glovebridge/evaluation/methods.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 #include "glovebridge/core/estimator.hpp"
@@ -10,18 +11,23 @@
 namespace glovebridge::evaluation {
 namespace {
 
+// The evaluation's methods are the model's (model::method_overrides(), whose
+// names the bridge's --method takes too) and `linear`, a yardstick only the
+// evaluation has; the names come from the model's one list.
 struct Named {
   EvalMethod method;
-  const char* name;
+  std::optional<model::MethodOverride> as;  // none: linear
 };
 constexpr Named kMethods[] = {
-    {EvalMethod::equal_split, "equal-split"},
-    {EvalMethod::baseline, "baseline"},
-    {EvalMethod::linear, "linear"},
-    {EvalMethod::paper, "paper"},
-    {EvalMethod::paper_points, "paper-points"},
-    {EvalMethod::default_model, "default"},
+    {EvalMethod::equal_split, model::MethodOverride::equal_split},
+    {EvalMethod::baseline, model::MethodOverride::baseline},
+    {EvalMethod::linear, std::nullopt},
+    {EvalMethod::paper, model::MethodOverride::paper},
+    {EvalMethod::paper_points, model::MethodOverride::paper_points},
+    {EvalMethod::default_model, model::MethodOverride::as_file},
 };
+
+const char* name_of(const Named& m) { return m.as ? model::method_override_name(*m.as) : "linear"; }
 
 class CoreEstimator final : public FrameEstimator {
  public:
@@ -76,38 +82,28 @@ class LinearEstimator final : public FrameEstimator {
 
 std::optional<EvalMethod> parse_method(const std::string& name) {
   for (const auto& m : kMethods)
-    if (name == m.name) return m.method;
+    if (name == name_of(m)) return m.method;
   return std::nullopt;
 }
 
 const char* method_name(EvalMethod method) {
   for (const auto& m : kMethods)
-    if (m.method == method) return m.name;
+    if (m.method == method) return name_of(m);
   return "?";
 }
 
 std::vector<std::string> method_names() {
   std::vector<std::string> out;
-  for (const auto& m : kMethods) out.emplace_back(m.name);
+  for (const auto& m : kMethods) out.emplace_back(name_of(m));
   return out;
 }
 
 bool needs_model(EvalMethod m) { return m != EvalMethod::equal_split && m != EvalMethod::linear; }
 
 model::ModelSpec spec_for(EvalMethod m, const model::ModelSpec& fitted) {
-  switch (m) {
-    case EvalMethod::equal_split:
-      return model::apply_method_override(model::MethodOverride::equal_split, fitted);
-    case EvalMethod::baseline:
-      return model::apply_method_override(model::MethodOverride::baseline, fitted);
-    case EvalMethod::paper:
-      return model::apply_method_override(model::MethodOverride::paper, fitted);
-    case EvalMethod::paper_points:
-      return model::apply_method_override(model::MethodOverride::paper_points, fitted);
-    case EvalMethod::linear:  // no core model: the spec only carries eq. 4's line
-    case EvalMethod::default_model:
-      break;
-  }
+  // linear has no core model: its spec only carries eq. 4's line, as the file's.
+  for (const auto& n : kMethods)
+    if (n.method == m && n.as) return model::apply_method_override(*n.as, fitted);
   return model::apply_method_override(model::MethodOverride::as_file, fitted);
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "glovebridge/files/number_parse.hpp"
 #include "glovebridge/model/eq4_fit.hpp"
 
 namespace glovebridge::fitting {
@@ -87,13 +88,11 @@ std::vector<CalibrationReading> read_calibration_readings(const std::string& pat
                std::to_string(header_fields));
     auto number_at = [&](int col, const char* name) {
       const Field& fd = fields[static_cast<std::size_t>(col)];
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(fd.text.c_str(), &end);
-      if (fd.text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v))
+      const std::optional<double> v = files::parse_finite(fd.text);
+      if (!v)
         fail(path, number, fd.column,
              "column `" + std::string(name) + "`: '" + fd.text + "' is not a number");
-      return v;
+      return *v;
     };
     CalibrationReading r;
     r.line = number;
