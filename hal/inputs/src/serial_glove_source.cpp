@@ -107,11 +107,76 @@ void SerialGloveSource::consume_handshake(const std::uint8_t* data, std::size_t 
   }
 }
 
+bool SerialGloveSource::open_when_due(std::uint64_t now) {
+  if (fd_ >= 0) return true;
+  if (now < next_retry_us_) return false;
+  next_retry_us_ = now + ms_to_us(opt_.retry_ms);
+  fd_ = open_serial(opt_.device, opt_.baud, last_error_);
+  if (fd_ < 0) return false;
+  ++counters_.opens;
+  last_error_.clear();
+  delivered_ = false;
+  framer_.clear();
+  if (framer_.layout().command_protocol) {
+    start_handshake(now);
+  } else {
+    state_ = State::streaming;
+    last_packet_us_ = now;
+  }
+  return true;
+}
+
+std::optional<ReadResult> SerialGloveSource::check_deadlines(std::uint64_t now) {
+  // A deadline only counts when nothing is waiting on the line: a caller that
+  // was late (a busy machine, a slow sink) must not turn bytes the glove sent
+  // in time into a handshake failure or a lost glove.
+  const bool handshake_late = (state_ == State::wait_reset || state_ == State::wait_info) &&
+                              now - state_since_us_ >= ms_to_us(opt_.handshake_timeout_ms);
+  const bool silent =
+      state_ == State::streaming && now - last_packet_us_ >= ms_to_us(opt_.silence_ms);
+  const bool expired = (handshake_late || silent) && !input_waiting();
+  if (handshake_late && expired) {
+    ++counters_.handshake_failures;
+    last_error_ =
+        state_ == State::wait_reset ? "no 'U' after reset 'A'" : "no info block after 'G'";
+    start_handshake(now);
+  }
+  if (state_ != State::streaming) return std::nullopt;
+  if (silent && expired)
+    return give_up_port("no good packet for " + std::to_string(opt_.silence_ms) + " ms", now);
+  if (opt_.poll_mode && framer_.layout().command_protocol &&
+      now - last_packet_us_ >= kPollResendUs && now - state_since_us_ >= kPollResendUs) {
+    send('C');
+    state_since_us_ = now;
+  }
+  return std::nullopt;
+}
+
+SerialGloveSource::Wait SerialGloveSource::take_bytes(std::uint64_t deadline, std::uint64_t now) {
+  const int wait = now >= deadline ? 0 : static_cast<int>((deadline - now + 999) / 1000);
+  pollfd p{fd_, POLLIN, 0};
+  const int r = ::poll(&p, 1, std::min(wait, 50));  // wake now and then for the deadlines
+  if (r > 0 && (p.revents & POLLIN)) {
+    std::uint8_t buf[256];
+    const ssize_t n = ::read(fd_, buf, sizeof buf);
+    if (n > 0) {
+      const auto un = static_cast<std::size_t>(n);
+      if (state_ == State::streaming)
+        framer_.push(buf, un);
+      else
+        consume_handshake(buf, un, clock_->now_us());
+      return Wait::bytes;
+    }
+    return n == 0 || (errno != EAGAIN && errno != EINTR) ? Wait::gone : Wait::nothing;
+  }
+  if (r > 0) return Wait::gone;  // POLLHUP / POLLERR: the adapter or the PTY went away
+  return r < 0 && errno != EINTR ? Wait::gone : Wait::nothing;
+}
+
 ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
   const std::uint64_t deadline = clock_->now_us() + ms_to_us(timeout_ms);
-  std::uint8_t buf[256];
   for (;;) {
-    std::uint64_t now = clock_->now_us();
+    const std::uint64_t now = clock_->now_us();
     if (state_ == State::streaming && framer_.next(out)) {
       out.t_us = now;
       last_packet_us_ = now;
@@ -120,79 +185,17 @@ ReadResult SerialGloveSource::read(RawFrame& out, int timeout_ms) {
       if (opt_.poll_mode && framer_.layout().command_protocol) send('C');
       return ReadResult::frame;
     }
-
-    if (fd_ < 0) {
-      if (now >= next_retry_us_) {
-        next_retry_us_ = now + ms_to_us(opt_.retry_ms);
-        fd_ = open_serial(opt_.device, opt_.baud, last_error_);
-        if (fd_ >= 0) {
-          ++counters_.opens;
-          last_error_.clear();
-          delivered_ = false;
-          framer_.clear();
-          if (framer_.layout().command_protocol) {
-            start_handshake(now);
-          } else {
-            state_ = State::streaming;
-            last_packet_us_ = now;
-          }
-        }
-      }
-      if (fd_ < 0) {
-        const std::uint64_t until = std::min(deadline, next_retry_us_);
-        if (until > now) ::poll(nullptr, 0, static_cast<int>((until - now + 999) / 1000));
-        return ReadResult::timeout;
-      }
+    if (!open_when_due(now)) {
+      const std::uint64_t until = std::min(deadline, next_retry_us_);
+      if (until > now) ::poll(nullptr, 0, static_cast<int>((until - now + 999) / 1000));
+      return ReadResult::timeout;
     }
-
-    // Deadlines inside the protocol: handshake steps, poll re-ask, silence. A
-    // deadline only counts when nothing is waiting on the line: a caller that
-    // was late (a busy machine, a slow sink) must not turn bytes the glove sent
-    // in time into a handshake failure or a lost glove.
-    const bool handshake_late = (state_ == State::wait_reset || state_ == State::wait_info) &&
-                                now - state_since_us_ >= ms_to_us(opt_.handshake_timeout_ms);
-    const bool silent =
-        state_ == State::streaming && now - last_packet_us_ >= ms_to_us(opt_.silence_ms);
-    const bool expired = (handshake_late || silent) && !input_waiting();
-    if (handshake_late && expired) {
-      ++counters_.handshake_failures;
-      last_error_ =
-          state_ == State::wait_reset ? "no 'U' after reset 'A'" : "no info block after 'G'";
-      start_handshake(now);
-    }
-    if (state_ == State::streaming) {
-      if (silent && expired)
-        return give_up_port("no good packet for " + std::to_string(opt_.silence_ms) + " ms", now);
-      if (opt_.poll_mode && framer_.layout().command_protocol &&
-          now - last_packet_us_ >= kPollResendUs && now - state_since_us_ >= kPollResendUs) {
-        send('C');
-        state_since_us_ = now;
-      }
-    }
-
-    const int wait = now >= deadline ? 0 : static_cast<int>((deadline - now + 999) / 1000);
-    pollfd p{fd_, POLLIN, 0};
-    int r = ::poll(&p, 1, std::min(wait, 50));  // wake now and then for the deadlines above
-    now = clock_->now_us();
-    bool gone = false;
-    if (r > 0 && (p.revents & POLLIN)) {
-      ssize_t n = ::read(fd_, buf, sizeof buf);
-      if (n > 0) {
-        const auto un = static_cast<std::size_t>(n);
-        if (state_ == State::streaming)
-          framer_.push(buf, un);
-        else
-          consume_handshake(buf, un, now);
-        continue;  // try to frame what came before looking at the clock
-      }
-      gone = n == 0 || (errno != EAGAIN && errno != EINTR);
-    } else if (r > 0) {
-      gone = true;  // POLLHUP / POLLERR: the adapter or the PTY went away
-    } else if (r < 0 && errno != EINTR) {
-      gone = true;
-    }
-    if (gone) return give_up_port(opt_.device + ": hung up", now);
-    if (now >= deadline) return ReadResult::timeout;
+    if (const auto given_up = check_deadlines(now)) return *given_up;
+    const Wait w = take_bytes(deadline, now);
+    if (w == Wait::bytes) continue;  // try to frame what came before looking at the clock
+    const std::uint64_t after = clock_->now_us();
+    if (w == Wait::gone) return give_up_port(opt_.device + ": hung up", after);
+    if (after >= deadline) return ReadResult::timeout;
   }
 }
 

@@ -77,6 +77,14 @@ class SerialGloveSource final : public GloveSource {
   bool input_waiting() const;  // a byte is readable now (poll with no wait)
   void send(char c);
   void consume_handshake(const std::uint8_t* data, std::size_t n, std::uint64_t now);
+  // The steps of read(): open the port when its retry time has come (true when
+  // it is open); the protocol's deadlines (a handshake step, the poll re-ask,
+  // silence), a result when the glove is given up; wait for bytes until
+  // `deadline` (at most 50 ms) and take what came.
+  bool open_when_due(std::uint64_t now);
+  std::optional<ReadResult> check_deadlines(std::uint64_t now);
+  enum class Wait { bytes, nothing, gone };
+  Wait take_bytes(std::uint64_t deadline, std::uint64_t now);
 
   SerialFramer framer_;
   SerialSourceOptions opt_;
