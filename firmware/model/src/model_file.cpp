@@ -82,6 +82,18 @@ void format_gestures(std::ostream& o, const GestureSpec& g) {
   }
 }
 
+using Tokens = std::vector<std::string>;
+
+Tokens tokens(const std::string& line) {
+  Tokens out;
+  std::istringstream in(line);
+  std::string t;
+  while (in >> t) out.push_back(t);
+  return out;
+}
+
+// One model file read line by line: each keyword's line goes to its own
+// on_KEYWORD (the table kKeywords below), which checks it and fills spec_.
 class Parser {
  public:
   Parser(const std::string& name) : name_(name) {}
@@ -93,12 +105,40 @@ class Parser {
   ModelSpec parse(const std::string& text);
 
  private:
+  using Handler = void (Parser::*)(const Tokens&);
+  struct Keyword {
+    const char* name;
+    Handler on;
+  };
+  static const Keyword kKeywords[];
+
+  void on_name(const Tokens& t);
+  void on_method(const Tokens& t);
+  void on_range(const Tokens& t);
+  void on_mix(const Tokens& t);
+  void on_hand(const Tokens& t);
+  void on_gesture(const Tokens& t);
+  void on_smooth(const Tokens& t);
+  void on_distance(const Tokens& t);
+  void on_clamp(const Tokens& t);
+  void on_calibration(const Tokens& t);
+  void on_dip(const Tokens& t);
+  void on_baseline(const Tokens& t);
+  void on_motion(const Tokens& t);
+  void on_map(const Tokens& t);
+  void on_point(const Tokens& t);
+  void on_cubic(const Tokens& t);
+  void on_end(const Tokens& t);
+  void on_checksum(const Tokens& t);
+  void on_header(const Tokens& t);
+  void finish();
+
   double number(const std::string& tok) const {
     const auto v = files::parse_finite(tok);
     if (!v) fail("'" + tok + "' is not a number");
     return *v;
   }
-  void expect_count(const std::vector<std::string>& t, std::size_t n, const char* form) const {
+  void expect_count(const Tokens& t, std::size_t n, const char* form) const {
     if (t.size() != n) fail(std::string("expected '") + form + "'");
   }
   int finger(const std::string& tok) const {
@@ -115,269 +155,320 @@ class Parser {
 
   std::string name_;
   int line_ = 0;
+  std::string text_;            // the whole file (the checksum covers what comes before it)
+  std::size_t line_start_ = 0;  // where the current line starts in text_
+  ModelSpec spec_;
+  std::vector<std::string> provenance_;
+  bool have_header_ = false, have_checksum_ = false;
+  std::array<bool, kFingers> have_cal_{}, have_dip_{}, have_base_{};
+  Motion* motion_ = nullptr;  // the motion being read (between 'motion' and 'end')
+  std::size_t motion_points_ = 0;
+  std::array<std::array<bool, kCubicSlots>, kFingers> have_cubic_{};
+  std::array<bool, kJoints> have_map_{}, have_range_{};
+  bool have_mix_ = false, have_smooth_ = false;
+  std::array<bool, kFingers> have_gesture_{};
+  bool have_hysteresis_ = false, have_og_ = false;
 };
 
-std::vector<std::string> tokens(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  std::string t;
-  while (in >> t) out.push_back(t);
-  return out;
-}
+const Parser::Keyword Parser::kKeywords[] = {
+    {"name", &Parser::on_name},     {"method", &Parser::on_method},
+    {"range", &Parser::on_range},   {"mix", &Parser::on_mix},
+    {"hand", &Parser::on_hand},     {"gesture", &Parser::on_gesture},
+    {"smooth", &Parser::on_smooth}, {"distance", &Parser::on_distance},
+    {"clamp", &Parser::on_clamp},   {"calibration", &Parser::on_calibration},
+    {"dip", &Parser::on_dip},       {"baseline", &Parser::on_baseline},
+    {"motion", &Parser::on_motion}, {"map", &Parser::on_map},
+    {"point", &Parser::on_point},   {"cubic", &Parser::on_cubic},
+    {"end", &Parser::on_end},       {"checksum", &Parser::on_checksum},
+};
 
 ModelSpec Parser::parse(const std::string& text) {
-  ModelSpec spec;
-  std::vector<std::string> provenance;
-  bool have_header = false, have_checksum = false;
-  std::array<bool, kFingers> have_cal{}, have_dip{}, have_base{};
-  Motion* motion = nullptr;
-  std::size_t motion_points = 0;
-  std::array<std::array<bool, kCubicSlots>, kFingers> have_cubic{};
-  std::array<bool, kJoints> have_map{}, have_range{};
-  bool have_mix = false, have_smooth = false;
-  std::array<bool, kFingers> have_gesture{};
-  bool have_hysteresis = false, have_og = false;
+  text_ = text;
   std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    const std::string raw = text.substr(pos, end - pos);
-    const std::size_t line_start = pos;
+  while (pos < text_.size()) {
+    std::size_t end = text_.find('\n', pos);
+    if (end == std::string::npos) end = text_.size();
+    const std::string raw = text_.substr(pos, end - pos);
+    line_start_ = pos;
     pos = end + 1;
     ++line_;
-    if (have_checksum) {
+    if (have_checksum_) {
       if (!tokens(raw).empty()) fail("text after the checksum line");
       continue;
     }
     if (raw.rfind("provenance", 0) == 0 && (raw.size() == 10 || raw[10] == ' ')) {
-      provenance.push_back(raw.size() > 11 ? raw.substr(11) : "");
+      provenance_.push_back(raw.size() > 11 ? raw.substr(11) : "");
       continue;
     }
-    std::string body = raw.substr(0, raw.find('#'));
-    auto t = tokens(body);
+    const Tokens t = tokens(raw.substr(0, raw.find('#')));
     if (t.empty()) continue;
     const std::string& kw = t[0];
-    if (!have_header) {
-      if (kw != kMagic) fail(std::string("not a model file: expected '") + kMagic + " 1' first");
-      expect_count(t, 2, "glovebridge-model VERSION");
-      if (t[1] != "1" && t[1] != std::to_string(kModelFormatVersion))
-        fail("format version " + t[1] + " is not supported (this build reads " +
-             std::to_string(kModelFormatVersion) + ")");
-      have_header = true;
+    if (!have_header_) {
+      on_header(t);
       continue;
     }
-    if (motion != nullptr && kw != "point" && kw != "cubic" && kw != "map" && kw != "end")
-      fail("'" + kw + "' inside motion " + motion->name + " (missing 'end'?)");
-    if (kw == "name") {
-      expect_count(t, 2, "name NAME");
-      spec.name = t[1];
-    } else if (kw == "method") {
-      expect_count(t, 2, "method mixed|baseline|natural");
-      if (t[1] == "mixed")
-        spec.method = Method::mixed;
-      else if (t[1] == "baseline")
-        spec.method = Method::baseline;
-      else if (t[1] == "natural")
-        spec.method = Method::natural;
-      else
-        fail("method must be mixed, baseline or natural");
-    } else if (kw == "range") {
-      expect_count(t, 4, "range JOINT MIN MAX");
-      int j = joint(t[1]);
-      if (have_range[j]) fail("range for " + t[1] + " given twice");
-      spec.angle_min[j] = number(t[2]);
-      spec.angle_max[j] = number(t[3]);
-      if (!(spec.angle_min[j] < spec.angle_max[j])) fail("MIN must be below MAX");
-      have_range[j] = true;
-    } else if (kw == "mix") {
-      if (t.size() != 5) expect_count(t, 4, "mix filter SIGMA STAY [RESET]");
-      if (have_mix) fail("mix given twice");
-      if (t[1] != "filter") fail("mix kind must be filter");
-      spec.mix.sigma_deg = number(t[2]);
-      spec.mix.stay = number(t[3]);
-      if (!(spec.mix.sigma_deg > 0)) fail("SIGMA must be above 0 degrees");
-      if (!(spec.mix.stay >= 0 && spec.mix.stay <= 1)) fail("STAY must be 0..1");
-      spec.mix.reset = t.size() == 5 ? number(t[4]) : 0.0;
-      if (!(spec.mix.reset >= 0 && spec.mix.reset < 1)) fail("RESET must be 0..1 (below 1)");
-      have_mix = true;
-    } else if (kw == "hand") {
-      if (t.size() != 2 + kJoints || (t[1] != "open" && t[1] != "full"))
-        fail("expected 'hand open|full' and 15 angles (degrees, thumb_cmc .. little_dip)");
-      const bool open = t[1] == "open";
-      bool& have = open ? spec.gestures.has_open : spec.gestures.has_full;
-      if (have) fail("hand " + t[1] + " given twice");
-      auto& a = open ? spec.gestures.open : spec.gestures.full;
-      for (int j = 0; j < kJoints; ++j) a[j] = number(t[2 + j]);
-      have = true;
-    } else if (kw == "gesture") {
-      if (t.size() >= 2 && t[1] == "hysteresis") {
-        expect_count(t, 3, "gesture hysteresis CURL");
-        if (have_hysteresis) fail("gesture hysteresis given twice");
-        spec.gestures.hysteresis = number(t[2]);
-        have_hysteresis = true;
-      } else if (t.size() >= 2 && t[1] == "opengloves") {
-        expect_count(t, 5, "gesture opengloves GRAB PINCH TRIGGER");
-        if (have_og) fail("gesture opengloves given twice");
-        spec.gestures.grab = number(t[2]);
-        spec.gestures.pinch = number(t[3]);
-        spec.gestures.trigger = number(t[4]);
-        have_og = true;
-      } else {
-        expect_count(t, 4, "gesture FINGER OPEN_BELOW CLOSED_ABOVE");
-        const int f = finger(t[1]);
-        if (have_gesture[f]) fail("gesture for " + t[1] + " given twice");
-        spec.gestures.open_below[f] = number(t[2]);
-        spec.gestures.closed_above[f] = number(t[3]);
-        have_gesture[f] = true;
-      }
-    } else if (kw == "smooth") {
-      expect_count(t, 5, "smooth RATE_HZ MIN_CUTOFF_HZ BETA D_CUTOFF_HZ");
-      if (have_smooth) fail("smooth given twice");
-      spec.smooth.enabled = true;
-      spec.smooth.rate_hz = number(t[1]);
-      spec.smooth.min_cutoff_hz = number(t[2]);
-      spec.smooth.beta = number(t[3]);
-      spec.smooth.d_cutoff_hz = number(t[4]);
-      if (!(spec.smooth.rate_hz >= 1 && spec.smooth.rate_hz <= 10000 &&
-            spec.smooth.rate_hz == std::floor(spec.smooth.rate_hz)))
-        fail("RATE_HZ must be a whole number 1..10000");
-      if (!(spec.smooth.min_cutoff_hz > 0) || !(spec.smooth.d_cutoff_hz > 0) ||
-          !(spec.smooth.beta >= 0))
-        fail("cut-offs must be above 0 Hz and BETA at least 0");
-      have_smooth = true;
-    } else if (kw == "distance") {
-      expect_count(t, 2, "distance polyline|points");
-      if (t[1] == "polyline")
-        spec.distance = MixDistance::polyline;
-      else if (t[1] == "points")
-        spec.distance = MixDistance::points;
-      else
-        fail("distance must be polyline or points");
-    } else if (kw == "clamp") {
-      expect_count(t, 2, "clamp on|off");
-      if (t[1] != "on" && t[1] != "off") fail("clamp must be on or off");
-      spec.clamp_cubics = t[1] == "on";
-    } else if (kw == "calibration") {
-      expect_count(t, 4, "calibration FINGER GAIN OFFSET");
-      int f = finger(t[1]);
-      if (have_cal[f]) fail("calibration for " + t[1] + " given twice");
-      spec.calibration.gain[f] = number(t[2]);
-      spec.calibration.offset[f] = number(t[3]);
-      if (spec.calibration.gain[f] == 0) fail("calibration gain must not be 0");
-      have_cal[f] = true;
-    } else if (kw == "dip") {
-      expect_count(t, 4, "dip FINGER RATIO OFFSET");
-      int f = finger(t[1]);
-      if (have_dip[f]) fail("dip for " + t[1] + " given twice");
-      spec.dip.ratio[f] = number(t[2]);
-      spec.dip.offset[f] = number(t[3]);
-      have_dip[f] = true;
-    } else if (kw == "baseline") {
-      expect_count(t, 6, "baseline FINGER A B C D");
-      int f = finger(t[1]);
-      if (have_base[f]) fail("baseline for " + t[1] + " given twice");
-      spec.baseline.a[f] = number(t[2]);
-      spec.baseline.b[f] = number(t[3]);
-      spec.baseline.c[f] = number(t[4]);
-      spec.baseline.d[f] = number(t[5]);
-      have_base[f] = true;
-    } else if (kw == "motion") {
-      expect_count(t, 3, "motion NAME POINTS");
-      for (const auto& m : spec.motions)
-        if (m.name == t[1]) fail("motion " + t[1] + " given twice");
-      const double n = number(t[2]);
-      if (n < 2 || n > core::kMaxPoints || n != std::floor(n))
-        fail("POINTS must be a whole number 2.." + std::to_string(core::kMaxPoints) +
-             " (the core's capacity)");
-      spec.motions.push_back(Motion{});
-      motion = &spec.motions.back();
-      motion->name = t[1];
-      motion_points = static_cast<std::size_t>(n);
-      have_cubic = {};
-      have_map = {};
-    } else if (kw == "map") {
-      if (motion == nullptr) fail("'map' outside a motion");
-      if (t.size() != 3 + 2 * kFingers)
-        expect_count(
-            t, 3 + kFingers,
-            "map JOINT BIAS W_THUMB W_INDEX W_MIDDLE W_RING W_LITTLE [Q_THUMB .. Q_LITTLE]");
-      int j = joint(t[1]);
-      if (have_map[j]) fail("map for " + t[1] + " given twice");
-      motion->map.bias[j] = number(t[2]);
-      for (int f = 0; f < kFingers; ++f) motion->map.w[j][f] = number(t[3 + f]);
-      if (t.size() == 3 + 2 * kFingers)
-        for (int f = 0; f < kFingers; ++f) motion->map.w2[j][f] = number(t[3 + kFingers + f]);
-      have_map[j] = true;
-    } else if (kw == "point") {
-      if (motion == nullptr) fail("'point' outside a motion");
-      expect_count(t, 1 + kFingers, "point S_THUMB S_INDEX S_MIDDLE S_RING S_LITTLE");
-      if (motion->trajectory.size() == motion_points)
-        fail("more points than the " + std::to_string(motion_points) + " announced");
-      std::array<double, kFingers> p{};
-      for (int f = 0; f < kFingers; ++f) p[f] = number(t[1 + f]);
-      motion->trajectory.push_back(p);
-    } else if (kw == "cubic") {
-      if (motion == nullptr) fail("'cubic' outside a motion");
-      expect_count(t, 9, "cubic FINGER SLOT C0 C1 C2 C3 S_MIN S_MAX");
-      int f = finger(t[1]);
-      if (t[2] != "0" && t[2] != "1") fail("SLOT must be 0 (joint 3) or 1 (joint 2)");
-      int j = t[2] == "1";
-      if (have_cubic[f][j]) fail("cubic " + t[1] + " " + t[2] + " given twice");
-      Cubic& c = motion->cubic[f][j];
-      for (int k = 0; k < 4; ++k) c.c[k] = number(t[3 + k]);
-      c.s_min = number(t[7]);
-      c.s_max = number(t[8]);
-      if (!(c.s_min < c.s_max)) fail("S_MIN must be below S_MAX");
-      have_cubic[f][j] = true;
-    } else if (kw == "end") {
-      if (motion == nullptr) fail("'end' outside a motion");
-      if (motion->trajectory.size() != motion_points)
-        fail("motion " + motion->name + " has " + std::to_string(motion->trajectory.size()) +
-             " points, announced " + std::to_string(motion_points));
-      for (int f = 0; f < kFingers; ++f)
-        for (int j = 0; j < kCubicSlots; ++j)
-          if (!have_cubic[f][j])
-            fail("motion " + motion->name + " lacks cubic " + kFingerNames[f] + " " +
-                 std::to_string(j));
-      if (spec.method == Method::natural)
-        for (int j = 0; j < kJoints; ++j)
-          if (!have_map[j])
-            fail("motion " + motion->name + " lacks the map for " + kJointNames[j] +
-                 " (method natural; 'method' must come before the motions)");
-      motion = nullptr;
-    } else if (kw == "checksum") {
-      expect_count(t, 3, "checksum crc32 0xXXXXXXXX");
-      if (t[1] != "crc32") fail("checksum kind must be crc32");
-      unsigned long want = 0;
-      auto [p, ec] = std::from_chars(t[2].data() + (t[2].rfind("0x", 0) == 0 ? 2 : 0),
-                                     t[2].data() + t[2].size(), want, 16);
-      if (ec != std::errc() || p != t[2].data() + t[2].size()) fail("bad checksum value");
-      const std::uint32_t got = crc32_of(text.substr(0, line_start));
-      if (got != want) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "checksum mismatch: file says %08lx, content is %08x", want,
-                      got);
-        fail(buf);
-      }
-      have_checksum = true;
-    } else {
-      fail("unknown keyword '" + kw + "'");
-    }
+    if (motion_ != nullptr && kw != "point" && kw != "cubic" && kw != "map" && kw != "end")
+      fail("'" + kw + "' inside motion " + motion_->name + " (missing 'end'?)");
+    const Keyword* k = nullptr;
+    for (const auto& candidate : kKeywords)
+      if (kw == candidate.name) k = &candidate;
+    if (!k) fail("unknown keyword '" + kw + "'");
+    (this->*k->on)(t);
   }
-  if (!have_header) fail("empty file");
-  if (motion != nullptr) fail("motion " + motion->name + " is not closed by 'end'");
-  if (!have_checksum) fail("no checksum line at the end (the file may be truncated)");
-  for (int f = 0; f < kFingers; ++f) {
-    if (!have_cal[f]) fail(std::string("no calibration line for ") + kFingerNames[f]);
-    if (!have_dip[f]) fail(std::string("no dip line for ") + kFingerNames[f]);
-    if (!have_base[f]) fail(std::string("no baseline line for ") + kFingerNames[f]);
-  }
-  for (std::size_t i = 0; i < provenance.size(); ++i)
-    spec.provenance += (i ? "\n" : "") + provenance[i];
-  if (std::string why = validate(spec); !why.empty()) fail(why);
-  return spec;
+  finish();
+  return spec_;
 }
 
+void Parser::on_header(const Tokens& t) {
+  if (t[0] != kMagic) fail(std::string("not a model file: expected '") + kMagic + " 1' first");
+  expect_count(t, 2, "glovebridge-model VERSION");
+  if (t[1] != "1" && t[1] != std::to_string(kModelFormatVersion))
+    fail("format version " + t[1] + " is not supported (this build reads " +
+         std::to_string(kModelFormatVersion) + ")");
+  have_header_ = true;
+}
+
+// What the whole file must have said, once it has ended.
+void Parser::finish() {
+  if (!have_header_) fail("empty file");
+  if (motion_ != nullptr) fail("motion " + motion_->name + " is not closed by 'end'");
+  if (!have_checksum_) fail("no checksum line at the end (the file may be truncated)");
+  for (int f = 0; f < kFingers; ++f) {
+    if (!have_cal_[f]) fail(std::string("no calibration line for ") + kFingerNames[f]);
+    if (!have_dip_[f]) fail(std::string("no dip line for ") + kFingerNames[f]);
+    if (!have_base_[f]) fail(std::string("no baseline line for ") + kFingerNames[f]);
+  }
+  for (std::size_t i = 0; i < provenance_.size(); ++i)
+    spec_.provenance += (i ? "\n" : "") + provenance_[i];
+  if (std::string why = validate(spec_); !why.empty()) fail(why);
+}
+
+void Parser::on_name(const Tokens& t) {
+  expect_count(t, 2, "name NAME");
+  spec_.name = t[1];
+}
+
+void Parser::on_method(const Tokens& t) {
+  expect_count(t, 2, "method mixed|baseline|natural");
+  if (t[1] == "mixed")
+    spec_.method = Method::mixed;
+  else if (t[1] == "baseline")
+    spec_.method = Method::baseline;
+  else if (t[1] == "natural")
+    spec_.method = Method::natural;
+  else
+    fail("method must be mixed, baseline or natural");
+}
+
+void Parser::on_range(const Tokens& t) {
+  expect_count(t, 4, "range JOINT MIN MAX");
+  int j = joint(t[1]);
+  if (have_range_[j]) fail("range for " + t[1] + " given twice");
+  spec_.angle_min[j] = number(t[2]);
+  spec_.angle_max[j] = number(t[3]);
+  if (!(spec_.angle_min[j] < spec_.angle_max[j])) fail("MIN must be below MAX");
+  have_range_[j] = true;
+}
+
+void Parser::on_mix(const Tokens& t) {
+  if (t.size() != 5) expect_count(t, 4, "mix filter SIGMA STAY [RESET]");
+  if (have_mix_) fail("mix given twice");
+  if (t[1] != "filter") fail("mix kind must be filter");
+  spec_.mix.sigma_deg = number(t[2]);
+  spec_.mix.stay = number(t[3]);
+  if (!(spec_.mix.sigma_deg > 0)) fail("SIGMA must be above 0 degrees");
+  if (!(spec_.mix.stay >= 0 && spec_.mix.stay <= 1)) fail("STAY must be 0..1");
+  spec_.mix.reset = t.size() == 5 ? number(t[4]) : 0.0;
+  if (!(spec_.mix.reset >= 0 && spec_.mix.reset < 1)) fail("RESET must be 0..1 (below 1)");
+  have_mix_ = true;
+}
+
+void Parser::on_hand(const Tokens& t) {
+  if (t.size() != 2 + kJoints || (t[1] != "open" && t[1] != "full"))
+    fail("expected 'hand open|full' and 15 angles (degrees, thumb_cmc .. little_dip)");
+  const bool open = t[1] == "open";
+  bool& have = open ? spec_.gestures.has_open : spec_.gestures.has_full;
+  if (have) fail("hand " + t[1] + " given twice");
+  auto& a = open ? spec_.gestures.open : spec_.gestures.full;
+  for (int j = 0; j < kJoints; ++j) a[j] = number(t[2 + j]);
+  have = true;
+}
+
+void Parser::on_gesture(const Tokens& t) {
+  if (t.size() >= 2 && t[1] == "hysteresis") {
+    expect_count(t, 3, "gesture hysteresis CURL");
+    if (have_hysteresis_) fail("gesture hysteresis given twice");
+    spec_.gestures.hysteresis = number(t[2]);
+    have_hysteresis_ = true;
+  } else if (t.size() >= 2 && t[1] == "opengloves") {
+    expect_count(t, 5, "gesture opengloves GRAB PINCH TRIGGER");
+    if (have_og_) fail("gesture opengloves given twice");
+    spec_.gestures.grab = number(t[2]);
+    spec_.gestures.pinch = number(t[3]);
+    spec_.gestures.trigger = number(t[4]);
+    have_og_ = true;
+  } else {
+    expect_count(t, 4, "gesture FINGER OPEN_BELOW CLOSED_ABOVE");
+    const int f = finger(t[1]);
+    if (have_gesture_[f]) fail("gesture for " + t[1] + " given twice");
+    spec_.gestures.open_below[f] = number(t[2]);
+    spec_.gestures.closed_above[f] = number(t[3]);
+    have_gesture_[f] = true;
+  }
+}
+
+void Parser::on_smooth(const Tokens& t) {
+  expect_count(t, 5, "smooth RATE_HZ MIN_CUTOFF_HZ BETA D_CUTOFF_HZ");
+  if (have_smooth_) fail("smooth given twice");
+  spec_.smooth.enabled = true;
+  spec_.smooth.rate_hz = number(t[1]);
+  spec_.smooth.min_cutoff_hz = number(t[2]);
+  spec_.smooth.beta = number(t[3]);
+  spec_.smooth.d_cutoff_hz = number(t[4]);
+  if (!(spec_.smooth.rate_hz >= 1 && spec_.smooth.rate_hz <= 10000 &&
+        spec_.smooth.rate_hz == std::floor(spec_.smooth.rate_hz)))
+    fail("RATE_HZ must be a whole number 1..10000");
+  if (!(spec_.smooth.min_cutoff_hz > 0) || !(spec_.smooth.d_cutoff_hz > 0) ||
+      !(spec_.smooth.beta >= 0))
+    fail("cut-offs must be above 0 Hz and BETA at least 0");
+  have_smooth_ = true;
+}
+
+void Parser::on_distance(const Tokens& t) {
+  expect_count(t, 2, "distance polyline|points");
+  if (t[1] == "polyline")
+    spec_.distance = MixDistance::polyline;
+  else if (t[1] == "points")
+    spec_.distance = MixDistance::points;
+  else
+    fail("distance must be polyline or points");
+}
+
+void Parser::on_clamp(const Tokens& t) {
+  expect_count(t, 2, "clamp on|off");
+  if (t[1] != "on" && t[1] != "off") fail("clamp must be on or off");
+  spec_.clamp_cubics = t[1] == "on";
+}
+
+void Parser::on_calibration(const Tokens& t) {
+  expect_count(t, 4, "calibration FINGER GAIN OFFSET");
+  int f = finger(t[1]);
+  if (have_cal_[f]) fail("calibration for " + t[1] + " given twice");
+  spec_.calibration.gain[f] = number(t[2]);
+  spec_.calibration.offset[f] = number(t[3]);
+  if (spec_.calibration.gain[f] == 0) fail("calibration gain must not be 0");
+  have_cal_[f] = true;
+}
+
+void Parser::on_dip(const Tokens& t) {
+  expect_count(t, 4, "dip FINGER RATIO OFFSET");
+  int f = finger(t[1]);
+  if (have_dip_[f]) fail("dip for " + t[1] + " given twice");
+  spec_.dip.ratio[f] = number(t[2]);
+  spec_.dip.offset[f] = number(t[3]);
+  have_dip_[f] = true;
+}
+
+void Parser::on_baseline(const Tokens& t) {
+  expect_count(t, 6, "baseline FINGER A B C D");
+  int f = finger(t[1]);
+  if (have_base_[f]) fail("baseline for " + t[1] + " given twice");
+  spec_.baseline.a[f] = number(t[2]);
+  spec_.baseline.b[f] = number(t[3]);
+  spec_.baseline.c[f] = number(t[4]);
+  spec_.baseline.d[f] = number(t[5]);
+  have_base_[f] = true;
+}
+
+void Parser::on_motion(const Tokens& t) {
+  expect_count(t, 3, "motion NAME POINTS");
+  for (const auto& m : spec_.motions)
+    if (m.name == t[1]) fail("motion " + t[1] + " given twice");
+  const double n = number(t[2]);
+  if (n < 2 || n > core::kMaxPoints || n != std::floor(n))
+    fail("POINTS must be a whole number 2.." + std::to_string(core::kMaxPoints) +
+         " (the core's capacity)");
+  spec_.motions.push_back(Motion{});
+  motion_ = &spec_.motions.back();
+  motion_->name = t[1];
+  motion_points_ = static_cast<std::size_t>(n);
+  have_cubic_ = {};
+  have_map_ = {};
+}
+
+void Parser::on_map(const Tokens& t) {
+  if (motion_ == nullptr) fail("'map' outside a motion");
+  if (t.size() != 3 + 2 * kFingers)
+    expect_count(t, 3 + kFingers,
+                 "map JOINT BIAS W_THUMB W_INDEX W_MIDDLE W_RING W_LITTLE [Q_THUMB .. Q_LITTLE]");
+  int j = joint(t[1]);
+  if (have_map_[j]) fail("map for " + t[1] + " given twice");
+  motion_->map.bias[j] = number(t[2]);
+  for (int f = 0; f < kFingers; ++f) motion_->map.w[j][f] = number(t[3 + f]);
+  if (t.size() == 3 + 2 * kFingers)
+    for (int f = 0; f < kFingers; ++f) motion_->map.w2[j][f] = number(t[3 + kFingers + f]);
+  have_map_[j] = true;
+}
+
+void Parser::on_point(const Tokens& t) {
+  if (motion_ == nullptr) fail("'point' outside a motion");
+  expect_count(t, 1 + kFingers, "point S_THUMB S_INDEX S_MIDDLE S_RING S_LITTLE");
+  if (motion_->trajectory.size() == motion_points_)
+    fail("more points than the " + std::to_string(motion_points_) + " announced");
+  std::array<double, kFingers> p{};
+  for (int f = 0; f < kFingers; ++f) p[f] = number(t[1 + f]);
+  motion_->trajectory.push_back(p);
+}
+
+void Parser::on_cubic(const Tokens& t) {
+  if (motion_ == nullptr) fail("'cubic' outside a motion");
+  expect_count(t, 9, "cubic FINGER SLOT C0 C1 C2 C3 S_MIN S_MAX");
+  int f = finger(t[1]);
+  if (t[2] != "0" && t[2] != "1") fail("SLOT must be 0 (joint 3) or 1 (joint 2)");
+  int j = t[2] == "1";
+  if (have_cubic_[f][j]) fail("cubic " + t[1] + " " + t[2] + " given twice");
+  Cubic& c = motion_->cubic[f][j];
+  for (int k = 0; k < 4; ++k) c.c[k] = number(t[3 + k]);
+  c.s_min = number(t[7]);
+  c.s_max = number(t[8]);
+  if (!(c.s_min < c.s_max)) fail("S_MIN must be below S_MAX");
+  have_cubic_[f][j] = true;
+}
+
+void Parser::on_end(const Tokens&) {
+  if (motion_ == nullptr) fail("'end' outside a motion");
+  if (motion_->trajectory.size() != motion_points_)
+    fail("motion " + motion_->name + " has " + std::to_string(motion_->trajectory.size()) +
+         " points, announced " + std::to_string(motion_points_));
+  for (int f = 0; f < kFingers; ++f)
+    for (int j = 0; j < kCubicSlots; ++j)
+      if (!have_cubic_[f][j])
+        fail("motion " + motion_->name + " lacks cubic " + kFingerNames[f] + " " +
+             std::to_string(j));
+  if (spec_.method == Method::natural)
+    for (int j = 0; j < kJoints; ++j)
+      if (!have_map_[j])
+        fail("motion " + motion_->name + " lacks the map for " + kJointNames[j] +
+             " (method natural; 'method' must come before the motions)");
+  motion_ = nullptr;
+}
+
+void Parser::on_checksum(const Tokens& t) {
+  expect_count(t, 3, "checksum crc32 0xXXXXXXXX");
+  if (t[1] != "crc32") fail("checksum kind must be crc32");
+  unsigned long want = 0;
+  auto [p, ec] = std::from_chars(t[2].data() + (t[2].rfind("0x", 0) == 0 ? 2 : 0),
+                                 t[2].data() + t[2].size(), want, 16);
+  if (ec != std::errc() || p != t[2].data() + t[2].size()) fail("bad checksum value");
+  const std::uint32_t got = crc32_of(text_.substr(0, line_start_));
+  if (got != want) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "checksum mismatch: file says %08lx, content is %08x", want,
+                  got);
+    fail(buf);
+  }
+  have_checksum_ = true;
+}
 }  // namespace
 
 // Everything the loader (Parser above) refuses in a value is refused here too,
