@@ -37,96 +37,213 @@ const char* kDescription =
     "Signals: SIGINT/SIGTERM stop; SIGHUP reloads the model file (a bad file is\n"
     "refused and the model in use stays), or stops when the terminal hung up.\n";
 
+// What the command line says.
+struct Options {
+  std::string board_path, play, method = "default", view_name = "auto";
+  glovebridge::bridge::ModelChoice models;
+  long frames = 0;
+  bool fast = false, stats = false;
+  double noise = -1;
+  glovebridge::bridge::WebViewOptions web;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  using namespace glovebridge;
+  app.add_option("--board", o.board_path, "Board file (boards/*.board): glove sources and sinks")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--model", o.models.any,
+                 "Model file (glovectl fit) of every hand; default: the board's 'set model=', "
+                 "else the compiled-in model");
+  app.add_option("--left-model", o.models.left,
+                 "Model file of the left hand (a two-glove board; default: --model, the "
+                 "board's 'set left_model=')");
+  app.add_option("--right-model", o.models.right,
+                 "Model file of the right hand (default: --model, the board's 'set "
+                 "right_model=')");
+  app.add_option("--play", o.play, "Play a joint CSV recording through the simulated glove")
+      ->check(CLI::ExistingFile);
+  app.add_option("--method", o.method, "default | paper | paper-points | baseline")
+      ->check(CLI::IsMember(bridge::method_names()));
+  app.add_option("--frames", o.frames,
+                 "Stop after this many poses of each hand (0 = run until stopped)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--fast", o.fast, "Simulated glove: produce frames as fast as they are read");
+  app.add_option("--noise", o.noise, "Simulated glove: sensor noise in degrees (overrides board)")
+      ->check(hal::finite_in(0, 90));  // the board's noise_deg range
+  app.add_option("--view", o.view_name,
+                 "auto (live view on a terminal, else JSON) | json | live | none | web (a 3-D "
+                 "hand in the browser, docs/WEB_VIEW.md)")
+      ->check(CLI::IsMember({"auto", "json", "live", "none", "web"}));
+  app.add_option("--listen", o.web.listen,
+                 "Web view address HOST:PORT (default 127.0.0.1:8075: this machine only; "
+                 "0.0.0.0:PORT shows the hand to the whole network)");
+  app.add_option("--web-assets", o.web.assets,
+                 "Web view: folder with page/ and node_modules/three (default: found by itself)");
+  app.add_flag("--stats", o.stats, "Print source, sink and pipeline counters to stderr at exit");
+}
+
+glovebridge::bridge::View view_of(const std::string& name) {
+  using glovebridge::bridge::View;
+  return name == "json"   ? View::json
+         : name == "live" ? View::live
+         : name == "none" ? View::none
+         : name == "web"  ? View::web
+                          : View::automatic;
+}
+
+// The board's gloves, one HandRun each in the board's order; a two-glove
+// board's sources are the hub's queues (members in this order: the hands go
+// before the hub).
+struct Hands {
+  std::unique_ptr<glovebridge::bridge::SourceHub> hub;
+  std::vector<std::unique_ptr<glovebridge::bridge::HandRun>> runs;
+  bool two = false;
+  glovebridge::bridge::HandRun& first() { return *runs[0]; }
+};
+
+// Opens every hand's model and source (the sources keep `clock`).
+void open_hands(const glovebridge::hal::Board& board, const Options& o,
+                const glovebridge::hal::Clock& clock, Hands& hands) {
+  using namespace glovebridge;
+  const auto source_lines = board.sources();
+  hands.two = source_lines.size() > 1;
+  for (const hal::BoardEntry* line : source_lines) {
+    const core::Hand hand = hal::source_hand(*line);
+    std::string where;
+    const std::string path = bridge::model_path_for(board, hand, o.models, &where);
+    hands.runs.push_back(std::make_unique<bridge::HandRun>(hand, path, o.method, hands.two, where));
+  }
+  bridge::SourceOptions sopt{o.play, o.fast, o.noise};
+  std::vector<std::unique_ptr<hal::GloveSource>> sources;
+  for (std::size_t i = 0; i < hands.runs.size(); ++i)
+    sources.push_back(
+        bridge::make_source(board, *source_lines[i], hands.runs[i]->running(), clock, sopt));
+  // Two gloves: each is read on its own thread (source_hub.hpp), so one that
+  // is unplugged never holds up the other. One glove: read in the loop.
+  if (hands.two) {
+    hands.hub = std::make_unique<bridge::SourceHub>(std::move(sources));
+    for (std::size_t i = 0; i < hands.runs.size(); ++i)
+      hands.runs[i]->start(hands.hub->take_source(i));
+  } else {
+    hands.runs[0]->start(std::move(sources[0]));
+  }
+}
+
+// One turn of every hand; false once the bridge should stop (the sources
+// ended, or nobody reads any more).
+bool turn_hands(Hands& hands, int timeout_ms) {
+  if (!hands.hub) {
+    if (!hands.first().pipe().turn(timeout_ms)) return false;
+  } else {
+    hands.hub->wait(timeout_ms);
+    bool any_left = false;
+    for (auto& h : hands.runs) {
+      if (!h->ended && !h->pipe().turn(0)) h->ended = true;
+      any_left = any_left || !h->ended;
+    }
+    if (!any_left) return false;
+  }
+  return true;
+}
+
+// The button calibrates every hand at once (board_io.hpp).
+void turn_board_io(Hands& hands, glovebridge::bridge::BoardIo& io, std::uint64_t now_us) {
+  glovebridge::bridge::BoardIo::Frames turn_frames{};
+  bool all_ok = true;
+  for (std::size_t i = 0; i < hands.runs.size(); ++i) {
+    turn_frames[i] = hands.runs[i]->pipe().turn_frame();
+    all_ok = all_ok && hands.runs[i]->pipe().source_ok();
+  }
+  const auto cals = io.turn(turn_frames, all_ok, now_us);
+  for (std::size_t i = 0; i < hands.runs.size(); ++i)
+    if (cals[i]) hands.runs[i]->apply_calibration(cals[i]->cal, cals[i]->motions, std::cerr);
+}
+
+// Runs until a signal, --frames, the sources' end or the outputs' end.
+void run(Hands& hands, glovebridge::bridge::BoardIo& io,
+         const glovebridge::bridge::TerminalWatch& terminal,
+         glovebridge::bridge::ServiceNotifier& notifier, const glovebridge::hal::Clock& clock,
+         long frames) {
+  using namespace glovebridge;
+  auto enough = [&] {
+    if (frames == 0) return false;
+    for (const auto& h : hands.runs)
+      if (!h->ended && static_cast<long>(h->pipe().stats().poses) < frames) return false;
+    return true;
+  };
+  const int timeout_ms = io.has_button() || io.has_led() ? 20 : 100;
+  while (!g_stop && !enough()) {
+    if (g_reload) {
+      g_reload = 0;
+      if (terminal.hung_up()) {
+        std::cerr << "glovebridge: the terminal hung up; stopping\n";
+        break;
+      }
+      for (auto& h : hands.runs) h->request_reload();
+    }
+    for (auto& h : hands.runs) h->poll_reload(std::cerr);
+    for (auto& h : hands.runs)
+      h->pipe().set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
+    if (!turn_hands(hands, timeout_ms)) break;
+    notifier.loop_alive(clock.now_us());
+    for (auto& h : hands.runs) h->after_turn();
+    if (hands.first().pipe().all_sinks_closed()) {
+      // `| head -1` exited, or the terminal was closed: nobody reads any more.
+      std::cerr << "glovebridge: every output is closed; stopping\n";
+      break;
+    }
+    turn_board_io(hands, io, clock.now_us());
+  }
+}
+
+void print_stats(Hands& hands) {
+  using namespace glovebridge;
+  for (const auto& h : hands.runs) {
+    const auto s = h->pipe().source().stats();
+    std::cerr << "source" << (hands.two ? std::string(" ") + core::hand_name(h->hand()) : "")
+              << ": frames " << s.frames << ", malformed " << s.malformed << ", resyncs "
+              << s.resyncs << ", losses " << s.losses << "\n";
+  }
+  for (const auto& k : hands.first().pipe().sinks()) {
+    const auto ks = k->stats();
+    std::cerr << "sink " << k->describe() << ": sent " << ks.sent << ", dropped " << ks.dropped
+              << ", errors " << ks.errors << "\n";
+  }
+  for (const auto& h : hands.runs) {
+    const auto& p = h->pipe().stats();
+    std::cerr << "pipeline" << (hands.two ? std::string(" ") + core::hand_name(h->hand()) : "")
+              << ": poses " << p.poses << ", timeouts " << p.timeouts << ", model reloads "
+              << p.model_reloads << ", refused " << p.model_refusals << "\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace glovebridge;
   CLI::App app{kDescription, "glovebridge"};
-  std::string board_path, play, method = "default", view_name = "auto";
-  bridge::ModelChoice models;
-  long frames = 0;
-  bool fast = false, stats = false;
-  double noise = -1;
-  app.add_option("--board", board_path, "Board file (boards/*.board): glove sources and sinks")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("--model", models.any,
-                 "Model file (glovectl fit) of every hand; default: the board's 'set model=', "
-                 "else the compiled-in model");
-  app.add_option("--left-model", models.left,
-                 "Model file of the left hand (a two-glove board; default: --model, the "
-                 "board's 'set left_model=')");
-  app.add_option("--right-model", models.right,
-                 "Model file of the right hand (default: --model, the board's 'set "
-                 "right_model=')");
-  app.add_option("--play", play, "Play a joint CSV recording through the simulated glove")
-      ->check(CLI::ExistingFile);
-  app.add_option("--method", method, "default | paper | paper-points | baseline")
-      ->check(CLI::IsMember(bridge::method_names()));
-  app.add_option("--frames", frames,
-                 "Stop after this many poses of each hand (0 = run until stopped)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_flag("--fast", fast, "Simulated glove: produce frames as fast as they are read");
-  app.add_option("--noise", noise, "Simulated glove: sensor noise in degrees (overrides board)")
-      ->check(hal::finite_in(0, 90));  // the board's noise_deg range
-  app.add_option("--view", view_name,
-                 "auto (live view on a terminal, else JSON) | json | live | none | web (a 3-D "
-                 "hand in the browser, docs/WEB_VIEW.md)")
-      ->check(CLI::IsMember({"auto", "json", "live", "none", "web"}));
-  bridge::WebViewOptions web;
-  app.add_option("--listen", web.listen,
-                 "Web view address HOST:PORT (default 127.0.0.1:8075: this machine only; "
-                 "0.0.0.0:PORT shows the hand to the whole network)");
-  app.add_option("--web-assets", web.assets,
-                 "Web view: folder with page/ and node_modules/three (default: found by itself)");
-  app.add_flag("--stats", stats, "Print source, sink and pipeline counters to stderr at exit");
+  Options o;
+  add_options(app, o);
   CLI11_PARSE(app, argc, argv);
 
   try {
-    const hal::Board board = hal::load_board(board_path);
-    const auto source_lines = board.sources();
-    const bool two_hands = source_lines.size() > 1;
-    // Declared before the hands: their sources and sinks keep a reference to
-    // the clock, and a two-glove board's sources are the hub's queues.
+    const hal::Board board = hal::load_board(o.board_path);
+    // Declared before the hands: their sources and sinks keep a reference to it.
     hal::MonotonicClock clock;
-    std::unique_ptr<bridge::SourceHub> hub;
-    // One HandRun per glove, in the board's order; the first one's model names
-    // the motions in the sinks, and its glove is the one the views draw.
-    std::vector<std::unique_ptr<bridge::HandRun>> hands;
-    for (const hal::BoardEntry* line : source_lines) {
-      const core::Hand hand = hal::source_hand(*line);
-      std::string where;
-      const std::string path = bridge::model_path_for(board, hand, models, &where);
-      hands.push_back(std::make_unique<bridge::HandRun>(hand, path, method, two_hands, where));
-    }
-
-    bridge::SourceOptions sopt{play, fast, noise};
-    std::vector<std::unique_ptr<hal::GloveSource>> sources;
-    for (std::size_t i = 0; i < hands.size(); ++i)
-      sources.push_back(
-          bridge::make_source(board, *source_lines[i], hands[i]->running(), clock, sopt));
-    // Two gloves: each is read on its own thread (source_hub.hpp), so one that
-    // is unplugged never holds up the other. One glove: read in the loop.
-    if (two_hands) {
-      hub = std::make_unique<bridge::SourceHub>(std::move(sources));
-      for (std::size_t i = 0; i < hands.size(); ++i) hands[i]->start(hub->take_source(i));
-    } else {
-      hands[0]->start(std::move(sources[0]));
-    }
-    bridge::HandRun& first = *hands[0];
-    const bridge::View view = view_name == "json"   ? bridge::View::json
-                              : view_name == "live" ? bridge::View::live
-                              : view_name == "none" ? bridge::View::none
-                              : view_name == "web"  ? bridge::View::web
-                                                    : bridge::View::automatic;
-    for (auto& s : bridge::make_sinks(board, first.running(), view, clock, web)) {
+    // The first hand's model names the motions in the sinks, and its glove is
+    // the one the views draw.
+    Hands hands;
+    open_hands(board, o, clock, hands);
+    for (auto& s :
+         bridge::make_sinks(board, hands.first().running(), view_of(o.view_name), clock, o.web)) {
       std::shared_ptr<hal::PoseSink> shared(std::move(s));
-      for (auto& h : hands) h->pipe().add_sink(shared);
+      for (auto& h : hands.runs) h->pipe().add_sink(shared);
     }
     // The button's calibration captures each hand's running motions.
     bridge::BoardIo io(board, [&hands](int h) {
       std::vector<std::string> names;
-      for (const auto& m : hands[static_cast<std::size_t>(h)]->running().motions)
+      for (const auto& m : hands.runs[static_cast<std::size_t>(h)]->running().motions)
         names.push_back(m.name);
       return names;
     });
@@ -139,86 +256,20 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, on_stop);
     std::signal(SIGHUP, on_reload);
     std::signal(SIGPIPE, SIG_IGN);
-    for (const auto& h : hands) {
+    for (const auto& h : hands.runs) {
       std::cerr << "glovebridge: board " << board.name << ", " << h->label()
                 << "source: " << h->pipe().source().describe() << ", model: "
                 << (h->use_default() ? "compiled-in " + h->running().name : h->model_path())
-                << ", method: " << method << "\n";
+                << ", method: " << o.method << "\n";
     }
-
-    if (hub) hub->start();
+    if (hands.hub) hands.hub->start();
     // Under systemd (Type=notify): ready now, then pinged from every turn of the
-    // loop below, so a loop that stops turning is restarted by the watchdog.
+    // loop, so a loop that stops turning is restarted by the watchdog.
     bridge::ServiceNotifier notifier;
-    notifier.ready("streaming from " + first.pipe().source().describe());
-    auto enough = [&] {
-      if (frames == 0) return false;
-      for (const auto& h : hands)
-        if (!h->ended && static_cast<long>(h->pipe().stats().poses) < frames) return false;
-      return true;
-    };
-    const int timeout_ms = io.has_button() || io.has_led() ? 20 : 100;
-    while (!g_stop && !enough()) {
-      if (g_reload) {
-        g_reload = 0;
-        if (terminal.hung_up()) {
-          std::cerr << "glovebridge: the terminal hung up; stopping\n";
-          break;
-        }
-        for (auto& h : hands) h->request_reload();
-      }
-      for (auto& h : hands) h->poll_reload(std::cerr);
-      for (auto& h : hands)
-        h->pipe().set_extra_status(io.calibrating() ? hal::kStatusCalibrating : 0);
-      if (!hub) {
-        if (!first.pipe().turn(timeout_ms)) break;
-      } else {
-        hub->wait(timeout_ms);
-        bool any_left = false;
-        for (auto& h : hands) {
-          if (!h->ended && !h->pipe().turn(0)) h->ended = true;
-          any_left = any_left || !h->ended;
-        }
-        if (!any_left) break;
-      }
-      notifier.loop_alive(clock.now_us());
-      for (auto& h : hands) h->after_turn();
-      if (first.pipe().all_sinks_closed()) {
-        // `| head -1` exited, or the terminal was closed: nobody reads any more.
-        std::cerr << "glovebridge: every output is closed; stopping\n";
-        break;
-      }
-      // The button calibrates every hand at once (board_io.hpp).
-      bridge::BoardIo::Frames turn_frames{};
-      bool all_ok = true;
-      for (std::size_t i = 0; i < hands.size(); ++i) {
-        turn_frames[i] = hands[i]->pipe().turn_frame();
-        all_ok = all_ok && hands[i]->pipe().source_ok();
-      }
-      const auto cals = io.turn(turn_frames, all_ok, clock.now_us());
-      for (std::size_t i = 0; i < hands.size(); ++i)
-        if (cals[i]) hands[i]->apply_calibration(cals[i]->cal, cals[i]->motions, std::cerr);
-    }
+    notifier.ready("streaming from " + hands.first().pipe().source().describe());
+    run(hands, io, terminal, notifier, clock, o.frames);
     notifier.stopping();
-    if (stats) {
-      for (const auto& h : hands) {
-        const auto s = h->pipe().source().stats();
-        std::cerr << "source" << (two_hands ? std::string(" ") + core::hand_name(h->hand()) : "")
-                  << ": frames " << s.frames << ", malformed " << s.malformed << ", resyncs "
-                  << s.resyncs << ", losses " << s.losses << "\n";
-      }
-      for (const auto& k : first.pipe().sinks()) {
-        const auto ks = k->stats();
-        std::cerr << "sink " << k->describe() << ": sent " << ks.sent << ", dropped " << ks.dropped
-                  << ", errors " << ks.errors << "\n";
-      }
-      for (const auto& h : hands) {
-        const auto& p = h->pipe().stats();
-        std::cerr << "pipeline" << (two_hands ? std::string(" ") + core::hand_name(h->hand()) : "")
-                  << ": poses " << p.poses << ", timeouts " << p.timeouts << ", model reloads "
-                  << p.model_reloads << ", refused " << p.model_refusals << "\n";
-      }
-    }
+    if (o.stats) print_stats(hands);
   } catch (const std::exception& e) {
     std::cerr << "glovebridge: " << e.what() << "\n";
     return 1;
