@@ -15,6 +15,7 @@ add_library(glovebridge_hal_outputs STATIC
   src/can_port.cpp
   src/can_sink.cpp
   src/opengloves_codec.cpp
+  src/opengloves_port.cpp
   src/opengloves_sink.cpp
   src/output_factory.cpp
   src/json_sink.cpp

@@ -1,8 +1,5 @@
 #include "glovebridge/hal/outputs/opengloves_sink.hpp"
 
-#include <fcntl.h>
-#include <sys/ioctl.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,23 +9,9 @@
 #include <stdexcept>
 
 #include "glovebridge/hal/number_text.hpp"
-#include "glovebridge/hal/raw_tty.hpp"
-#include "glovebridge/hal/serial_speed.hpp"
+#include "glovebridge/hal/outputs/opengloves_port.hpp"
 
 namespace glovebridge::hal::outputs {
-namespace {
-
-// Raw 8N1 (hal/raw_tty.hpp). On a PTY the speed is only nominal, but setting
-// it keeps one code path (the factory has refused any rate that is not
-// standard); a rate that is not (only reachable by building the options by
-// hand) is 115200. What fails is not reported: a port that stays cooked still
-// carries the lines.
-void make_raw(int fd, int baud) {
-  const speed_t speed = termios_speed(baud);
-  make_raw_tty(fd, speed == B0 ? B115200 : speed);
-}
-
-}  // namespace
 
 opengloves::LineFormat line_format(const OpenGlovesOptions& o) {
   opengloves::LineFormat f;
@@ -42,35 +25,9 @@ OpenGlovesSink::OpenGlovesSink(OpenGlovesOptions options, const Clock& clock)
     : opt_(std::move(options)), clock_(clock) {
   in_.reserve(kMaxRequest + kReadChunk);  // read_requests never lets it grow past this
   if (opt_.create_pty) {
-    fd_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-    if (fd_ < 0 || ::grantpt(fd_) != 0 || ::unlockpt(fd_) != 0) {
-      const int err = errno;
-      close_fd();
-      throw std::runtime_error(std::string("opengloves: cannot create a pty: ") +
-                               std::strerror(err));
-    }
-    char name[128];
-    if (::ptsname_r(fd_, name, sizeof name) != 0) {
-      close_fd();
-      throw std::runtime_error("opengloves: ptsname failed");
-    }
-    reader_path_ = name;
-    // The line discipline settings live on the slave; set them there once so the
-    // reader gets raw bytes even if it never configures the port itself.
-    const int slave = ::open(name, O_RDWR | O_NOCTTY | O_CLOEXEC);
-    if (slave >= 0) {
-      make_raw(slave, opt_.baud);
-      ::close(slave);
-    }
-    if (!opt_.pty_link.empty()) {
-      ::unlink(opt_.pty_link.c_str());
-      if (::symlink(name, opt_.pty_link.c_str()) != 0) {
-        const int err = errno;
-        close_fd();
-        throw std::runtime_error("opengloves: cannot link " + opt_.pty_link + " -> " + name + ": " +
-                                 std::strerror(err));
-      }
-    }
+    OpenGlovesPty pty = create_opengloves_pty(opt_.baud, opt_.pty_link);
+    fd_ = pty.fd;
+    reader_path_ = std::move(pty.slave);
   } else {
     reader_path_ = opt_.device;
     open_device();  // a missing device is retried later, like a replugged adapter
@@ -89,9 +46,9 @@ void OpenGlovesSink::close_fd() {
 
 int OpenGlovesSink::open_device() {
   last_open_try_us_ = clock_.now_us();
-  fd_ = ::open(opt_.device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd_ < 0) return errno;
-  if (::isatty(fd_)) make_raw(fd_, opt_.baud);
+  const int fd = open_opengloves_tty(opt_.device, opt_.baud);
+  if (fd < 0) return -fd;
+  fd_ = fd;
   return 0;
 }
 
@@ -161,12 +118,7 @@ void OpenGlovesSink::read_requests() {
 
 void OpenGlovesSink::discard_unread() {
   if (lines_since_discard_ == 0 && in_progress_.empty()) return;
-  // What the master wrote sits in the slave's input queue, and only a flush on
-  // the slave side empties it (tcflush on the master does not).
-  const int slave = ::open(reader_path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (slave < 0) return;
-  ::tcflush(slave, TCIFLUSH);
-  ::close(slave);
+  if (!discard_pty_input(reader_path_)) return;
   counters_.unread_discarded += lines_since_discard_;
   lines_since_discard_ = 0;
   in_progress_.clear();  // its start was in what was just discarded
@@ -217,10 +169,8 @@ bool OpenGlovesSink::wire_free() const {
   if (!opt_.create_pty) {
     // A real tty's driver queue: more than a line waiting means the link is
     // behind whatever the nominal baud says.
-    int queued = 0;
-    if (::ioctl(fd_, TIOCOUTQ, &queued) == 0 && queued > 0 &&
-        static_cast<std::size_t>(queued) >= opengloves::max_line_length(line_format(opt_)))
-      return false;
+    const std::size_t queued = tty_bytes_queued(fd_);
+    if (queued > 0 && queued >= opengloves::max_line_length(line_format(opt_))) return false;
   }
   return true;
 }
