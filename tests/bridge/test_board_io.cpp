@@ -12,7 +12,7 @@
 #ifdef GLOVEBRIDGE_HAVE_INPUTS  // a build without the Linux inputs has no button to press
 #include "glovebridge/hal/inputs/button_led.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::bridge {
 
 namespace {
 
@@ -118,3 +118,5 @@ TEST(BoardIo, TwoHandsWithDifferentMotionsCalibrateEq4Alone) {
 }
 
 #endif  // GLOVEBRIDGE_HAVE_INPUTS
+
+}  // namespace glovebridge::bridge

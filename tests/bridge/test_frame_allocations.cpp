@@ -17,9 +17,11 @@
 #include "counting_new.hpp"
 #include "frame_rig.hpp"
 
+namespace glovebridge::bridge {
+
 namespace {
 
-using glovebridge::bridge::testing::FrameRig;
+using testing::FrameRig;
 
 class TempDir {
  public:
@@ -122,3 +124,5 @@ TEST(FrameAllocations, SteadyStateFramesThroughEverySinkAllocateNothing) {
 }
 
 }  // namespace
+
+}  // namespace glovebridge::bridge

@@ -11,7 +11,7 @@
 #include "glovebridge/hal/outputs/json_sink.hpp"
 #include "source_reporter.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::bridge {
 
 namespace {
 
@@ -156,3 +156,5 @@ TEST(JsonLinesSink, AFullDiskIsAnErrorNotAClosedReader) {
   EXPECT_EQ(sink.stats().errors, 2u);
   std::fclose(f);
 }
+
+}  // namespace glovebridge::bridge

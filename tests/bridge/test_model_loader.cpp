@@ -18,7 +18,7 @@
 #include "model_loader.hpp"
 #include "pipeline.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::bridge {
 
 namespace {
 
@@ -128,3 +128,5 @@ TEST(ModelLoader, ASecondRequestDuringALoadLoadsOnceMore) {
   ASSERT_TRUE(r->compiled) << r->error;
   EXPECT_EQ(r->running.name, "load-2");  // the newest file wins
 }
+
+}  // namespace glovebridge::bridge

@@ -7,7 +7,7 @@
 #include "glovebridge/sim/sim_glove.hpp"
 #include "pipeline.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::bridge {
 
 namespace {
 
@@ -98,3 +98,5 @@ TEST(Pipeline, ABadModelIsRefusedAndTheOldOneStays) {
   EXPECT_EQ(got[0].angle_deg, got[1].angle_deg);  // same input, same (old) model
   EXPECT_EQ(pipe.stats().model_refusals, 1u);
 }
+
+}  // namespace glovebridge::bridge

@@ -19,6 +19,8 @@
 
 #include "service_notifier.hpp"
 
+namespace glovebridge::bridge {
+
 namespace {
 
 constexpr int kWaitMs = 20'000;
@@ -162,3 +164,5 @@ TEST(ServiceNotifier, PingsAtHalfTheIntervalOfTheLoopsClock) {
   EXPECT_EQ(sock.next(), "WATCHDOG=1");
   EXPECT_EQ(sock.next(0), "");
 }
+
+}  // namespace glovebridge::bridge

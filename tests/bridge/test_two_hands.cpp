@@ -15,12 +15,12 @@
 #include "hand_run.hpp"
 #include "steady_glove.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::bridge {
 
 namespace {
 
-using glovebridge::testing::SteadyGlove;
-using glovebridge::testing::temp_path;
+using testing::SteadyGlove;
+using testing::temp_path;
 
 float index_mcp(bridge::HandRun& h) {
   EXPECT_TRUE(h.pipe().turn(0));
@@ -101,3 +101,5 @@ TEST(TwoHands, EachHandRunsItsOwnModelAndReloadsAlone) {
   EXPECT_EQ(left.pipe().stats().model_reloads, 1u);
   EXPECT_EQ(right.pipe().stats().model_reloads, 0u);
 }
+
+}  // namespace glovebridge::bridge

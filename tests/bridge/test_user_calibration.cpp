@@ -13,12 +13,12 @@
 #include "hand_run.hpp"
 #include "steady_glove.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::bridge {
 
 namespace {
 
-using glovebridge::testing::SteadyGlove;
-using glovebridge::testing::temp_path;
+using testing::SteadyGlove;
+using testing::temp_path;
 
 std::string file_text(const std::string& path) {
   std::ifstream in(path);
@@ -114,3 +114,5 @@ TEST(UserCalibration, AnUnusableCaptureChangesNothing) {
   EXPECT_EQ(hand.running().calibration.gain, model::default_model().calibration.gain);
   EXPECT_EQ(hand.running().motions[0].trajectory, model::default_model().motions[0].trajectory);
 }
+
+}  // namespace glovebridge::bridge

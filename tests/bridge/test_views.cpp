@@ -15,7 +15,7 @@
 #include "glovebridge/hal/outputs/terminal.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::hal::outputs {
 
 TEST(JsonLines, OnePoseIsOneValidObject) {
   hal::Pose p;
@@ -310,3 +310,5 @@ TEST(Terminal, ResizeWatchCountsSigwinch) {
   ASSERT_EQ(::raise(SIGWINCH), 0);  // delivered before raise returns (this thread)
   EXPECT_EQ(watch.resizes(), before + 1);
 }
+
+}  // namespace glovebridge::hal::outputs

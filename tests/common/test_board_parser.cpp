@@ -4,9 +4,7 @@
 
 #include "glovebridge/hal/board.hpp"
 
-using glovebridge::hal::BoardEntry;
-using glovebridge::hal::BoardError;
-using glovebridge::hal::parse_board;
+namespace glovebridge::hal {
 
 namespace {
 std::string error_of(const std::string& text) {
@@ -104,3 +102,5 @@ TEST(Board, TypedGettersReadOneDialectAndRefuseOutOfRange) {
   EXPECT_EQ(refusal([&] { return e.get_double("nan", 0, -1e9, 1e9); }),
             "b.board:2: source sim: nan=nan is not a finite number");
 }
+
+}  // namespace glovebridge::hal

@@ -14,7 +14,7 @@
 
 #include "glovebridge/hal/number_text.hpp"
 
-using glovebridge::hal::append_fixed;
+namespace glovebridge::hal {
 
 namespace {
 
@@ -126,7 +126,7 @@ TEST(NumberText, HexDigitIsEveryCharactersBase16Value) {
 }
 
 TEST(NumberText, ShortestReadsBackAndIsPrintfsGForShortValues) {
-  using glovebridge::hal::append_shortest;
+  // append_shortest: the number as typed.
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> tenths(-1800, 1800);
   for (int i = 0; i < 5000; ++i) {
@@ -162,3 +162,5 @@ TEST(NumberText, HexIsPrintfsZeroPaddedLowercase) {
   glovebridge::hal::append_hex(eight, 0x1f, 8);
   EXPECT_EQ(eight, "0x0000001f");
 }
+
+}  // namespace glovebridge::hal

@@ -8,7 +8,7 @@
 #include "glovebridge/model/compile.hpp"
 #include "test_models.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::core {
 
 TEST(Allocations, CounterSeesAllocations) {
   const long before = glovebridge::testing::allocations_so_far();
@@ -34,3 +34,5 @@ TEST(Allocations, EstimatorStepAllocatesNothing) {
     EXPECT_EQ(glovebridge::testing::allocations_so_far() - before, 0);
   }
 }
+
+}  // namespace glovebridge::core

@@ -19,7 +19,8 @@
 #include "glovebridge/model/compile.hpp"
 #include "test_models.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::core {
+
 using core::MixDistance;
 
 namespace {
@@ -647,3 +648,5 @@ TEST(IntMath, DivisionByA64BitDivisorIsExact) {
   }
   EXPECT_GT(compared, 500'000);
 }
+
+}  // namespace glovebridge::core

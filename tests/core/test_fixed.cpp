@@ -7,7 +7,7 @@
 #include "glovebridge/core/fixed.hpp"
 #include "glovebridge/core/int_math.hpp"
 
-using namespace glovebridge::core;
+namespace glovebridge::core {
 
 TEST(Fixed, SaturatesInsteadOfWrapping) {
   const Q16 big = Q16::from_raw(kRawMax - 5);
@@ -147,3 +147,5 @@ TEST(IntMath, BitLength) {
   EXPECT_EQ(bit_length(255), 8);
   EXPECT_EQ(bit_length(~0ull), 64);
 }
+
+}  // namespace glovebridge::core

@@ -18,7 +18,7 @@
 #include "glovebridge/sim/joint_csv.hpp"
 #include "glovebridge/sim/sensor_model.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::core {
 
 namespace {
 
@@ -270,3 +270,5 @@ TEST(Gestures, FixedPointMatchesTheReferenceOnRecordedFrames) {
   for (long n : numbers) distinct += n > 0;
   EXPECT_GE(distinct, 3) << "the recordings should show more than one gesture";
 }
+
+}  // namespace glovebridge::core

@@ -7,7 +7,7 @@
 #include "glovebridge/reference/reference_estimator.hpp"
 #include "test_models.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::core {
 
 namespace {
 double deg(core::Q16 q) { return core::to_double(q); }
@@ -92,3 +92,5 @@ TEST(JointCurves, OutOfRangeCountsAreClampedAndFlagged) {
   EXPECT_FALSE(b.flags & core::kFlagInputClamped);
   EXPECT_EQ(a.angle, b.angle);
 }
+
+}  // namespace glovebridge::core

@@ -9,7 +9,7 @@
 #include "glovebridge/reference/reference_estimator.hpp"
 #include "test_models.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::core {
 
 namespace {
 
@@ -184,3 +184,5 @@ TEST(MotionMix, RatiosAreTheExactQuotientsOnEveryTarget) {
     for (int p = 0; p < count; ++p) ASSERT_EQ(r[p].raw, want[p]) << "trial " << trial << " p " << p;
   }
 }
+
+}  // namespace glovebridge::core

@@ -17,7 +17,7 @@
 #include "glovebridge/sim/sensor_model.hpp"
 #include "test_models.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::core {
 
 namespace {
 
@@ -214,3 +214,5 @@ TEST(ReferenceMatch, FramesSimulatedFromRecordings) {
             << " deg, worst ratio error " << w.ratio << "\n";
   EXPECT_GE(w.frames, 100000);
 }
+
+}  // namespace glovebridge::core

@@ -10,9 +10,9 @@
 #include "glovebridge/sim/usb_reports.hpp"
 #include "temp_dir.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
-using glovebridge::testing::TempDir;
+namespace glovebridge::hal::inputs {
+
+using testing::TempDir;
 
 namespace {
 // Sources other parts build (the lead's simulator); an entry of theirs is not ours to refuse.
@@ -230,3 +230,5 @@ TEST(Boards, BridgeFastFlagIsAcceptedByLiveSources) {
   Board b = parse_board("board f\nsource 5dt-usb-hidraw product=0x10 realtime=no\n", "f.board");
   EXPECT_TRUE(make_input_source(b));
 }
+
+}  // namespace glovebridge::hal::inputs

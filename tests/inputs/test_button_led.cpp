@@ -11,8 +11,7 @@
 #include "glovebridge/hal/inputs/button_led.hpp"
 #include "glovebridge/hal/inputs/gpio_line.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
+namespace glovebridge::hal::inputs {
 
 TEST(Debouncer, BouncesShorterThanTheSettleTimeAreOnePress) {
   Debouncer d(20000);
@@ -147,3 +146,5 @@ TEST(GpioLine, EntryParsing) {
   EXPECT_EQ(msg(4), "t.board:6: gpio led: unknown option debounce_ms=");
   EXPECT_EQ(msg(5), "t.board:7: gpio button: missing line=");
 }
+
+}  // namespace glovebridge::hal::inputs

@@ -12,11 +12,11 @@
 #include "glovebridge/sim/usb_reports.hpp"
 #include "temp_dir.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
-using glovebridge::sim::FakeHidrawTree;
-using glovebridge::sim::make_usb_report;
-using glovebridge::testing::TempDir;
+namespace glovebridge::hal::inputs {
+
+using sim::FakeHidrawTree;
+using sim::make_usb_report;
+using testing::TempDir;
 
 TEST(HidId, Parses) {
   auto id = parse_hid_id("0003:00005D70:00000010");
@@ -246,3 +246,5 @@ TEST(HidrawSource, AGloveOfTheOtherHandIsSaidOnce) {
             "the glove is a left-hand one (product id 0x0011) but this source is the right "
             "hand's: its poses go out as the right hand's (say hand=left on the source line)");
 }
+
+}  // namespace glovebridge::hal::inputs

@@ -6,10 +6,10 @@
 #include "glovebridge/sim/iio_tree.hpp"
 #include "temp_dir.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
-using glovebridge::sim::FakeIioDevice;
-using glovebridge::testing::TempDir;
+namespace glovebridge::hal::inputs {
+
+using sim::FakeIioDevice;
+using testing::TempDir;
 
 namespace {
 IioAdcOptions base(const TempDir& dir) {
@@ -158,3 +158,5 @@ TEST(IioSource, MissingChannelFileNamesIt) {
   EXPECT_EQ(src.read(f, 5), ReadResult::timeout);
   EXPECT_NE(src.last_error().find("in_voltage3_raw"), std::string::npos);
 }
+
+}  // namespace glovebridge::hal::inputs

@@ -7,8 +7,7 @@
 
 #include "glovebridge/hal/inputs/serial_framer.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
+namespace glovebridge::hal::inputs {
 
 namespace {
 
@@ -356,3 +355,5 @@ TEST(SerialFramer, TheWirelessDg5SaysItsHandInEveryPacket) {
   EXPECT_EQ(got[0].counts, want);
   EXPECT_EQ(got[1].counts, want);
 }
+
+}  // namespace glovebridge::hal::inputs

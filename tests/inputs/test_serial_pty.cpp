@@ -11,10 +11,10 @@
 #include "glovebridge/sim/serial_glove_pty.hpp"
 #include "temp_dir.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
-using namespace glovebridge::sim;
-using glovebridge::testing::TempDir;
+namespace glovebridge::hal::inputs {
+
+using namespace sim;
+using testing::TempDir;
 
 namespace {
 
@@ -344,3 +344,5 @@ TEST(SerialPty, MissingDeviceIsATimeoutWithTheReason) {
   EXPECT_EQ(src.read(f, 10), ReadResult::timeout);
   EXPECT_NE(src.last_error().find("/nonexistent/ttyUSB9"), std::string::npos);
 }
+
+}  // namespace glovebridge::hal::inputs

@@ -8,9 +8,9 @@
 #include "glovebridge/sim/usb_reports.hpp"
 #include "temp_dir.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
-using glovebridge::testing::TempDir;
+namespace glovebridge::hal::inputs {
+
+using testing::TempDir;
 
 namespace {
 std::string parse_error(const std::string& text) {
@@ -96,3 +96,5 @@ TEST(ReplaySource, DecodesWhatWasRecorded) {
     EXPECT_EQ(f.counts, (std::array<std::uint16_t, 5>{11, 22, 33, 44, 55}));
   }
 }
+
+}  // namespace glovebridge::hal::inputs

@@ -6,8 +6,7 @@
 #include "glovebridge/hal/inputs/fivedt_usb.hpp"
 #include "glovebridge/sim/usb_reports.hpp"
 
-using namespace glovebridge::hal;
-using namespace glovebridge::hal::inputs;
+namespace glovebridge::hal::inputs {
 
 TEST(UsbReport, DecodesFingerWordsBigEndian) {
   std::vector<std::uint8_t> r(64, 0xEE);  // filler everywhere else must not leak in
@@ -86,3 +85,5 @@ TEST(UsbProductId, AllTwelveKnownIds) {
   EXPECT_EQ(describe(decode_product_id(0x0017)), "left hand, 5 sensors, wireless port B");
   EXPECT_EQ(decode_product_id(0x0004).link, UsbLink5dt::unknown);
 }
+
+}  // namespace glovebridge::hal::inputs

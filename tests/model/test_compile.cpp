@@ -6,7 +6,7 @@
 #include "glovebridge/model/compile.hpp"
 #include "test_models.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::model {
 
 TEST(Compile, RefusesValuesOutsideTheFixedPointFormats) {
   auto spec = test_models::curved_model(2, 4, 1);
@@ -66,3 +66,5 @@ TEST(Compile, SegmentsArePrecomputedFromThePoints) {
   }
   EXPECT_EQ(m.segment_length[4], 0);
 }
+
+}  // namespace glovebridge::model

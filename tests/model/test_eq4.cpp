@@ -4,8 +4,6 @@
 // glove's counts_from_sensors, gesture_config's counts_for without a zero-gain
 // guard, and the MCU test cases' truncation of v + 0.5). The old formulas are
 // written out here, so the callers' results are checked, not assumed.
-#include "glovebridge/model/eq4.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +12,7 @@
 
 #include "glovebridge/core/capacity.hpp"
 #include "glovebridge/core/model.hpp"
+#include "glovebridge/model/eq4.hpp"
 
 namespace glovebridge::model {
 namespace {

@@ -12,7 +12,7 @@
 #include "glovebridge/model/model_file.hpp"
 #include "test_models.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::model {
 
 namespace {
 
@@ -272,3 +272,5 @@ TEST(ModelFile, ReadRefusesNonRegularAndOversizedFilesWithoutBlocking) {
   }
   fs::remove_all(dir);
 }
+
+}  // namespace glovebridge::model

@@ -7,7 +7,7 @@
 
 #include "glovebridge/hal/outputs/wire_units.hpp"
 
-using glovebridge::hal::outputs::wire::round_half_away;
+namespace glovebridge::hal::outputs::wire {
 
 TEST(WireUnits, RoundsAsLroundOnEveryKindOfFloat) {
   long compared = 0;
@@ -35,3 +35,5 @@ TEST(WireUnits, RoundsAsLroundOnEveryKindOfFloat) {
   EXPECT_EQ(round_half_away(0.49999997f), 0);  // the float just below a half
   EXPECT_GT(compared, 3'500'000);
 }
+
+}  // namespace glovebridge::hal::outputs::wire

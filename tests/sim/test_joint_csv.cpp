@@ -5,7 +5,7 @@
 #include "glovebridge/sim/joint_csv.hpp"
 #include "glovebridge/sim/sensor_model.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::sim {
 
 namespace {
 const char* kHeader =
@@ -95,3 +95,5 @@ TEST(JointCsv, ReadsTheSharedRecordings) {
   EXPECT_EQ(trials, 140u);
   EXPECT_EQ(recs.front().subject, "S1");
 }
+
+}  // namespace glovebridge::sim

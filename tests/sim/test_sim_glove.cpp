@@ -8,7 +8,7 @@
 #include "glovebridge/model/default_model.hpp"
 #include "glovebridge/sim/sim_glove.hpp"
 
-using namespace glovebridge;
+namespace glovebridge::sim {
 
 TEST(SimGlove, SyntheticCycleReachesEveryKeyMotion) {
   auto motion = sim::make_synthetic_cycle(2.0);
@@ -118,3 +118,5 @@ TEST(Boards, SimBoardLoads) {
   EXPECT_EQ(b.name, "sim");
   EXPECT_EQ(b.source().type, "sim-synthetic");
 }
+
+}  // namespace glovebridge::sim
