@@ -12,6 +12,20 @@ usage: stack_depth.py <objdump -d output> <mangled entry symbol>
 import re
 import sys
 
+
+
+def register_count(text):
+    """Registers in a push/vpush list such as `r4-r7, lr` or `d8-d15`."""
+    n = 0
+    for r in text.replace(" ", "").split(","):
+        if "-" in r:
+            a, b = r.split("-")
+            n += int(b[1:]) - int(a[1:]) + 1 if a[1:].isdigit() else 1
+        else:
+            n += 1
+    return n
+
+
 lines = open(sys.argv[1]).read().splitlines()
 entry = sys.argv[2]
 head = re.compile(r"^[0-9a-f]+ <([^>]+)>:$")
@@ -28,27 +42,12 @@ for line in lines:
     ins = line.split(":", 1)[-1].strip()
     m = re.match(r"(?:push|stmdb\s+sp!,)\s*\{([^}]*)\}", ins)
     if m:
-        regs = m.group(1).replace(" ", "").split(",")
-        n = 0
-        for r in regs:
-            if "-" in r:
-                a, b = r.split("-")
-                n += int(b.lstrip("rs")) - int(a.lstrip("rs")) + 1 if a[1:].isdigit() else 1
-            else:
-                n += 1
-        frame[cur] += 4 * n
+        frame[cur] += 4 * register_count(m.group(1))
         continue
     m = re.match(r"vpush\s*\{([^}]*)\}", ins)
     if m:
-        regs = m.group(1).replace(" ", "").split(",")
-        n = 0
-        for r in regs:
-            if "-" in r:
-                a, b = r.split("-")
-                n += int(b[1:]) - int(a[1:]) + 1
-            else:
-                n += 1
-        frame[cur] += n * (8 if regs[0].startswith("d") else 4)
+        d = m.group(1).replace(" ", "").startswith("d")  # d registers are 8 bytes, s 4
+        frame[cur] += register_count(m.group(1)) * (8 if d else 4)
         continue
     m = re.search(r"\[sp,\s*#-(\d+)\]!", ins)  # str/strd with pre-decrement
     if m:

@@ -3,48 +3,46 @@
 namespace glovebridge::hal::inputs {
 namespace {
 
+// What the wired and the wireless Data Glove 5 share (VRPN vrpn_5dt): 0x80,
+// the five fingers in bytes 1..5, pitch, roll, a checksum over bytes 0..7 in
+// byte 8 whose kind the framer detects; a left glove's fingers little first.
+PacketLayout dg5_packet() {
+  PacketLayout l;
+  l.header = {0x80};
+  l.value_bits = 8;
+  l.value_width = 1;
+  l.finger_offset = {1, 2, 3, 4, 5};
+  l.checksum = Checksum::sum8;
+  l.checksum_at = 8;
+  l.checksum_from = 0;
+  l.checksum_to = 8;
+  l.detect_checksum = true;
+  l.left_little_first = true;  // per the 5DT glove's description (issue 14); unverified
+  return l;
+}
+
 std::vector<PacketLayout> make_table() {
   std::vector<PacketLayout> t;
   {
     // 0x80, thumb, index, middle, ring, little, pitch, roll, checksum [, 0x55]
-    PacketLayout l;
+    PacketLayout l = dg5_packet();
     l.model = "dg5";
     l.note = "5DT Data Glove 5 (wired), layout per VRPN vrpn_5dt; checksum kind/range unverified";
     l.baud = 19200;
-    l.header = {0x80};
     l.length = 9;
-    l.value_bits = 8;
-    l.value_width = 1;
-    l.finger_offset = {1, 2, 3, 4, 5};
-    l.checksum = Checksum::sum8;
-    l.checksum_at = 8;
-    l.checksum_from = 0;
-    l.checksum_to = 8;
-    l.detect_checksum = true;
     l.pad_after = 0x55;
     l.command_protocol = true;
-    l.left_little_first = true;  // per the 5DT glove's description (issue 14); unverified
     t.push_back(l);
   }
   {
     // 0x80, five fingers, pitch, roll, checksum, capability (0x01 right / 0x40 left)
-    PacketLayout l;
+    PacketLayout l = dg5_packet();
     l.model = "dg5-wireless";
     l.note = "5DT Data Glove 5 wireless, 10-byte stream per VRPN vrpn_5dt; checksum unverified";
     l.baud = 9600;
-    l.header = {0x80};
     l.length = 10;
-    l.value_bits = 8;
-    l.value_width = 1;
-    l.finger_offset = {1, 2, 3, 4, 5};
-    l.checksum = Checksum::sum8;
-    l.checksum_at = 8;
-    l.checksum_from = 0;
-    l.checksum_to = 8;
-    l.detect_checksum = true;
     l.check_at = 9;
     l.check_values = {0x01, 0x40};
-    l.left_little_first = true;  // as the wired DG5; unverified
     l.left_mark = 0x40;
     t.push_back(l);
   }
