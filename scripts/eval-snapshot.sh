@@ -4,7 +4,12 @@
 # their JSON into OUT. Run it on the tree before a change and after, then
 # `diff -r OUT_BEFORE OUT_AFTER`: a behaviour-free change leaves every file
 # byte for byte the same. Issue 16 (2026-12-20): the vocab2 merge (1a85c26)
-# against its first parent, 10 of 10 files equal. About 30 s on 2 cores.
+# against its first parent, 10 of 10 files equal. Issue 25 (2026-12-24): the
+# second renovation (branch reno, every step) against main, 10 of 10 equal. The
+# two trees must read the same data folder: the noise of cv-paper-noise2 is
+# seeded from each trial's file path (evaluation/src/playback.cpp trial_seed),
+# so /work/shared/data and /work/wt/shared/data give other noise. About 30 s
+# on 2 cores.
 # usage: scripts/eval-snapshot.sh TREE OUT   (TREE built with the sim-release preset)
 set -euo pipefail
 tree=$(cd "$1" && pwd) out=$2
