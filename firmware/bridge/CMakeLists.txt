@@ -17,7 +17,6 @@ target_link_libraries(glovebridge_bridge PUBLIC glovebridge_core glovebridge_mod
 # Every part the board file can name, through the one registry (factories.cpp).
 target_link_libraries(glovebridge_bridge PUBLIC glovebridge_hal_inputs glovebridge_calibration
                       glovebridge_hal_outputs)
-target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_INPUTS)
 
 # sd_notify (READY=1, WATCHDOG=1) for the systemd unit: libsystemd from Debian
 # (libsystemd-dev). Without it the bridge cannot run under the shipped unit,

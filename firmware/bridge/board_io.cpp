@@ -2,15 +2,11 @@
 
 #include <iostream>
 
-#ifdef GLOVEBRIDGE_HAVE_INPUTS
 #include "glovebridge/calibration/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/button_led.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
-#endif
 
 namespace glovebridge::bridge {
-
-#ifdef GLOVEBRIDGE_HAVE_INPUTS
 
 BoardIo::BoardIo(const hal::Board& board, MotionNames motions) {
   bool with_motions = true;  // `set calibrate_motions=yes|no` (refused with its line otherwise)
@@ -145,16 +141,5 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
   }
   return done;
 }
-
-#else  // a build without the Linux inputs: boards with GPIO lines are refused
-
-BoardIo::BoardIo(const hal::Board& board, MotionNames) {
-  for (const hal::BoardEntry* e : board.all("gpio"))
-    throw hal::BoardError(e->where() + ": this build has no GPIO support");
-}
-BoardIo::~BoardIo() = default;
-BoardIo::Results BoardIo::turn(const Frames&, bool, std::uint64_t) { return {}; }
-
-#endif
 
 }  // namespace glovebridge::bridge

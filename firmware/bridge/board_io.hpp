@@ -44,13 +44,11 @@ class BoardIo {
   // the board line) when a named line cannot be had. Without `motions` (or
   // with `set calibrate_motions=no`) the flow is the eq. 4 steps alone.
   explicit BoardIo(const hal::Board& board, MotionNames motions = {});
-#ifdef GLOVEBRIDGE_HAVE_INPUTS
   // A button already made (a test's), one or two hands named as
   // core::hand_name does, no LED, no board settings (motions captured when
-  // `motions` is given). A build without the Linux inputs has no such button.
+  // `motions` is given).
   BoardIo(std::unique_ptr<hal::inputs::Button> button, std::vector<std::string> hand_names,
           MotionNames motions);
-#endif
   ~BoardIo();
   BoardIo(const BoardIo&) = delete;
   BoardIo& operator=(const BoardIo&) = delete;

@@ -8,8 +8,6 @@
 #include <deque>
 
 #include "board_io.hpp"
-
-#ifdef GLOVEBRIDGE_HAVE_INPUTS  // a build without the Linux inputs has no button to press
 #include "glovebridge/hal/inputs/button_led.hpp"
 
 namespace glovebridge::bridge {
@@ -116,7 +114,5 @@ TEST(BoardIo, TwoHandsWithDifferentMotionsCalibrateEq4Alone) {
   EXPECT_TRUE(r[0]->motions.empty());
   EXPECT_TRUE(r[1]->motions.empty());
 }
-
-#endif  // GLOVEBRIDGE_HAVE_INPUTS
 
 }  // namespace glovebridge::bridge
