@@ -14,14 +14,9 @@
 #include "glovebridge/hal/inputs/source_factory.hpp"
 #include "glovebridge/model/eq4_fit.hpp"
 #include "inputs_commands.hpp"
+#include "stop_signal.hpp"
 
 namespace glovebridge::glovectl {
-namespace {
-
-std::atomic<bool> g_calibrate_stop{false};
-void on_calibrate_signal(int) { g_calibrate_stop = true; }
-
-}  // namespace
 
 void add_calibrate_live_command(CLI::App& app) {
   struct Args {
@@ -46,8 +41,7 @@ void add_calibrate_live_command(CLI::App& app) {
   cmd->add_option("--capture-ms", args->capture_ms, "average frames for this long")
       ->capture_default_str();
   cmd->callback([args] {
-    std::signal(SIGINT, on_calibrate_signal);
-    std::signal(SIGTERM, on_calibrate_signal);
+    const std::atomic<bool>* stop = stop_on_signals();
     try {
       const hal::Board board = hal::load_board(args->board);
       auto src = hal::inputs::make_input_source(board);
@@ -70,8 +64,7 @@ void add_calibrate_live_command(CLI::App& app) {
       o.capture_ms = args->capture_ms;
       std::cerr << "calibrating with " << src->describe() << "\n";
       auto r = calibration::run_calibration(
-          *src, *button, led.get(), o, [](const std::string& s) { std::cerr << s << "\n"; },
-          &g_calibrate_stop);
+          *src, *button, led.get(), o, [](const std::string& s) { std::cerr << s << "\n"; }, stop);
       calibration::save_calibration_readings(r, args->readings_out);
       if (!args->result_out.empty()) calibration::save_calibration(r, args->result_out);
       std::cout << "finger   gain_deg_per_count  offset_deg  rms_deg\n";

@@ -10,14 +10,9 @@
 #include "glovebridge/hal/inputs/capture.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
 #include "inputs_commands.hpp"
+#include "stop_signal.hpp"
 
 namespace glovebridge::glovectl {
-namespace {
-
-std::atomic<bool> g_capture_stop{false};
-void on_capture_signal(int) { g_capture_stop = true; }
-
-}  // namespace
 
 void add_capture_command(CLI::App& app) {
   struct Args {
@@ -40,8 +35,7 @@ void add_capture_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--stats-only", args->stats_only, "print only the start, lost and end lines");
   cmd->callback([args] {
-    std::signal(SIGINT, on_capture_signal);
-    std::signal(SIGTERM, on_capture_signal);
+    const std::atomic<bool>* stop = stop_on_signals();
     try {
       const hal::Board board = hal::load_board(args->board);
       auto src = hal::inputs::make_input_source(board);
@@ -49,7 +43,7 @@ void add_capture_command(CLI::App& app) {
         throw hal::BoardError(board.source().where() + ": source type '" + board.source().type +
                               "' is not a glove input (try the bridge for simulated sources)");
       args->capture.frames = !args->stats_only;
-      const int code = hal::inputs::capture_frames(*src, args->capture, std::cout, &g_capture_stop);
+      const int code = hal::inputs::capture_frames(*src, args->capture, std::cout, stop);
       if (code != 0) throw CLI::RuntimeError(code);
     } catch (const hal::BoardError& e) {
       std::cerr << "glovectl capture: " << e.what() << "\n";
