@@ -27,24 +27,19 @@ class SourceHub::QueuedSource final : public hal::GloveSource {
     hub_.room_.notify_all();
     return r;
   }
-  hal::SourceStats stats() const override {
-    std::lock_guard<std::mutex> lock(hub_.mutex_);
-    return hand_.stats;
-  }
-  std::string describe() const override {
-    std::lock_guard<std::mutex> lock(hub_.mutex_);
-    return hand_.describe;
-  }
-  std::string why_no_glove() const override {
-    std::lock_guard<std::mutex> lock(hub_.mutex_);
-    return hand_.why_no_glove;
-  }
-  std::string notice() const override {
-    std::lock_guard<std::mutex> lock(hub_.mutex_);
-    return hand_.notice;
-  }
+  // The reading thread's last stats and texts, under the hub's lock.
+  hal::SourceStats stats() const override { return locked(&Hand::stats); }
+  std::string describe() const override { return locked(&Hand::describe); }
+  std::string why_no_glove() const override { return locked(&Hand::why_no_glove); }
+  std::string notice() const override { return locked(&Hand::notice); }
 
  private:
+  template <class T>
+  T locked(T Hand::*field) const {
+    std::lock_guard<std::mutex> lock(hub_.mutex_);
+    return hand_.*field;
+  }
+
   SourceHub& hub_;
   Hand& hand_;
 };
