@@ -141,10 +141,7 @@ int main(int argc, char** argv) {
     const hal::Board board = board_from(board_file, source_text, gpio_text);
 
     if (c_capture->parsed()) {
-      auto src = hal::inputs::make_input_source(board);
-      if (!src)
-        throw hal::BoardError(board.source().where() + ": unknown source type " +
-                              board.source().type);
+      auto src = hal::inputs::require_input_source(board);
       cap.frames = !stats_only;
       return in::capture_frames(*src, cap, std::cout, &g_stop);
     }
@@ -195,10 +192,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (c_cal->parsed()) {
-      auto src = hal::inputs::make_input_source(board);
-      if (!src)
-        throw hal::BoardError(board.source().where() + ": unknown source type " +
-                              board.source().type);
+      auto src = hal::inputs::require_input_source(board);
       std::unique_ptr<in::Button> button;
       if (use_enter)
         button = std::make_unique<in::TerminalButton>(0);

@@ -44,10 +44,7 @@ void add_calibrate_live_command(CLI::App& app) {
     const std::atomic<bool>* stop = stop_on_signals();
     try {
       const hal::Board board = hal::load_board(args->board);
-      auto src = hal::inputs::make_input_source(board);
-      if (!src)
-        throw hal::BoardError(board.source().where() +
-                              ": not a glove input: " + board.source().type);
+      auto src = hal::inputs::require_input_source(board);
       std::unique_ptr<hal::inputs::Button> button;
       std::unique_ptr<hal::inputs::StatusLed> led;
       if (args->use_button) {

@@ -38,10 +38,7 @@ void add_capture_command(CLI::App& app) {
     const std::atomic<bool>* stop = stop_on_signals();
     try {
       const hal::Board board = hal::load_board(args->board);
-      auto src = hal::inputs::make_input_source(board);
-      if (!src)
-        throw hal::BoardError(board.source().where() + ": source type '" + board.source().type +
-                              "' is not a glove input (try the bridge for simulated sources)");
+      auto src = hal::inputs::require_input_source(board);
       args->capture.frames = !args->stats_only;
       const int code = hal::inputs::capture_frames(*src, args->capture, std::cout, stop);
       if (code != 0) throw CLI::RuntimeError(code);

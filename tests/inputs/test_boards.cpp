@@ -231,4 +231,21 @@ TEST(Boards, BridgeFastFlagIsAcceptedByLiveSources) {
   EXPECT_TRUE(make_input_source(b));
 }
 
+// The tools that read a glove without the bridge (glovectl capture and
+// calibrate-live, the probe) refuse a simulated source with its line, in one
+// wording.
+TEST(Boards, AToolWithoutTheBridgeRefusesASimulatedSource) {
+  const Board b = parse_board("board s\nsource sim-synthetic\nsink json\n", "s.board");
+  try {
+    require_input_source(b);
+    FAIL() << "accepted";
+  } catch (const BoardError& e) {
+    EXPECT_STREQ(e.what(),
+                 "s.board:2: source type 'sim-synthetic' is not a glove input (try the bridge for "
+                 "simulated sources)");
+  }
+  EXPECT_TRUE(
+      require_input_source(parse_board("board f\nsource 5dt-usb-hidraw realtime=no\n", "f.board")));
+}
+
 }  // namespace glovebridge::hal::inputs

@@ -288,6 +288,14 @@ std::unique_ptr<GloveSource> make_input_source(const Board& board, const BoardEn
   return make_source(&board, entry);
 }
 
+std::unique_ptr<GloveSource> require_input_source(const Board& board) {
+  auto source = make_input_source(board);
+  if (!source)
+    throw BoardError(board.source().where() + ": source type '" + board.source().type +
+                     "' is not a glove input (try the bridge for simulated sources)");
+  return source;
+}
+
 std::unique_ptr<Button> make_gpio_button(const BoardEntry& e) {
   if (e.keyword != "gpio" || e.type != "button") return nullptr;
   return std::make_unique<GpioButton>(parse_gpio_entry(e));

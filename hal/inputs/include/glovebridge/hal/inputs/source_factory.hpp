@@ -36,6 +36,11 @@ std::unique_ptr<GloveSource> make_input_source(const Board& board);
 // realtime=no for --fast); `board` supplies the adc lines.
 std::unique_ptr<GloveSource> make_input_source(const Board& board, const BoardEntry& entry);
 
+// The board's (first) source as a Linux glove input, for the tools that read a
+// glove without the bridge (glovectl capture and calibrate-live, the probe):
+// refused naming the line when its type is not one (a simulated source).
+std::unique_ptr<GloveSource> require_input_source(const Board& board);
+
 // `gpio button` / `gpio led`: check the entry (throws BoardError) and open the
 // line (throws std::runtime_error when the chip or line is not there). Return
 // nullptr for any other gpio role.
