@@ -43,3 +43,11 @@ if(TARGET glovebridge-sim-serial-glove)
             $<TARGET_FILE:glovebridge-sim-serial-glove> ${CMAKE_CURRENT_BINARY_DIR}/two-hands)
   set_tests_properties(bridge_two_hands_unplug PROPERTIES TIMEOUT 400)
 endif()
+
+# The registry of parts (hal/part_registry.hpp) replaced the build switches
+# GLOVEBRIDGE_HAVE_INPUTS/_OUTPUTS/_WEB: nothing defines them any more, so code
+# still testing one would be compiled out without a word. This fails instead,
+# naming FILE:LINE.
+add_test(NAME bridge_no_dead_build_switches
+  COMMAND bash -c "! grep -rnE 'GLOVEBRIDGE_HAVE_(INPUTS|OUTPUTS|WEB)' firmware hal host_tools sim tests benchmarks --include=*.cpp --include=*.hpp"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
