@@ -7,15 +7,18 @@ namespace glovebridge::glovectl {
 namespace {
 
 // Bone offsets (cm) from the parent joint, in a right hand's frame: fingers
-// along +Y, the thumb out along -X. Lengths as in the web view (web/page/hand.js).
-// One chain a finger, in model::kFingerNames' order (thumb first).
+// along +Y, flexion a positive turn about X (so the fingers curl towards +Z,
+// the palm), hence the thumb out along +X, on the index's side. (Before, the
+// thumb was at -X: with the palm at +Z that is a left hand; the web view's
+// check against this export found it, web/test/hand.test.mjs.) Adult segment
+// lengths. One chain a finger, in model::kFingerNames' order (thumb first).
 struct Chain {
   double base_x, base_y;
   double len[model::kSlots];
 };
 constexpr Chain kChains[model::kFingers] = {
-    {-3.4, -2.8, {3.8, 3.0, 2.4}}, {-2.7, 4.25, {4.2, 2.6, 2.0}}, {-0.9, 4.25, {4.6, 2.9, 2.1}},
-    {0.9, 4.25, {4.3, 2.7, 2.0}},  {2.6, 4.25, {3.5, 2.1, 1.9}},
+    {3.4, -2.8, {3.8, 3.0, 2.4}},  {2.7, 4.25, {4.2, 2.6, 2.0}},  {0.9, 4.25, {4.6, 2.9, 2.1}},
+    {-0.9, 4.25, {4.3, 2.7, 2.0}}, {-2.6, 4.25, {3.5, 2.1, 1.9}},
 };
 
 }  // namespace
