@@ -69,6 +69,13 @@ if(MICROHTTPD_FOUND)
   install(FILES ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.module.js
                 ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.core.js
           DESTINATION share/glovebridge/web/three OPTIONAL)
+  # The add-ons the hand needs (GLTFLoader and what it imports, OrbitControls),
+  # in the folders web_server.cpp serves them from (three/addons/...).
+  set(three_jsm ${PROJECT_SOURCE_DIR}/web/node_modules/three/examples/jsm)
+  install(FILES ${three_jsm}/loaders/GLTFLoader.js DESTINATION share/glovebridge/web/three/addons/loaders OPTIONAL)
+  install(FILES ${three_jsm}/controls/OrbitControls.js DESTINATION share/glovebridge/web/three/addons/controls OPTIONAL)
+  install(FILES ${three_jsm}/utils/BufferGeometryUtils.js ${three_jsm}/utils/SkeletonUtils.js
+          DESTINATION share/glovebridge/web/three/addons/utils OPTIONAL)
   install(FILES ${PROJECT_SOURCE_DIR}/web/node_modules/three/LICENSE
           DESTINATION share/doc/glovebridge RENAME three.js-LICENSE OPTIONAL)
 else()

@@ -42,23 +42,44 @@ std::string read_whole(const fs::path& p) {
 }
 
 // URL -> file below the assets folder. three.module.js imports ./three.core.js,
-// so both come from the same folder.
-const std::pair<const char*, const char*> kAssets[] = {
+// so both come from the same folder; the add-ons keep their folders under
+// /three/addons/ (GLTFLoader imports ../utils/...).
+constexpr WebAsset kAssets[] = {
     {"/", "page/index.html"},
     {"/app.js", "page/app.js"},
     {"/hand.js", "page/hand.js"},
     {"/plot.js", "page/plot.js"},
     {"/style.css", "page/style.css"},
+    {"/models/left.glb", "page/models/left.glb"},
+    {"/models/right.glb", "page/models/right.glb"},
     {"/three/three.module.js", "node_modules/three/build/three.module.js"},
     {"/three/three.core.js", "node_modules/three/build/three.core.js"},
+    {"/three/addons/loaders/GLTFLoader.js",
+     "node_modules/three/examples/jsm/loaders/GLTFLoader.js"},
+    {"/three/addons/controls/OrbitControls.js",
+     "node_modules/three/examples/jsm/controls/OrbitControls.js"},
+    {"/three/addons/utils/BufferGeometryUtils.js",
+     "node_modules/three/examples/jsm/utils/BufferGeometryUtils.js"},
+    {"/three/addons/utils/SkeletonUtils.js",
+     "node_modules/three/examples/jsm/utils/SkeletonUtils.js"},
 };
 
-constexpr const char* kNpmThree = "node_modules/three/build/";
+constexpr const char* kNpmThree = "node_modules/three/";
+
+// Where an installed tree (the package) keeps a three.js file: build/X as
+// three/X, examples/jsm/X as three/addons/X (no node_modules there).
+fs::path installed_three(const std::string& file) {
+  std::string rest = file.substr(std::strlen(kNpmThree));
+  if (rest.starts_with("build/")) return fs::path("three") / rest.substr(6);
+  if (rest.starts_with("examples/jsm/")) return fs::path("three/addons") / rest.substr(13);
+  return fs::path("three") / rest;
+}
 
 std::string type_of(const std::string& file) {
   if (file.ends_with(".html")) return "text/html; charset=utf-8";
   if (file.ends_with(".js")) return "text/javascript; charset=utf-8";
   if (file.ends_with(".css")) return "text/css; charset=utf-8";
+  if (file.ends_with(".glb")) return "model/gltf-binary";
   return "application/octet-stream";
 }
 
@@ -142,10 +163,10 @@ struct WebServer::Impl {
     for (const auto& [url, file] : kAssets) {
       fs::path p = fs::path(opt.assets_dir) / file;
       std::string body = read_whole(p);
-      // An installed tree keeps three.js's two files in three/ (no build/ path in a
+      // An installed tree keeps three.js's files in three/ (no node_modules in a
       // package); a source tree has them where npm put them.
       if (body.empty() && std::string(file).starts_with(kNpmThree)) {
-        p = fs::path(opt.assets_dir) / "three" / fs::path(file).filename();
+        p = fs::path(opt.assets_dir) / installed_three(file);
         body = read_whole(p);
       }
       if (body.empty()) {
@@ -526,6 +547,8 @@ const std::vector<std::string>& WebServer::interfaces() const { return impl_->bo
 bool WebServer::loopback_only() const { return impl_->bound.loopback; }
 const std::string& WebServer::token() const { return impl_->opt.token; }
 bool WebServer::token_made() const { return impl_->token_made; }
+
+std::span<const WebAsset> web_assets() { return kAssets; }
 
 std::string find_web_assets(const std::string& explicit_dir) {
   if (!explicit_dir.empty()) return explicit_dir;

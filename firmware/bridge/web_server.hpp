@@ -17,6 +17,7 @@
 // are counted as its drops.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,15 @@ class WebServer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The files the page is made of: the URL each is served at and its path below
+// the assets folder (a source tree's; an installed one keeps three.js's under
+// three/). All are read at start; one missing stops the web view with its name.
+struct WebAsset {
+  const char* url;
+  const char* file;
+};
+std::span<const WebAsset> web_assets();
 
 // Where the page's assets are: `explicit_dir` if given, else
 // $GLOVEBRIDGE_WEB_DIR, else the installed folder if it exists, else the

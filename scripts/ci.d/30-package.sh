@@ -35,6 +35,9 @@ check "'$root/usr/bin/glovebridge' --board '$root/etc/glovebridge/boards/sim.boa
 check "'$root/usr/bin/glovectl' --help >/dev/null" "packaged glovectl runs"
 check "[ -f '$root/usr/share/glovebridge/web/page/index.html' ] && [ -f '$root/usr/share/glovebridge/web/three/three.module.js' ] && [ -f '$root/usr/share/glovebridge/web/three/three.core.js' ] && [ -f '$root/usr/share/doc/glovebridge/three.js-LICENSE' ]" "the web view's page, three.js and its licence are in the package"
 check "diff -r web/page '$root/usr/share/glovebridge/web/page' && cmp web/node_modules/three/build/three.module.js '$root/usr/share/glovebridge/web/three/three.module.js' && cmp web/node_modules/three/build/three.core.js '$root/usr/share/glovebridge/web/three/three.core.js'" "the packaged page and three.js are the source tree's"
+# The three.js add-ons the hand needs (GLTFLoader and its imports, OrbitControls).
+addons=(loaders/GLTFLoader.js controls/OrbitControls.js utils/BufferGeometryUtils.js utils/SkeletonUtils.js)
+check "(for a in ${addons[*]}; do cmp web/node_modules/three/examples/jsm/\$a '$root/usr/share/glovebridge/web/three/addons/'\$a || exit 1; done)" "the packaged three.js add-ons are the source tree's"
 # The packaged bridge finds them beside itself and serves the page (port 0: any free
 # one); `timeout` bounds it should the web view ever fail to end after --frames again.
 check "timeout 30 '$root/usr/bin/glovebridge' --board '$root/etc/glovebridge/boards/sim.board' --frames 5 --fast --view web --listen 127.0.0.1:0 2>&1 | grep -q 'web view on .*page from $root/usr/share/glovebridge/web'" "packaged bridge serves its web view from the packaged assets"

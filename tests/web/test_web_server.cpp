@@ -72,6 +72,23 @@ TEST(WebServer, MissingThreeJsIsAClearError) {
   }
 }
 
+// The package has no node_modules: three.js's build/ files are in three/, its
+// add-ons (the hand's GLTFLoader, OrbitControls) in three/addons/.
+TEST(WebServer, AnInstalledTreeServesThreeJsAndItsAddOnsFromThree) {
+  test::Assets a;
+  std::filesystem::rename(a.dir / "node_modules/three/build", a.dir / "three");
+  std::filesystem::rename(a.dir / "node_modules/three/examples/jsm", a.dir / "three/addons");
+  std::filesystem::remove_all(a.dir / "node_modules");
+  WebServer s(test::options(a));
+  auto loader = get(s.port(), "/three/addons/loaders/GLTFLoader.js");
+  EXPECT_EQ(loader->status(), 200);
+  EXPECT_NE(loader->text().find("examples/jsm/loaders/GLTFLoader.js"), std::string::npos);
+  EXPECT_EQ(get(s.port(), "/three/three.module.js")->status(), 200);
+  auto model = get(s.port(), "/models/right.glb");
+  EXPECT_EQ(model->status(), 200);
+  EXPECT_NE(model->text().find("Content-Type: model/gltf-binary"), std::string::npos);
+}
+
 TEST(WebServer, AReaderThatKeepsUpGetsEveryFrameInOrder) {
   test::Assets a;
   WebServer s(test::options(a));

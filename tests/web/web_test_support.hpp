@@ -21,11 +21,9 @@ struct Assets {
     static std::atomic<int> n{0};
     dir = std::filesystem::temp_directory_path() /
           ("gb-web-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
-    for (const char* f :
-         {"page/index.html", "page/app.js", "page/hand.js", "page/plot.js", "page/style.css",
-          "node_modules/three/build/three.module.js", "node_modules/three/build/three.core.js"}) {
-      std::filesystem::create_directories((dir / f).parent_path());
-      std::ofstream(dir / f) << "/* " << f << " */\n";
+    for (const WebAsset& a : web_assets()) {
+      std::filesystem::create_directories((dir / a.file).parent_path());
+      std::ofstream(dir / a.file) << "/* " << a.file << " */\n";
     }
   }
   ~Assets() { std::filesystem::remove_all(dir); }

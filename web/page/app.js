@@ -3,10 +3,11 @@
 // animation frame, the plot keeps all of them. A two-glove board's frames say
 // their hand: the first hand named is drawn in #hand with the panels and the
 // plot, the other one beside it in #hand2 (the left hand mirrored, on the
-// left). EventSource reconnects by
-// itself (the server asks for a 1 s retry), so a restarted glovebridge is
-// picked up without a reload. window.glovebridge holds counters the
-// real-browser test reads (web/test/).
+// left, each its own model). EventSource reconnects by itself (the server
+// asks for a 1 s retry), so a restarted glovebridge is picked up without a
+// reload. window.glovebridge holds counters the real-browser test reads
+// (web/test/); window.__handState (read-only) the angles measured back from
+// each drawn hand's bones, with the frame they show.
 import { Hand } from './hand.js';
 import { Plot } from './plot.js';
 
@@ -20,6 +21,13 @@ const stats = {
   hands: [], handFrames: {}, otherLast: null,
 };
 window.glovebridge = stats;
+// Per drawn hand: its model's side, the frame its bones show, the 15 angles
+// measured from the bones and where its joints are (null until the model is loaded).
+Object.defineProperty(window, '__handState', {
+  get: () => Object.fromEntries([...drawn].map(([name, d]) => [name, {
+    side: d.view.side, seq: d.shown, joints: d.view.flexions(), points: d.view.points(),
+  }])),
+});
 
 const hand = new Hand($('hand'));
 const plot = new Plot($('plot'));
@@ -31,7 +39,7 @@ function viewOf(name) {
   let d = drawn.get(name);
   if (d) return d;
   if (drawn.size === 0) {
-    hand.setMirrored(name === 'left');
+    hand.setSide(name);
     d = { view: hand };
   } else {
     document.querySelector('main').classList.add('two');
@@ -39,11 +47,12 @@ function viewOf(name) {
     box.hidden = false;
     box.style.order = name === 'left' ? '-1' : '1';
     box.setAttribute('aria-label', `the ${name} hand`);
-    d = { view: new Hand(box, name === 'left') };
+    d = { view: new Hand(box, name) };
     hand.resize();
   }
   d.newest = null;
   d.dirty = false;
+  d.shown = null;  // seq of the frame the bones were last set from
   drawn.set(name, d);
   stats.hands = [...drawn.keys()];
   return d;
@@ -71,12 +80,14 @@ function draw() {
     if (d.view === hand || !d.dirty) continue;
     d.dirty = false;
     d.view.setAngles(d.newest.a);
+    d.shown = d.newest.seq;
     d.view.render();
   }
   if (!dirty || !newest) return;
   dirty = false;
   const f = newest;
   hand.setAngles(f.a);
+  if (drawn.size) drawn.values().next().value.shown = f.seq;
   hand.render();
   let top = -1;
   f.r.forEach((v, i) => { if (top < 0 || v > f.r[top]) top = i; });
