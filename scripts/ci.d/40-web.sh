@@ -5,9 +5,13 @@
 # hand, >= 90 % of a 75 Hz stream's frames reach the page over 10 s, the page
 # reconnects after a server restart, a two-glove board's hands are both drawn.
 # Then three.js's own BVHLoader reads a
-# glovectl record --bvh file (web/test/bvh.test.mjs) when that test exists.
-# TIME BOUND: 180 s for the browser test, 60 s for the BVH test, enforced
-# with timeout (about 50 s on the 2-core CI machine, busy).
+# glovectl record --bvh file (web/test/bvh.test.mjs); the page's skinned hands
+# show the BVH export's angles and pose, both hands, read back from their
+# bones (web/test/hand.test.mjs); the page on a phone (chromium's mobile
+# emulation, 390 px, touch: web/test/phone.test.mjs).
+# TIME BOUND: 180 s for the browser test, 60 s for the BVH test, 120 s each
+# for the hand and phone tests, enforced with timeout (measured on the 2-core
+# machine, busy: about 50 s, 1 s, 12 s and 10 s).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
@@ -17,7 +21,7 @@ cmake --preset sim-release >/dev/null
 cmake --build "$build" -j "$(nproc)" --target glovebridge glovectl
 t0=$(date +%s)
 timeout --kill-after=10 180 node web/test/browser.test.mjs "$build" "$top/$build/web-test"
-if [ -f web/test/bvh.test.mjs ]; then
-  timeout --kill-after=10 60 node web/test/bvh.test.mjs "$build"
-fi
+timeout --kill-after=10 60 node web/test/bvh.test.mjs "$build"
+timeout --kill-after=10 120 node web/test/hand.test.mjs "$build" "$top/$build/web-test"
+timeout --kill-after=10 120 node web/test/phone.test.mjs "$build" "$top/$build/web-test"
 echo "40-web: $(( $(date +%s) - t0 )) s"

@@ -7,13 +7,12 @@
 // 75 Hz stream's frames reach the page over 10 s (frame numbers counted in the
 // page); the page reconnects by itself after the server restarts; a two-glove
 // board's hands are both drawn; on 0.0.0.0 the page needs the printed token.
-// Debian's chromium draws WebGL headless only through ANGLE's SwiftShader
-// (--use-angle=swiftshader --enable-unsafe-swiftshader).
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import puppeteer from 'puppeteer-core';
+import { checker, compareShots as compare, launch, poseLine, sleep, start, stop, until,
+  waitListening } from './support.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const top = path.resolve(here, '../..');
@@ -22,87 +21,14 @@ const out = path.resolve(process.argv[3] ?? path.join(build, 'web-test'));
 mkdirSync(out, { recursive: true });
 const glovebridge = path.join(build, 'firmware/bridge/glovebridge');
 const glovectl = path.join(build, 'host_tools/glovectl/glovectl');
-const chromium = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const port = Number(process.env.WEB_TEST_PORT ?? 18075);
 const url = `http://127.0.0.1:${port}/`;
 
-let failures = 0;
-function check(ok, what) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!ok) failures++;
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-function start(cmd, args, opts = {}) {
-  const p = spawn(cmd, args, { stdio: ['pipe', 'ignore', 'pipe'], ...opts });
-  p.stderrText = '';
-  p.stderr.on('data', (d) => { p.stderrText += d; });
-  p.exited = new Promise((r) => p.on('exit', (code, sig) => r({ code, sig })));
-  return p;
-}
-async function stop(p) {
-  if (p.exitCode === null && p.signalCode === null) p.kill('SIGTERM');
-  return p.exited;
-}
-// Waits for a condition in the page, polling; the bound is generous (busy machine).
-async function until(page, fn, ms, ...args) {
-  try {
-    await page.waitForFunction(fn, { timeout: ms, polling: 100 }, ...args);
-    return true;
-  } catch { return false; }
-}
-async function waitListening(p) {
-  for (let i = 0; i < 200; ++i) {
-    if (p.stderrText.includes('web view on')) return true;
-    if (p.exitCode !== null) return false;
-    await sleep(50);
-  }
-  return false;
-}
-
-// A pose line as glovebridge writes it (angles by name), for glovectl view.
-const JOINTS = ['thumb_cmc', 'thumb_mcp', 'thumb_ip', 'index_mcp', 'index_pip', 'index_dip',
-  'middle_mcp', 'middle_pip', 'middle_dip', 'ring_mcp', 'ring_pip', 'ring_dip', 'little_mcp',
-  'little_pip', 'little_dip'];
-function poseLine(seq, deg) {
-  const angles = Object.fromEntries(JOINTS.map((j, k) => [j, deg[k]]));
-  return JSON.stringify({ seq, t: 0, angles, ratios: { grip: 1 }, status: 1 }) + '\n';
-}
-const OPEN = JOINTS.map(() => 0);
+const { check, failures } = checker();
+const OPEN = Array(15).fill(0);
 const FIST = [40, 50, 60, 85, 100, 70, 85, 100, 70, 85, 100, 70, 85, 100, 70];
 
-// Mean absolute difference per channel and the share of pixels that differ
-// by more than 24 levels, decoded by the browser itself from the two PNGs.
-async function compare(page, a, b) {
-  return page.evaluate(async (a, b) => {
-    const load = async (b64) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = document.createElement('canvas');
-      c.width = img.width; c.height = img.height;
-      const g = c.getContext('2d');
-      g.drawImage(img, 0, 0);
-      return g.getImageData(0, 0, c.width, c.height).data;
-    };
-    const x = await load(a), y = await load(b);
-    let sum = 0, changed = 0;
-    for (let i = 0; i < x.length; i += 4) {
-      const d = Math.abs(x[i] - y[i]) + Math.abs(x[i + 1] - y[i + 1]) + Math.abs(x[i + 2] - y[i + 2]);
-      sum += d / 3;
-      if (d / 3 > 24) changed++;
-    }
-    return { mean: sum / (x.length / 4), changed: changed / (x.length / 4) };
-  }, a, b);
-}
-
-const browser = await puppeteer.launch({
-  executablePath: chromium,
-  headless: true,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-    '--disable-dev-shm-usage', '--window-size=1280,900'],
-  defaultViewport: { width: 1280, height: 900 },
-});
+const browser = await launch();
 // Console errors, tagged with the phase: while a server is down on purpose the
 // browser logs its failed reconnection attempts (net::ERR_...), nothing else may appear.
 const consoleErrors = [];
@@ -127,7 +53,10 @@ try {
     'the page connects and receives the meta event');
   const show = async (deg, seq0) => {
     for (let k = 0; k < 5; ++k) view.stdin.write(poseLine(seq0 + k, deg));
-    return until(page, (s) => window.glovebridge.last && window.glovebridge.last.seq === s, 20000, seq0 + 4);
+    return until(page, (s) => {
+      const h = window.__handState.right;  // the model loaded, its bones set from the frame
+      return window.glovebridge.last && window.glovebridge.last.seq === s && h && h.seq === s && h.joints;
+    }, 20000, seq0 + 4);
   };
   const hand = await page.$('#hand canvas');
   const shot = async () => {
@@ -243,7 +172,10 @@ try {
   console.log('     two gloves:', JSON.stringify(shown));
   check(both && shown.second > 0 && shown.otherHand !== (await page.evaluate(() => window.glovebridge.last.hand)),
     'a two-glove board draws both hands, each from its own frames');
-  await page.screenshot({ path: path.join(out, 'two-hands.png') });
+  // The README's picture (docs/web-view.png): both hands, the panels, the plot.
+  const bottom = await page.evaluate(() => document.getElementById('plotbox').getBoundingClientRect().bottom);
+  await page.screenshot({ path: path.join(out, 'two-hands.png'),
+    clip: { x: 0, y: 0, width: 1280, height: Math.ceil(bottom) } });
   phase = 'down: two hands ends';
   await stop(bridge);
 
@@ -274,5 +206,5 @@ try {
   await browser.close();
 }
 check(consoleErrors.length === 0, `no console error (${consoleErrors.length}: ${consoleErrors.slice(0, 3).join(' | ')})`);
-console.log(failures ? `web test: ${failures} failed` : 'web test: all passed');
-process.exit(failures ? 1 : 0);
+console.log(failures() ? `web test: ${failures()} failed` : 'web test: all passed');
+process.exit(failures() ? 1 : 0);
