@@ -48,39 +48,84 @@ BoardIo::~BoardIo() {
   if (led_) led_->set(false);  // leave the LED dark, the lines are released after
 }
 
+void BoardIo::begin(const char* who) {
+  // The presses and prompts are shared, so two hands capture motions only
+  // when their models name the same ones in the same order (else a hand
+  // would file the other's prompted grasps under its own names).
+  std::vector<std::string> names[2];
+  for (int h = 0; h < hands_; ++h)
+    if (motions_) names[h] = motions_(h);
+  if (hands_ == 2 && names[0] != names[1]) {
+    std::cerr << "glovebridge: the two hands' models have different motions: the button "
+                 "calibrates eq. 4 alone (capture each hand's motions with glovectl, "
+                 "docs/PERSONAL_MODEL.md)\n";
+    names[0].clear();
+    names[1].clear();
+  }
+  for (int h = 0; h < hands_; ++h) {
+    hal::inputs::CalibrationOptions o;
+    o.motions = names[h];
+    flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>(o);
+  }
+  outcome_.clear();
+  std::cerr << "glovebridge: " << who << ": calibration started"
+            << (hands_ == 2 ? " (both hands)" : "") << "\n";
+}
+
+void BoardIo::press_all(std::uint64_t now_us) {
+  // The press at the loop's clock, the one tick() and the frames use
+  // (a GPIO event's own stamp may be another clock's).
+  for (auto& fl : flows_)
+    if (fl) fl->press(now_us);
+}
+
+bool BoardIo::start(const char* who) {
+  if (calibrating()) return false;
+  begin(who);
+  return true;
+}
+
+bool BoardIo::next(const char* who, std::uint64_t now_us) {
+  if (!calibrating()) return false;
+  std::cerr << "glovebridge: " << who << " (calibration step " << lead()->step() << ")\n";
+  press_all(now_us);
+  return true;
+}
+
+bool BoardIo::abort(const std::string& why) {
+  if (!calibrating()) return false;
+  outcome_ = "calibration stopped, nothing changed: " + why;
+  std::cerr << "glovebridge: " << outcome_ << "\n";
+  flows_[0].reset();
+  flows_[1].reset();
+  last_prompt_.clear();
+  last_error_.clear();
+  return true;
+}
+
+BoardIo::State BoardIo::state() const {
+  State st;
+  st.outcome = outcome_;
+  const auto* f = lead();
+  if (!f) return st;
+  using Phase = hal::inputs::CalibrationFlow::Phase;
+  st.running = true;
+  st.step = f->step();
+  st.steps = f->steps();
+  st.phase = f->phase() == Phase::waiting    ? "waiting"
+             : f->phase() == Phase::settling ? "settling"
+                                             : "capturing";
+  st.prompt = f->prompt();
+  st.error = f->error();
+  return st;
+}
+
 BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64_t now_us) {
   Results done;
   const char* both = hands_ == 2 ? " (both hands)" : "";
   if (button_) {
     while (auto ev = button_->wait(0)) {
-      if (!ev->pressed) continue;
-      if (!calibrating()) {
-        // The presses and prompts are shared, so two hands capture motions only
-        // when their models name the same ones in the same order (else a hand
-        // would file the other's prompted grasps under its own names).
-        std::vector<std::string> names[2];
-        for (int h = 0; h < hands_; ++h)
-          if (motions_) names[h] = motions_(h);
-        if (hands_ == 2 && names[0] != names[1]) {
-          std::cerr << "glovebridge: the two hands' models have different motions: the button "
-                       "calibrates eq. 4 alone (capture each hand's motions with glovectl, "
-                       "docs/PERSONAL_MODEL.md)\n";
-          names[0].clear();
-          names[1].clear();
-        }
-        for (int h = 0; h < hands_; ++h) {
-          hal::inputs::CalibrationOptions o;
-          o.motions = names[h];
-          flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>(o);
-        }
-        std::cerr << "glovebridge: button pressed: calibration started" << both << "\n";
-      } else {
-        std::cerr << "glovebridge: button pressed (calibration step " << lead()->step() << ")\n";
-        // The press at the loop's clock, the one tick() and the frames use
-        // (a GPIO event's own stamp may be another clock's).
-        for (auto& fl : flows_)
-          if (fl) fl->press(now_us);
-      }
+      if (ev->pressed && !start("button pressed")) next("button pressed", now_us);
     }
   }
   using Phase = hal::inputs::CalibrationFlow::Phase;
@@ -114,10 +159,12 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
         fin.motions.push_back(std::move(c));
       }
       done[static_cast<std::size_t>(h)] = std::move(fin);
+      outcome_.clear();  // the caller says how it was applied
       flow.reset();
     } else if (flow->phase() == Phase::failed) {
-      std::cerr << "glovebridge: " << (hands_ == 2 ? hand_names_[h] + " hand: " : "")
-                << "calibration failed, nothing changed: " << flow->error() << "\n";
+      outcome_ = (hands_ == 2 ? hand_names_[h] + " hand: " : "") +
+                 "calibration failed, nothing changed: " + flow->error();
+      std::cerr << "glovebridge: " << outcome_ << "\n";
       flow.reset();
     }
   }
@@ -125,10 +172,11 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
   // too few frames) while the other moved on, the next grasp would be filed
   // under different steps, so both stop, nothing changed, and say why.
   if (flows_[0] && flows_[1] && flows_[0]->step() != flows_[1]->step()) {
-    std::cerr << "glovebridge: calibration (both hands) stopped, nothing changed: the "
-              << (flows_[0]->step() < flows_[1]->step() ? hand_names_[0] : hand_names_[1])
-              << " hand's glove gave too few frames for a step the other hand took; press to "
-                 "start again\n";
+    outcome_ = "calibration (both hands) stopped, nothing changed: the " +
+               (flows_[0]->step() < flows_[1]->step() ? hand_names_[0] : hand_names_[1]) +
+               " hand's glove gave too few frames for a step the other hand took; press to "
+               "start again";
+    std::cerr << "glovebridge: " << outcome_ << "\n";
     flows_[0].reset();
     flows_[1].reset();
   }
@@ -154,6 +202,10 @@ BoardIo::BoardIo(const hal::Board& board, MotionNames) {
 }
 BoardIo::~BoardIo() = default;
 BoardIo::Results BoardIo::turn(const Frames&, bool, std::uint64_t) { return {}; }
+bool BoardIo::start(const char*) { return false; }
+bool BoardIo::next(const char*, std::uint64_t) { return false; }
+bool BoardIo::abort(const std::string&) { return false; }
+BoardIo::State BoardIo::state() const { return {}; }
 
 #endif
 

@@ -33,6 +33,14 @@ class CalibrationFlow;
 
 namespace glovebridge::bridge {
 
+// One hand's finished calibration as the caller applied it: its line and
+// what applying it said (stored in FILE, or refused and why).
+struct AppliedCalibration {
+  std::string hand;
+  model::Calibration cal;
+  std::string said;
+};
+
 class BoardIo {
  public:
   // The motions to capture for a hand (0 or 1, the board's order) when a
@@ -71,7 +79,27 @@ class BoardIo {
   // glove is delivering.
   Results turn(const Frames& frames, bool source_ok, std::uint64_t now_us);
 
+  // The same calibration driven from elsewhere (the board's web page,
+  // web_actions.hpp), between turns: start() is the first press (false when
+  // one runs), next() a later press (false when none runs), abort() stops the
+  // running one with nothing changed (false when none runs). `who` is said.
+  bool start(const char* who);
+  bool next(const char* who, std::uint64_t now_us);
+  bool abort(const std::string& why);
+  // Where the calibration is: the flow's own step, prompt and error, and the
+  // last one's end when it failed or was stopped (empty after one finished:
+  // the caller says how it applied it).
+  struct State {
+    bool running = false;
+    int step = 0, steps = 0;
+    std::string phase;  // waiting, settling, capturing
+    std::string prompt, error, outcome;
+  };
+  State state() const;
+
  private:
+  void begin(const char* who);
+  void press_all(std::uint64_t now_us);
   std::unique_ptr<hal::inputs::Button> button_;
   std::unique_ptr<hal::inputs::StatusLed> led_;
   std::unique_ptr<hal::inputs::LedDriver> driver_;
@@ -84,6 +112,7 @@ class BoardIo {
     return flows_[0] ? flows_[0].get() : flows_[1].get();
   }
   std::string last_prompt_, last_error_;
+  std::string outcome_;  // State::outcome
 };
 
 }  // namespace glovebridge::bridge

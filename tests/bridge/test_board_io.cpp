@@ -117,4 +117,43 @@ TEST(BoardIo, TwoHandsWithDifferentMotionsCalibrateEq4Alone) {
   EXPECT_TRUE(r[1]->motions.empty());
 }
 
+// The page's requests (start, next, abort) drive the same flow as the button:
+// the same prompts, the same result from the same frames; a stop leaves
+// nothing, says so, and a start while one runs is refused.
+TEST(BoardIo, ThePagesRequestsRunTheButtonsFlow) {
+  const std::vector<std::string> none;
+  Rig rig(none, none);
+  EXPECT_FALSE(rig.io.next("page", rig.t));
+  EXPECT_FALSE(rig.io.abort("page"));
+  ASSERT_TRUE(rig.io.start("page"));
+  EXPECT_FALSE(rig.io.start("page"));
+  const auto at_step = rig.io.state();
+  EXPECT_TRUE(at_step.running);
+  EXPECT_EQ(at_step.step, 1);
+  EXPECT_EQ(at_step.steps, 5);
+  EXPECT_EQ(at_step.phase, "waiting");
+  EXPECT_NE(at_step.prompt.find("step 1/5"), std::string::npos) << at_step.prompt;
+  bridge::BoardIo::Results r;
+  for (int k = 1; k <= 5 && !r[0]; ++k) {
+    ASSERT_TRUE(rig.io.next("page", rig.t));
+    for (int i = 0; i < 150 && !r[0]; ++i, rig.t += 10000) {
+      const hal::RawFrame f = pose(k, rig.t);
+      r = rig.io.turn({&f, &f}, true, rig.t);
+    }
+  }
+  ASSERT_TRUE(r[0] && r[1]);
+  EXPECT_NEAR(r[0]->cal.gain[0], 1.0 / 25, 1e-3);  // the poses' eq. 4 line, as by the button
+  EXPECT_FALSE(rig.io.calibrating());
+
+  ASSERT_TRUE(rig.io.start("page"));
+  ASSERT_TRUE(rig.io.next("page", rig.t));
+  EXPECT_TRUE(rig.io.abort("stopped from the web page"));
+  EXPECT_FALSE(rig.io.calibrating());
+  EXPECT_EQ(rig.io.state().outcome,
+            "calibration stopped, nothing changed: stopped from the web page");
+  const hal::RawFrame f = pose(1, rig.t);
+  const auto after = rig.io.turn({&f, &f}, true, rig.t);
+  EXPECT_FALSE(after[0] || after[1]);
+}
+
 #endif  // GLOVEBRIDGE_HAVE_INPUTS
