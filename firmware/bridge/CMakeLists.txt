@@ -54,8 +54,8 @@ if(PkgConfig_FOUND)
   pkg_check_modules(MICROHTTPD QUIET IMPORTED_TARGET libmicrohttpd)
 endif()
 if(MICROHTTPD_FOUND)
-  target_sources(glovebridge_bridge PRIVATE web_access.cpp web_codec.cpp web_listen.cpp
-                 web_server.cpp web_sink.cpp)
+  target_sources(glovebridge_bridge PRIVATE web_access.cpp web_actions.cpp web_codec.cpp
+                 web_listen.cpp web_recordings.cpp web_server.cpp web_sink.cpp)
   target_link_libraries(glovebridge_bridge PUBLIC PkgConfig::MICROHTTPD)
   target_compile_definitions(glovebridge_bridge PUBLIC GLOVEBRIDGE_HAVE_WEB)
   set(GLOVEBRIDGE_HAVE_WEB ON CACHE INTERNAL "the bridge has the web view")

@@ -27,6 +27,8 @@ std::unique_ptr<WebSink> web_sink(const hal::Board& board, const std::vector<std
                                   WebServerOptions opt, const WebViewOptions& web) {
   if (!web.listen.empty()) parse_listen(web.listen, opt.host, opt.port);
   if (!web.assets.empty() || opt.assets_dir.empty()) opt.assets_dir = find_web_assets(web.assets);
+  opt.board = web.board;
+  if (opt.recordings_dir.empty()) opt.recordings_dir = default_recordings_dir();
   return std::make_unique<WebSink>(std::move(opt), names, "glovebridge " + board.name);
 }
 }  // namespace

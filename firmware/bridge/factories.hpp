@@ -15,6 +15,8 @@
 
 namespace glovebridge::bridge {
 
+class BoardActions;  // web_actions.hpp
+
 struct SourceOptions {
   std::string play_file;  // --play: a recording instead of the board's source
   bool fast = false;      // simulated sources: no real-time pacing
@@ -38,9 +40,11 @@ enum class View { automatic, json, live, none, web };
 
 // --view web: the board's `json` sink gives way to a web sink (docs/WEB_VIEW.md);
 // `listen` (HOST:PORT) and `assets` override the defaults or a board's `sink web`.
+// `board`: the calibration the board's page may run (main.cpp's BoardIo).
 struct WebViewOptions {
   std::string listen;
   std::string assets;
+  std::shared_ptr<BoardActions> board;
 };
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,

@@ -4,6 +4,8 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "board_io.hpp"
 #include "factories.hpp"
@@ -15,6 +17,9 @@
 #include "service_notifier.hpp"
 #include "source_hub.hpp"
 #include "terminal_watch.hpp"
+#ifdef GLOVEBRIDGE_HAVE_WEB
+#include "web_actions.hpp"
+#endif
 
 namespace {
 
@@ -119,6 +124,11 @@ int main(int argc, char** argv) {
                               : view_name == "none" ? bridge::View::none
                               : view_name == "web"  ? bridge::View::web
                                                     : bridge::View::automatic;
+#ifdef GLOVEBRIDGE_HAVE_WEB
+    // The board's page runs the button's calibration too (web_actions.hpp).
+    auto page = std::make_shared<bridge::BoardActions>();
+    web.board = page;
+#endif
     for (auto& s : bridge::make_sinks(board, first.running(), view, clock, web)) {
       std::shared_ptr<hal::PoseSink> shared(std::move(s));
       for (auto& h : hands) h->pipe().add_sink(shared);
@@ -158,6 +168,7 @@ int main(int argc, char** argv) {
       return true;
     };
     const int timeout_ms = io.has_button() || io.has_led() ? 20 : 100;
+    std::vector<bridge::AppliedCalibration> applied;  // the last calibration, as applied
     while (!g_stop && !enough()) {
       if (g_reload) {
         g_reload = 0;
@@ -195,9 +206,24 @@ int main(int argc, char** argv) {
         turn_frames[i] = hands[i]->pipe().turn_frame();
         all_ok = all_ok && hands[i]->pipe().source_ok();
       }
+#ifdef GLOVEBRIDGE_HAVE_WEB
+      bridge::run_page_requests(*page, io, clock.now_us());
+#endif
       const auto cals = io.turn(turn_frames, all_ok, clock.now_us());
-      for (std::size_t i = 0; i < hands.size(); ++i)
-        if (cals[i]) hands[i]->apply_calibration(cals[i]->cal, cals[i]->motions, std::cerr);
+      if (cals[0] || cals[1]) applied.clear();
+      for (std::size_t i = 0; i < hands.size(); ++i) {
+        if (!cals[i]) continue;
+        std::ostringstream said;  // also for the page: stored where, or refused and why
+        hands[i]->apply_calibration(cals[i]->cal, cals[i]->motions, said);
+        std::cerr << said.str();
+        std::string line = said.str();
+        while (!line.empty() && line.back() == '\n') line.pop_back();
+        if (line.starts_with("glovebridge: ")) line.erase(0, 13);
+        applied.push_back({core::hand_name(hands[i]->hand()), cals[i]->cal, line});
+      }
+#ifdef GLOVEBRIDGE_HAVE_WEB
+      page->publish(bridge::calibration_state_json(io.state(), applied), io.calibrating());
+#endif
     }
     notifier.stopping();
     if (stats) {

@@ -1,11 +1,13 @@
 #include "web_access.hpp"
 
+#include <arpa/inet.h>
 #include <sys/random.h>
 
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 namespace glovebridge::bridge {
 
@@ -49,6 +51,33 @@ std::string token_problem(std::string_view t) {
     if (!ok) return "an access token has only letters, digits, '_' and '-'";
   }
   return {};
+}
+
+namespace {
+
+// 127.0.0.0/8, localhost, [::1], with or without a port.
+bool loopback_host(std::string_view h) {
+  if (h.starts_with("[::1]")) return h.size() == 5 || h[5] == ':';
+  const std::string name(h.substr(0, h.find(':')));
+  in_addr a{};  // a whole IPv4 address (not 127.0.0.1.example.com)
+  return name == "localhost" ||
+         (::inet_pton(AF_INET, name.c_str(), &a) == 1 && (ntohl(a.s_addr) >> 24) == 127);
+}
+
+}  // namespace
+
+std::string cross_origin_problem(const char* origin, const char* host, const char* fetch_site,
+                                 bool token_checked) {
+  if (fetch_site && std::string_view(fetch_site) != "same-origin" &&
+      std::string_view(fetch_site) != "none")
+    return std::string("a request from another site (Sec-Fetch-Site: ") + fetch_site + ")";
+  if (origin && (!host || std::string_view(origin) != "http://" + std::string(host)))
+    return std::string("a request from another origin (") + origin + ", not http://" +
+           (host ? host : "") + ")";
+  if (!token_checked && !(host && loopback_host(host)))
+    return std::string("without an access token only a loopback Host is served (Host: ") +
+           (host ? host : "none") + ")";
+  return "";
 }
 
 }  // namespace glovebridge::bridge

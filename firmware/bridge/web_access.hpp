@@ -19,6 +19,16 @@ bool same_secret(std::string_view a, std::string_view b);
 // (it goes in URLs and a cookie unescaped). Empty if fine, else the reason.
 std::string token_problem(std::string_view token);
 
+// An action (a POST) must come from the page itself, never from another
+// site's page in the same browser (which could reach a loopback bridge, or
+// make the browser send its cookie): refused when its Origin is not
+// http://HOST (HOST: the request's own Host header), when Sec-Fetch-Site says
+// another site, or, with no token to check (loopback), when Host is not a
+// loopback name (a rebound DNS name). A program sends no Origin. Any of the
+// three may be null (absent). Empty when fine, else the reason.
+std::string cross_origin_problem(const char* origin, const char* host, const char* fetch_site,
+                                 bool token_checked);
+
 inline constexpr const char* kTokenCookie = "glovebridge_token";
 
 }  // namespace glovebridge::bridge

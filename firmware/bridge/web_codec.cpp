@@ -6,10 +6,8 @@
 #include "glovebridge/model/model_spec.hpp"
 
 namespace glovebridge::bridge {
-namespace {
 
-// Names come from the model file and board file; keep the JSON valid whatever they hold.
-void append_string(std::string& s, const std::string& v) {
+void append_json_string(std::string& s, const std::string& v) {
   s += '"';
   for (const char c : v) {
     if (c == '"' || c == '\\') {
@@ -26,20 +24,18 @@ void append_string(std::string& s, const std::string& v) {
   s += '"';
 }
 
-}  // namespace
-
 std::string web_meta_json(const std::string& title, const std::vector<std::string>& motions) {
   std::string s = "{\"title\":";
-  append_string(s, title);
+  append_json_string(s, title);
   s += ",\"joints\":[";
   for (int j = 0; j < hal::kJoints; ++j) {
     if (j) s += ',';
-    append_string(s, model::kJointNames[j]);
+    append_json_string(s, model::kJointNames[j]);
   }
   s += "],\"motions\":[";
   for (std::size_t m = 0; m < motions.size(); ++m) {
     if (m) s += ',';
-    append_string(s, motions[m]);
+    append_json_string(s, motions[m]);
   }
   s += "]}";
   return s;

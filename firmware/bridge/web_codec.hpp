@@ -10,6 +10,10 @@
 
 namespace glovebridge::bridge {
 
+// Appends v as a JSON string (quoted, escaped): names and messages from
+// files and programs stay valid JSON whatever they hold.
+void append_json_string(std::string& s, const std::string& v);
+
 std::string web_meta_json(const std::string& title, const std::vector<std::string>& motions);
 std::string web_frame_json(const hal::Pose& pose);
 

@@ -22,6 +22,9 @@
 #include <unordered_set>
 
 #include "web_access.hpp"
+#include "web_actions.hpp"
+#include "web_codec.hpp"
+#include "web_recordings.hpp"
 
 #ifndef GLOVEBRIDGE_WEB_SOURCE_DIR
 #define GLOVEBRIDGE_WEB_SOURCE_DIR ""
@@ -50,6 +53,7 @@ constexpr WebAsset kAssets[] = {
     {"/hand.js", "page/hand.js"},
     {"/plot.js", "page/plot.js"},
     {"/style.css", "page/style.css"},
+    {"/board.js", "page/board.js"},
     {"/models/left.glb", "page/models/left.glb"},
     {"/models/right.glb", "page/models/right.glb"},
     {"/three/three.module.js", "node_modules/three/build/three.module.js"},
@@ -224,7 +228,13 @@ struct WebServer::Impl {
       std::lock_guard lk(conns_m);
       rec->awaiting = false;
     }
-    if (std::strcmp(method, "GET") != 0 && std::strcmp(method, "HEAD") != 0)
+    const std::string u = url;
+    const bool post = std::strcmp(method, "POST") == 0;
+    const bool action = u.starts_with("/calibration/");
+    if (action && !post)
+      return reply(c, MHD_HTTP_METHOD_NOT_ALLOWED, "an action is a POST\n", MHD_HTTP_HEADER_ALLOW,
+                   "POST");
+    if (!action && std::strcmp(method, "GET") != 0 && std::strcmp(method, "HEAD") != 0)
       return reply(c, MHD_HTTP_METHOD_NOT_ALLOWED, "GET or HEAD only\n", MHD_HTTP_HEADER_ALLOW,
                    "GET, HEAD");
     if (MHD_get_connection_values(c, MHD_HEADER_KIND, nullptr, nullptr) > opt.max_header_lines)
@@ -236,18 +246,21 @@ struct WebServer::Impl {
                    "printed when it started: open the address it printed "
                    "(http://HOST:PORT/?token=...), or the board's sink web token=.\n",
                    MHD_HTTP_HEADER_WWW_AUTHENTICATE, "Bearer");
-    const std::string u = url;
     MHD_Result q = MHD_NO;
-    if (u == "/events") {
+    if (action) {
+      q = serve_action(c, u.substr(std::strlen("/calibration/")));
+    } else if (u == "/calibration") {
+      q = json_reply(c, MHD_HTTP_OK,
+                     opt.board ? opt.board->state_json() : std::string("{\"available\":false}"),
+                     from_query);
+    } else if (u == "/recordings") {
+      q = json_reply(c, MHD_HTTP_OK, RecordingsDir(opt.recordings_dir).list_json(), from_query);
+    } else if (u.starts_with("/recordings/")) {
+      q = serve_recording(c, u.substr(std::strlen("/recordings/")));
+    } else if (u == "/events") {
       q = serve_events(c, rec ? rec->peer : std::string());
     } else if (u == "/stats") {
-      const std::string body = stats_json();
-      MHD_Response* r = MHD_create_response_from_buffer(body.size(), const_cast<char*>(body.data()),
-                                                        MHD_RESPMEM_MUST_COPY);
-      MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, "application/json");
-      add_cookie(r, from_query);
-      q = MHD_queue_response(c, MHD_HTTP_OK, r);
-      MHD_destroy_response(r);
+      q = json_reply(c, MHD_HTTP_OK, stats_json(), from_query);
     } else if (const auto it = responses.find(u); it != responses.end()) {
       if (from_query) {
         // The reused reply has no cookie: this one, the first with ?token=, gets one.
@@ -266,6 +279,75 @@ struct WebServer::Impl {
       q = reply(c, MHD_HTTP_NOT_FOUND, "not found\n");
       --refused;  // a wrong address is not a refusal
     }
+    return q;
+  }
+
+  MHD_Result json_reply(MHD_Connection* c, unsigned status, const std::string& body,
+                        bool from_query = false) {
+    if (status >= 400) ++refused;
+    MHD_Response* r = MHD_create_response_from_buffer(body.size(), const_cast<char*>(body.data()),
+                                                      MHD_RESPMEM_MUST_COPY);
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, "application/json");
+    MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-store");
+    add_cookie(r, from_query);
+    const MHD_Result q = MHD_queue_response(c, status, r);
+    MHD_destroy_response(r);
+    return q;
+  }
+
+  static std::string error_json(const std::string& why) {
+    std::string s = "{\"error\":";
+    append_json_string(s, why);
+    return s + "}";
+  }
+
+  // POST /calibration/start|next|abort: from the page only (its origin), the
+  // token already checked; queued for the main loop (202), or why not (409).
+  MHD_Result serve_action(MHD_Connection* c, const std::string& what) {
+    const auto header = [c](const char* k) {
+      return MHD_lookup_connection_value(c, MHD_HEADER_KIND, k);
+    };
+    if (const std::string why = cross_origin_problem(header("Origin"), header("Host"),
+                                                     header("Sec-Fetch-Site"), !opt.token.empty());
+        !why.empty())
+      return json_reply(c, MHD_HTTP_FORBIDDEN, error_json("refused: " + why));
+    const BoardActions::Request r = what == "start"  ? BoardActions::Request::start
+                                    : what == "next" ? BoardActions::Request::next
+                                                     : BoardActions::Request::abort;
+    if (!opt.board || (what != "start" && what != "next" && what != "abort")) {
+      MHD_Result q = json_reply(c, MHD_HTTP_NOT_FOUND,
+                                error_json(opt.board ? "no action " + what + " (start, next, abort)"
+                                                     : "this server runs no calibration"));
+      --refused;  // a wrong address is not a refusal
+      return q;
+    }
+    if (const std::string why = opt.board->post(r); !why.empty())
+      return json_reply(c, MHD_HTTP_CONFLICT, error_json(why));
+    return json_reply(c, MHD_HTTP_ACCEPTED, "{\"queued\":\"" + what + "\"}");
+  }
+
+  // GET /recordings/NAME: the file as an attachment, read-only, sent from
+  // its descriptor (never read into memory); a bad name 400, none such 404.
+  MHD_Result serve_recording(MHD_Connection* c, const std::string& name) {
+    std::uint64_t size = 0;
+    unsigned status = 0;
+    std::string why;
+    const int fd = RecordingsDir(opt.recordings_dir).open(name, size, status, why);
+    if (fd < 0) return json_reply(c, status, error_json(why));
+    MHD_Response* r = MHD_create_response_from_fd(size, fd);  // MHD closes fd
+    if (!r) {
+      ::close(fd);
+      return json_reply(c, MHD_HTTP_INTERNAL_SERVER_ERROR, error_json("cannot send " + name));
+    }
+    MHD_add_response_header(
+        r, MHD_HTTP_HEADER_CONTENT_TYPE,
+        name.ends_with(".csv") ? "text/csv; charset=utf-8" : "application/octet-stream");
+    // The name is [A-Za-z0-9._-] only (checked): safe in the header as it is.
+    const std::string disp = "attachment; filename=\"" + name + "\"";
+    MHD_add_response_header(r, "Content-Disposition", disp.c_str());
+    MHD_add_response_header(r, "X-Content-Type-Options", "nosniff");
+    const MHD_Result q = MHD_queue_response(c, MHD_HTTP_OK, r);
+    MHD_destroy_response(r);
     return q;
   }
 

@@ -24,6 +24,10 @@
 #include "web_listen.hpp"  // parse_listen
 
 namespace glovebridge::bridge {
+class BoardActions;
+}
+
+namespace glovebridge::bridge {
 
 struct WebServerOptions {
   std::string host = "127.0.0.1";  // loopback only unless --listen says otherwise
@@ -46,6 +50,11 @@ struct WebServerOptions {
   int header_timeout_s = 5;   // connect (or last reply) to a whole header, else cut
   int idle_timeout_s = 10;    // nothing moved either way: closed
   int stream_stall_s = 5;     // an event stream that takes nothing: closed
+  // The board's page (web_actions.hpp): the calibration it may run (none:
+  // GET /calibration says unavailable, its actions are 404) and the folder
+  // of recordings it lists and serves (empty: none).
+  std::shared_ptr<BoardActions> board;
+  std::string recordings_dir;
 };
 
 struct WebStats {

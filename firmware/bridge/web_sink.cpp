@@ -1,5 +1,7 @@
 #include "web_sink.hpp"
 
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <stdexcept>
 
@@ -55,7 +57,7 @@ hal::SinkStats WebSink::stats() const {
 }
 
 WebServerOptions web_options(const hal::BoardEntry& e) {
-  e.check_keys({"listen", "assets", "queue", "clients", "connections", "token"});
+  e.check_keys({"listen", "assets", "queue", "clients", "connections", "token", "recordings"});
   WebServerOptions opt;
   if (const auto it = e.options.find("listen"); it != e.options.end()) {
     try {
@@ -69,9 +71,18 @@ WebServerOptions web_options(const hal::BoardEntry& e) {
   opt.max_clients = static_cast<int>(e.get_int("clients", opt.max_clients, 1, 32));
   opt.max_connections = static_cast<int>(e.get_int("connections", opt.max_connections, 8, 4096));
   opt.token = e.get_or("token", "");
+  opt.recordings_dir = e.get_or("recordings", "");
   if (const std::string why = token_problem(opt.token); !opt.token.empty() && !why.empty())
     throw hal::BoardError(e.where() + ": sink web: token: " + why);
   return opt;
+}
+
+std::string default_recordings_dir() {
+  // systemd's StateDirectory= (the service's /var/lib/glovebridge): its first folder.
+  const char* state = std::getenv("STATE_DIRECTORY");
+  if (!state || !*state) return "";
+  const std::string first(state, std::strcspn(state, ":"));
+  return first + "/recordings";
 }
 
 }  // namespace glovebridge::bridge

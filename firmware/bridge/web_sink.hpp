@@ -3,7 +3,7 @@
 // WebServer. publish() formats one frame and hands it over; it never waits for
 // a browser (see web_server.hpp for the hand-off and the per-client drops).
 //
-//   sink web listen=127.0.0.1:8075 assets=DIR queue=256 clients=8 token=SECRET
+//   sink web listen=127.0.0.1:8075 assets=DIR queue=256 clients=8 token=SECRET recordings=DIR
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,5 +32,9 @@ class WebSink final : public hal::PoseSink {
 
 // Options of a board's `sink web` line; keys are checked (FILE:LINE on error).
 WebServerOptions web_options(const hal::BoardEntry& entry);
+
+// The recordings the page serves when no `recordings=` is set: under systemd
+// $STATE_DIRECTORY/recordings (/var/lib/glovebridge/recordings), else none.
+std::string default_recordings_dir();
 
 }  // namespace glovebridge::bridge

@@ -5,7 +5,7 @@
 if(GLOVEBRIDGE_HAVE_WEB)
   find_package(nlohmann_json REQUIRED)
   add_executable(web_tests test_web_server.cpp test_web_limits.cpp test_web_exposure.cpp
-                           test_web_codec.cpp)
+                           test_web_codec.cpp test_web_board.cpp)
   target_link_libraries(web_tests PRIVATE glovebridge_bridge nlohmann_json::nlohmann_json
                         GTest::gtest_main)
   target_include_directories(web_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/bridge)

@@ -10,6 +10,7 @@
 // each drawn hand's bones, with the frame they show.
 import { Hand } from './hand.js';
 import { Plot } from './plot.js';
+import { BoardPanel } from './board.js';
 
 const STATUS = [
   ['glove ok', false], ['calibrating', false], ['glove lost', true], ['clamped', true],
@@ -146,4 +147,5 @@ function connect() {
 
 hand.render();
 connect();
+new BoardPanel(stats);
 requestAnimationFrame(draw);
