@@ -8,10 +8,12 @@
 # glovectl record --bvh file (web/test/bvh.test.mjs); the page's skinned hands
 # show the BVH export's angles and pose, both hands, read back from their
 # bones (web/test/hand.test.mjs); the page on a phone (chromium's mobile
-# emulation, 390 px, touch: web/test/phone.test.mjs).
+# emulation, 390 px, touch: web/test/phone.test.mjs); the board's page runs
+# the button's calibration and serves the recordings, and nothing it does
+# loses the stored calibration (web/test/board.test.mjs).
 # TIME BOUND: 180 s for the browser test, 60 s for the BVH test, 120 s each
-# for the hand and phone tests, enforced with timeout (measured on the 2-core
-# machine, busy: about 50 s, 1 s, 12 s and 10 s).
+# for the hand, phone and board tests, enforced with timeout (measured on the
+# 2-core machine, busy: about 25 s, 1 s, 6 s, 7 s and 17 s; 60 s in all).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
@@ -24,4 +26,5 @@ timeout --kill-after=10 180 node web/test/browser.test.mjs "$build" "$top/$build
 timeout --kill-after=10 60 node web/test/bvh.test.mjs "$build"
 timeout --kill-after=10 120 node web/test/hand.test.mjs "$build" "$top/$build/web-test"
 timeout --kill-after=10 120 node web/test/phone.test.mjs "$build" "$top/$build/web-test"
+timeout --kill-after=10 120 node web/test/board.test.mjs "$build" "$top/$build/web-test"
 echo "40-web: $(( $(date +%s) - t0 )) s"
