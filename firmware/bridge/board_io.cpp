@@ -3,8 +3,8 @@
 #include <iostream>
 
 #ifdef GLOVEBRIDGE_HAVE_INPUTS
+#include "glovebridge/calibration/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/button_led.hpp"
-#include "glovebridge/hal/inputs/calibration_flow.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
 #endif
 
@@ -63,9 +63,9 @@ void BoardIo::begin(const char* who) {
     names[1].clear();
   }
   for (int h = 0; h < hands_; ++h) {
-    hal::inputs::CalibrationOptions o;
+    calibration::CalibrationOptions o;
     o.motions = names[h];
-    flows_[h] = std::make_unique<hal::inputs::CalibrationFlow>(o);
+    flows_[h] = std::make_unique<calibration::CalibrationFlow>(o);
   }
   outcome_.clear();
   std::cerr << "glovebridge: " << who << ": calibration started"
@@ -108,7 +108,7 @@ BoardIo::State BoardIo::state() const {
   st.outcome = outcome_;
   const auto* f = lead();
   if (!f) return st;
-  using Phase = hal::inputs::CalibrationFlow::Phase;
+  using Phase = calibration::CalibrationFlow::Phase;
   st.running = true;
   st.step = f->step();
   st.steps = f->steps();
@@ -128,7 +128,7 @@ BoardIo::Results BoardIo::turn(const Frames& frames, bool source_ok, std::uint64
       if (ev->pressed && !start("button pressed")) next("button pressed", now_us);
     }
   }
-  using Phase = hal::inputs::CalibrationFlow::Phase;
+  using Phase = calibration::CalibrationFlow::Phase;
   for (int h = 0; h < hands_; ++h) {
     auto& flow = flows_[h];
     if (!flow) continue;
