@@ -12,8 +12,10 @@
 # the button's calibration and serves the recordings, and nothing it does
 # loses the stored calibration (web/test/board.test.mjs).
 # TIME BOUND: 180 s for the browser test, 60 s for the BVH test, 120 s each
-# for the hand, phone and board tests, enforced with timeout (measured on the
-# 2-core machine, busy: about 25 s, 1 s, 6 s, 7 s and 17 s; 60 s in all).
+# for the hand and phone tests, 180 s for the board test (a whole calibration
+# with the model's motions is about 35 s of steps), enforced with timeout
+# (measured on the 2-core machine: 91 s for the stage with an ASan build
+# beside it before the board test took the motions; the board test alone 51 s).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
@@ -26,5 +28,5 @@ timeout --kill-after=10 180 node web/test/browser.test.mjs "$build" "$top/$build
 timeout --kill-after=10 60 node web/test/bvh.test.mjs "$build"
 timeout --kill-after=10 120 node web/test/hand.test.mjs "$build" "$top/$build/web-test"
 timeout --kill-after=10 120 node web/test/phone.test.mjs "$build" "$top/$build/web-test"
-timeout --kill-after=10 120 node web/test/board.test.mjs "$build" "$top/$build/web-test"
+timeout --kill-after=10 180 node web/test/board.test.mjs "$build" "$top/$build/web-test"
 echo "40-web: $(( $(date +%s) - t0 )) s"

@@ -4,8 +4,10 @@
 // that holds the stored calibration. Checked:
 //   - actions: POST without the token is 401, from another origin 403, a GET
 //     405; with the token from the page they run;
-//   - a whole calibration from the page's buttons: every step's prompt on the
-//     page is the flow's own (the line the bridge prints for the button too),
+//   - a whole calibration from the page's buttons, as the button's (eq. 4's
+//     five steps, then a capture of each of the model's five motions): every
+//     step's prompt on the page is the flow's own (the line the bridge prints
+//     for the button too),
 //     the result is shown, the model file is rewritten (a valid model: the
 //     bridge restarts on it);
 //   - stopped half-way from the page: the model file is byte for byte as before;
@@ -43,9 +45,11 @@ symlinkSync(path.join(dir, 'secret.txt'), path.join(rec, 'link.csv'));
 const still = path.join(dir, 'still.csv');
 writeFileSync(still, `t,${JOINTS.join(',')},trial,motion\n` + Array.from({ length: 9000 },
   (_, i) => `${(i / 75).toFixed(4)},${JOINTS.map(() => '10').join(',')},1,still`).join('\n') + '\n');
-const board = (source) => {
+// motions: the button's whole calibration (eq. 4, then each of the model's
+// motions); else eq. 4's five steps (`set calibrate_motions=no`).
+const board = (source, motions) => {
   const f = path.join(dir, `${source.split(' ')[0]}.board`);
-  writeFileSync(f, `board pagecal\nsource ${source}\nset calibrate_motions=no\n` +
+  writeFileSync(f, `board pagecal\nsource ${source}\n${motions ? '' : 'set calibrate_motions=no\n'}` +
     `sink web listen=0.0.0.0:${port} recordings=${rec}\n`);
   return f;
 };
@@ -61,7 +65,7 @@ async function bridgeOn(boardFile) {
 }
 
 const browser = await launch();
-let bridge = await bridgeOn(board('sim-synthetic rate_hz=75 noise_deg=0.5 cycle=model period_s=3.0'));
+let bridge = await bridgeOn(board('sim-synthetic rate_hz=75 noise_deg=0.5 cycle=model period_s=3.0', true));
 const base = `http://127.0.0.1:${port}`;
 try {
   check(!!bridge.token, 'the bridge serves the page on 0.0.0.0 with a token');
@@ -106,14 +110,16 @@ try {
     await click('cal-next');
     if (k === s.steps) break;
   }
-  check(steps === 5 && prompts === 5, `each of the ${steps} steps shows the flow's own prompt (${prompts} did)`);
+  // The default model's 5 motions after eq. 4's 5 steps.
+  check(steps === 10 && prompts === steps, `each of the ${steps} steps shows the flow's own prompt (${prompts} did)`);
   const done = await until(page, () => {
     const s = window.glovebridge.calibration;
     return s && !s.running && /stored in/.test(s.outcome) && document.querySelectorAll('#cal-result tr').length === 2;
-  }, 30000);
+  }, 60000);
   const outcome = await page.$eval('#cal-outcome', (e) => e.textContent);
   console.log(`     finished: ${outcome}`);
-  check(done && outcome.includes(model), 'the page shows the result: stored in the model file, its line per finger');
+  check(done && outcome.includes(model) && outcome.includes('5 motions'),
+    'the page shows the result: eq. 4 and the 5 motions stored in the model file, the line per finger');
   check(md5(model) !== before, 'the model file holds the new calibration');
   await page.screenshot({ path: path.join(out, 'board.png'), fullPage: true });
 
