@@ -14,8 +14,8 @@
 # TIME BOUND: 180 s for the browser test, 60 s for the BVH test, 120 s each
 # for the hand and phone tests, 180 s for the board test (a whole calibration
 # with the model's motions is about 35 s of steps), enforced with timeout
-# (measured on the 2-core machine: 91 s for the stage with an ASan build
-# beside it before the board test took the motions; the board test alone 51 s).
+# (measured on the 2-core machine at a load average of 13: 97 s for the
+# stage's tests, the build up to date; the board test alone 51 s).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
