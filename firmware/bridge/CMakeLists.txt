@@ -5,6 +5,7 @@ add_library(glovebridge_bridge STATIC
   factories.cpp
   hand_run.cpp
   model_loader.cpp
+  page_requests.cpp
   pipeline.cpp
   pose_convert.cpp
   service_notifier.cpp

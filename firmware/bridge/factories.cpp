@@ -86,7 +86,8 @@ std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,
     throw hal::BoardError(board.file +
                           ": no sink line: the poses would go nowhere (add one, such as 'sink "
                           "json'; docs/BOARD_FILES.md lists them)");
-  const hal::PartContext context = part_context(board, model, clock);
+  hal::PartContext context = part_context(board, model, clock);
+  context.actions = web.board;
   const auto& types = hal::outputs::sink_types();
   // Each line's part, the view chosen for a json line: the JSON lines, the live
   // view on a terminal, or none (--view none, and --view web, which shows it).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "glovebridge/hal/board.hpp"
+#include "glovebridge/hal/board_actions.hpp"
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/glove_source.hpp"
 #include "glovebridge/hal/pose_sink.hpp"
@@ -39,9 +40,11 @@ enum class View { automatic, json, live, none, web };
 
 // --view web: the board's `json` sink gives way to a web sink (docs/WEB_VIEW.md);
 // `listen` (HOST:PORT) and `assets` override the defaults or a board's `sink web`.
+// `board`: the calibration the board's page may run (main.cpp's BoardIo).
 struct WebViewOptions {
   std::string listen;
   std::string assets;
+  std::shared_ptr<hal::BoardActions> board;
 };
 
 std::vector<std::unique_ptr<hal::PoseSink>> make_sinks(const hal::Board& board,

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "board_io.hpp"
 #include "factories.hpp"
@@ -12,6 +13,7 @@
 #include "glovebridge/hal/clock.hpp"
 #include "hand_run.hpp"
 #include "method_option.hpp"
+#include "page_requests.hpp"
 #include "service_notifier.hpp"
 #include "source_hub.hpp"
 #include "terminal_watch.hpp"
@@ -147,21 +149,38 @@ bool turn_hands(Hands& hands, int timeout_ms) {
   return true;
 }
 
-// The button calibrates every hand at once (board_io.hpp).
-void turn_board_io(Hands& hands, glovebridge::bridge::BoardIo& io, std::uint64_t now_us) {
-  glovebridge::bridge::BoardIo::Frames turn_frames{};
+// The button, and the board's page (page_requests.hpp), calibrate every hand
+// at once (board_io.hpp). `applied`: the last calibration as applied, for the
+// page to show.
+void turn_board_io(Hands& hands, glovebridge::bridge::BoardIo& io,
+                   glovebridge::hal::BoardActions& page,
+                   std::vector<glovebridge::bridge::AppliedCalibration>& applied,
+                   std::uint64_t now_us) {
+  using namespace glovebridge;
+  bridge::BoardIo::Frames turn_frames{};
   bool all_ok = true;
   for (std::size_t i = 0; i < hands.runs.size(); ++i) {
     turn_frames[i] = hands.runs[i]->pipe().turn_frame();
     all_ok = all_ok && hands.runs[i]->pipe().source_ok();
   }
+  bridge::run_page_requests(page, io, now_us);
   const auto cals = io.turn(turn_frames, all_ok, now_us);
-  for (std::size_t i = 0; i < hands.runs.size(); ++i)
-    if (cals[i]) hands.runs[i]->apply_calibration(cals[i]->cal, cals[i]->motions, std::cerr);
+  if (cals[0] || cals[1]) applied.clear();
+  for (std::size_t i = 0; i < hands.runs.size(); ++i) {
+    if (!cals[i]) continue;
+    std::ostringstream said;  // also for the page: stored where, or refused and why
+    hands.runs[i]->apply_calibration(cals[i]->cal, cals[i]->motions, said);
+    std::cerr << said.str();
+    std::string line = said.str();
+    while (!line.empty() && line.back() == '\n') line.pop_back();
+    if (line.starts_with("glovebridge: ")) line.erase(0, 13);
+    applied.push_back({core::hand_name(hands.runs[i]->hand()), cals[i]->cal, line});
+  }
+  page.publish(bridge::calibration_state_json(io.state(), applied), io.calibrating());
 }
 
 // Runs until a signal, --frames, the sources' end or the outputs' end.
-void run(Hands& hands, glovebridge::bridge::BoardIo& io,
+void run(Hands& hands, glovebridge::bridge::BoardIo& io, glovebridge::hal::BoardActions& page,
          const glovebridge::bridge::TerminalWatch& terminal,
          glovebridge::bridge::ServiceNotifier& notifier, const glovebridge::hal::Clock& clock,
          long frames) {
@@ -173,6 +192,7 @@ void run(Hands& hands, glovebridge::bridge::BoardIo& io,
     return true;
   };
   const int timeout_ms = io.has_button() || io.has_led() ? 20 : 100;
+  std::vector<bridge::AppliedCalibration> applied;
   while (!g_stop && !enough()) {
     if (g_reload) {
       g_reload = 0;
@@ -193,7 +213,7 @@ void run(Hands& hands, glovebridge::bridge::BoardIo& io,
       std::cerr << "glovebridge: every output is closed; stopping\n";
       break;
     }
-    turn_board_io(hands, io, clock.now_us());
+    turn_board_io(hands, io, page, applied, clock.now_us());
   }
 }
 
@@ -235,6 +255,9 @@ int main(int argc, char** argv) {
     // the one the views draw.
     Hands hands;
     open_hands(board, o, clock, hands);
+    // The board's page runs the button's calibration too (hal/board_actions.hpp).
+    const auto page = std::make_shared<hal::BoardActions>();
+    o.web.board = page;
     for (auto& s :
          bridge::make_sinks(board, hands.first().running(), view_of(o.view_name), clock, o.web)) {
       std::shared_ptr<hal::PoseSink> shared(std::move(s));
@@ -267,7 +290,7 @@ int main(int argc, char** argv) {
     // loop, so a loop that stops turning is restarted by the watchdog.
     bridge::ServiceNotifier notifier;
     notifier.ready("streaming from " + hands.first().pipe().source().describe());
-    run(hands, io, terminal, notifier, clock, o.frames);
+    run(hands, io, *page, terminal, notifier, clock, o.frames);
     notifier.stopping();
     if (o.stats) print_stats(hands);
   } catch (const std::exception& e) {

@@ -1,4 +1,4 @@
-add_library(glovebridge_hal_common STATIC src/board.cpp src/clock.cpp src/number_text.cpp
+add_library(glovebridge_hal_common STATIC src/board.cpp src/board_actions.cpp src/clock.cpp src/number_text.cpp
                                          src/pose_gestures.cpp src/raw_tty.cpp src/serial_speed.cpp)
 target_include_directories(glovebridge_hal_common PUBLIC include)
 # The hand vocabulary and capacities (headers only) come from the core.

@@ -21,7 +21,8 @@ add_library(glovebridge_hal_outputs STATIC
   src/json_sink.cpp
   src/live_view.cpp
   src/live_view_layout.cpp
-  src/terminal.cpp)
+  src/terminal.cpp
+  src/web_codec.cpp)
 target_include_directories(glovebridge_hal_outputs PUBLIC include)
 target_link_libraries(glovebridge_hal_outputs PUBLIC glovebridge_hal_common PRIVATE PkgConfig::LIBUSBGX)
 
@@ -34,8 +35,8 @@ target_link_libraries(glovebridge_hal_outputs PUBLIC PkgConfig::TINFO)
 # (libmicrohttpd-dev), when present. Cross builds without it have no web view.
 pkg_check_modules(MICROHTTPD QUIET IMPORTED_TARGET libmicrohttpd)
 if(MICROHTTPD_FOUND)
-  target_sources(glovebridge_hal_outputs PRIVATE src/web_access.cpp src/web_codec.cpp
-                 src/web_listen.cpp src/web_server.cpp src/web_sink.cpp src/web_part.cpp)
+  target_sources(glovebridge_hal_outputs PRIVATE src/web_access.cpp src/web_listen.cpp
+                 src/web_recordings.cpp src/web_server.cpp src/web_sink.cpp src/web_part.cpp)
   target_link_libraries(glovebridge_hal_outputs PUBLIC PkgConfig::MICROHTTPD)
   set(GLOVEBRIDGE_HAVE_WEB ON CACHE INTERNAL "the build has the web view")
   # Where the page's assets are found (web_server.cpp, find_web_assets).
@@ -48,6 +49,13 @@ if(MICROHTTPD_FOUND)
   install(FILES ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.module.js
                 ${PROJECT_SOURCE_DIR}/web/node_modules/three/build/three.core.js
           DESTINATION share/glovebridge/web/three OPTIONAL)
+  # The add-ons the hand needs (GLTFLoader and what it imports, OrbitControls),
+  # in the folders web_server.cpp serves them from (three/addons/...).
+  set(three_jsm ${PROJECT_SOURCE_DIR}/web/node_modules/three/examples/jsm)
+  install(FILES ${three_jsm}/loaders/GLTFLoader.js DESTINATION share/glovebridge/web/three/addons/loaders OPTIONAL)
+  install(FILES ${three_jsm}/controls/OrbitControls.js DESTINATION share/glovebridge/web/three/addons/controls OPTIONAL)
+  install(FILES ${three_jsm}/utils/BufferGeometryUtils.js ${three_jsm}/utils/SkeletonUtils.js
+          DESTINATION share/glovebridge/web/three/addons/utils OPTIONAL)
   install(FILES ${PROJECT_SOURCE_DIR}/web/node_modules/three/LICENSE
           DESTINATION share/doc/glovebridge RENAME three.js-LICENSE OPTIONAL)
 else()

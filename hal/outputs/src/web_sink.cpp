@@ -1,5 +1,7 @@
 #include "glovebridge/hal/outputs/web_sink.hpp"
 
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <stdexcept>
 
@@ -70,9 +72,18 @@ WebServerOptions web_options(const hal::BoardEntry& e) {
   opt.max_clients = static_cast<int>(e.get_int("clients", opt.max_clients, 1, 32));
   opt.max_connections = static_cast<int>(e.get_int("connections", opt.max_connections, 8, 4096));
   opt.token = e.get_or("token", "");
+  opt.recordings_dir = e.get_or("recordings", "");
   if (const std::string why = token_problem(opt.token); !opt.token.empty() && !why.empty())
     throw hal::BoardError(e.where() + ": sink web: token: " + why);
   return opt;
+}
+
+std::string default_recordings_dir() {
+  // systemd's StateDirectory= (the service's /var/lib/glovebridge): its first folder.
+  const char* state = std::getenv("STATE_DIRECTORY");
+  if (!state || !*state) return "";
+  const std::string first(state, std::strcspn(state, ":"));
+  return first + "/recordings";
 }
 
 }  // namespace glovebridge::hal::outputs

@@ -16,12 +16,17 @@
 
 namespace glovebridge::hal {
 
+class BoardActions;  // board_actions.hpp
+
 // What a part may need besides its own line.
 struct PartContext {
   const Clock* clock = nullptr;             // parts keep it: it outlives them
   core::HandMask hands = core::kRightHand;  // the board's gloves
   std::vector<std::string> motion_names;    // the running model's motions, in its order
   const Board* board = nullptr;             // the whole board (its name, a source's adc lines)
+  // What a remote control (the web page) may ask of the board's I/O: the
+  // button's calibration (board_actions.hpp); none when nothing serves it.
+  std::shared_ptr<BoardActions> actions;
 };
 
 template <class Part>

@@ -12,8 +12,8 @@ namespace glovebridge::hal::outputs {
 
 // The keys of a `sink web` line (docs/WEB_VIEW.md).
 inline const std::vector<std::string>& web_sink_keys() {
-  static const std::vector<std::string> keys = {"listen",  "assets",      "queue",
-                                                "clients", "connections", "token"};
+  static const std::vector<std::string> keys = {"listen",      "assets", "queue",     "clients",
+                                                "connections", "token",  "recordings"};
   return keys;
 }
 

@@ -17,10 +17,15 @@
 // are counted as its drops.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "glovebridge/hal/outputs/web_listen.hpp"  // parse_listen
+
+namespace glovebridge::hal {
+class BoardActions;  // glovebridge/hal/board_actions.hpp
+}
 
 namespace glovebridge::hal::outputs {
 
@@ -45,6 +50,11 @@ struct WebServerOptions {
   int header_timeout_s = 5;   // connect (or last reply) to a whole header, else cut
   int idle_timeout_s = 10;    // nothing moved either way: closed
   int stream_stall_s = 5;     // an event stream that takes nothing: closed
+  // The board's page (hal/board_actions.hpp): the calibration it may run (none:
+  // GET /calibration says unavailable, its actions are 404) and the folder
+  // of recordings it lists and serves (empty: none).
+  std::shared_ptr<hal::BoardActions> board;
+  std::string recordings_dir;
 };
 
 struct WebStats {
@@ -83,6 +93,15 @@ class WebServer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The files the page is made of: the URL each is served at and its path below
+// the assets folder (a source tree's; an installed one keeps three.js's under
+// three/). All are read at start; one missing stops the web view with its name.
+struct WebAsset {
+  const char* url;
+  const char* file;
+};
+std::span<const WebAsset> web_assets();
 
 // Where the page's assets are: `explicit_dir` if given, else
 // $GLOVEBRIDGE_WEB_DIR, else the installed folder if it exists, else the
