@@ -64,14 +64,24 @@ img_log "first stage (download, unpack): $((t1 - t0)) s"
 # setup-image.sh removes this setting).
 mkdir -p "$work/root/etc/dpkg/dpkg.cfg.d"
 cp "$IMG_HERE/dpkg/excludes" "$work/root/etc/dpkg/dpkg.cfg.d/excludes"
-echo force-unsafe-io >"$work/root/etc/dpkg/dpkg.cfg.d/build-unsafe-io"
+printf 'force-unsafe-io\nforce-confdef\nforce-confold\n' >"$work/root/etc/dpkg/dpkg.cfg.d/build-only"
+
+# The image's own files go in before the second stage, so that the kernel's
+# postinst builds the initramfs once, already with the image's settings
+# (MODULES=list), and raspi-firmware's hook writes the boot partition with the
+# image's config.txt and cmdline.txt. Three of them are conffiles of Debian
+# packages (/etc/initramfs-tools/modules, /etc/default/raspi-firmware): dpkg
+# keeps the image's (force-confold above). The boot partition's own files go
+# in through setup-image.sh (the FAT file system is filled in the guest).
+cp -r "$IMG_HERE/rootfs/." "$work/root/"
+rm -rf "$work/root/boot-firmware"
+mkdir -p "$work/root/usr/share/glovebridge-image"
+cp "$IMG_HERE/../../firmware/model/default/default.gbm" "$work/root/usr/share/glovebridge-image/"
 
 # What the setup script in the guest installs and copies.
-mkdir -p "$work/root/var/cache/glovebridge-image" "$work/root/image-files"
+mkdir -p "$work/root/var/cache/glovebridge-image" "$work/root/image-files/boot-firmware/overlays"
 cp "$deb" "$work/root/var/cache/glovebridge-image/"
-cp -r "$IMG_HERE/rootfs/." "$work/root/image-files/"
-mkdir -p "$work/root/image-files/usr/share/glovebridge-image" "$work/root/image-files/boot-firmware/overlays"
-cp "$IMG_HERE/../../firmware/model/default/default.gbm" "$work/root/image-files/usr/share/glovebridge-image/"
+cp -r "$IMG_HERE/rootfs/boot-firmware/." "$work/root/image-files/boot-firmware/"
 dtc -@ -q -I dts -O dtb -o "$work/root/image-files/boot-firmware/overlays/dwc2.dtbo" "$IMG_HERE/dwc2-overlay.dts"
 cp "$IMG_HERE/setup-image.sh" "$work/root/setup-image.sh"
 

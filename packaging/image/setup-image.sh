@@ -2,14 +2,14 @@
 # Runs in the build guest (arm64, under qemu-system-aarch64), chrooted into the
 # image's root after debootstrap's second stage: installs the project's package
 # with dpkg (so its maintainer scripts run on arm64 as on a board), puts the
-# image's own files in place, enables the units, rebuilds the initramfs, and lets
-# raspi-firmware's hook write the boot partition (kernel, initrd, device trees,
-# config.txt, cmdline.txt).
+# boot partition's own files in place and enables the units. The image's other
+# files were put in before the second stage (build-image.sh), so the kernel's
+# postinst has already built the initramfs and raspi-firmware's hook has
+# written the boot partition (kernel, initrd, device trees, config.txt,
+# cmdline.txt): checked here, not built a second time.
 set -eu
 export DEBIAN_FRONTEND=noninteractive LC_ALL=C.UTF-8 PATH=/usr/sbin:/usr/bin:/sbin:/bin
 cp -r /image-files/boot-firmware/. /boot/firmware/
-rm -rf /image-files/boot-firmware
-cp -a /image-files/. /
 rm -rf /image-files
 dpkg -i /var/cache/glovebridge-image/glovebridge_*_arm64.deb
 rm -rf /var/cache/glovebridge-image
@@ -24,10 +24,11 @@ echo glovebridge >/etc/hostname
 printf '127.0.0.1\tlocalhost\n127.0.1.1\tglovebridge\n::1\tlocalhost ip6-localhost ip6-loopback\n' >/etc/hosts
 # An empty machine-id on a read-only root: systemd makes one in RAM at each boot.
 : >/etc/machine-id
-# The initramfs with /etc/initramfs-tools/modules; its post-update hook runs
-# raspi-firmware's, which copies kernel, initrd and DTBs and writes config.txt.
-update-initramfs -u -k all
-ls /boot/firmware/vmlinuz-* /boot/firmware/initrd.img-* /boot/firmware/config.txt >/dev/null
+# What the kernel's postinst and raspi-firmware's hook left on the boot partition.
+ls /boot/firmware/vmlinuz-* /boot/firmware/initrd.img-* /boot/firmware/config.txt /boot/firmware/cmdline.txt >/dev/null
 grep -q '^dtoverlay=dwc2,dr_mode=peripheral$' /boot/firmware/config.txt
+grep -q 'root=LABEL=gb-root' /boot/firmware/cmdline.txt
+grep -qw ro /boot/firmware/cmdline.txt
+echo "initramfs: $(du -k /boot/firmware/initrd.img-* | cut -f1) KiB"
 apt-get clean
-rm -rf /var/lib/apt/lists/* /debootstrap /etc/dpkg/dpkg.cfg.d/build-unsafe-io
+rm -rf /var/lib/apt/lists/* /debootstrap /etc/dpkg/dpkg.cfg.d/build-only
