@@ -15,8 +15,14 @@ dpkg -i /var/cache/glovebridge-image/glovebridge_*_arm64.deb
 rm -rf /var/cache/glovebridge-image
 systemctl enable glovebridge.service glovebridge-gadget.service glovebridge-image-config.service \
   systemd-networkd.service
+# wpasupplicant enables its D-Bus service (for NetworkManager, not here): it
+# fails without D-Bus. Wi-Fi is wpa_supplicant@wlan0, started by
+# glovebridge-image-config when glovebridge.txt names a network.
+systemctl disable wpa_supplicant.service
 # Timers that write to the read-only root (apt's daily run, the man-db index).
 systemctl mask apt-daily.timer apt-daily-upgrade.timer man-db.timer 2>/dev/null || true
+# The state partition's mount point (systemd cannot make it on a read-only root).
+mkdir -p /var/lib/glovebridge
 # Wi-Fi settings are written at boot under /run (the root is read-only).
 mkdir -p /etc/wpa_supplicant
 ln -sf /run/glovebridge-image/wpa_supplicant-wlan0.conf /etc/wpa_supplicant/wpa_supplicant-wlan0.conf
@@ -31,4 +37,8 @@ grep -q 'root=LABEL=gb-root' /boot/firmware/cmdline.txt
 grep -qw ro /boot/firmware/cmdline.txt
 echo "initramfs: $(du -k /boot/firmware/initrd.img-* | cut -f1) KiB"
 apt-get clean
+# debootstrap's first stage unpacked its packages without dpkg, so without
+# dpkg/excludes: what those would have left out goes now.
+find /usr/share/man /usr/share/info /usr/share/locale -mindepth 1 -maxdepth 1 ! -name locale.alias -exec rm -rf {} +
+find /usr/share/doc -mindepth 2 ! -name copyright ! -path '/usr/share/doc/glovebridge/*' ! -type d -delete
 rm -rf /var/lib/apt/lists/* /debootstrap /etc/dpkg/dpkg.cfg.d/build-only

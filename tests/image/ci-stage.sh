@@ -7,8 +7,7 @@
 # package that 32-package-arm.sh leaves in build/package-arm64, booted with
 # systemd as PID 1 under qemu-system-aarch64 (tests/image/run.sh, two boots).
 # The image is cached outside the clone by its inputs (the package's files,
-# packaging/image/, and the Debian versions of the kernel, systemd and
-# raspi-firmware), in $GB_IMAGE_CACHE (default /var/cache/glovebridge/image/KEY),
+# packaging/image/, and the state of the Debian archive it comes from), in $GB_IMAGE_CACHE (default /var/cache/glovebridge/image/KEY),
 # so a warm run only boots it; the two newest images are kept.
 # Bounds: the image build 3900 s (its build guest 3600 s), each boot 600 s.
 # Measured on the 2-core CI machine, busy: see docs/FLASHING.md ("CI").
@@ -25,14 +24,19 @@ deb=$(ls build/package-arm64/glovebridge_*_arm64.deb 2>/dev/null | head -n1 || t
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 dpkg-deb -x "$deb" "$scratch/deb"
-versions=$(apt-cache show --no-all-versions linux-image-arm64:arm64 systemd:arm64 raspi-firmware 2>/dev/null |
-  grep -E '^(Package|Version):' || true)
+# The Debian archive's state: the hashes of the package lists debootstrap reads
+# (from the signed InRelease it fetches too), so a point release (a new kernel,
+# systemd, raspi-firmware) makes a new image.
+mirror=${GB_IMAGE_MIRROR:-http://deb.debian.org/debian}
+archive=$(timeout 60 wget -q -O - "$mirror/dists/bookworm/InRelease" |
+  grep -E '^ [0-9a-f]{64} +[0-9]+ (main|non-free-firmware)/binary-(arm64|all)/Packages.xz$') ||
+  { echo "55-image: cannot read $mirror/dists/bookworm/InRelease (the image's packages come from there)"; exit 1; }
 key=$({
   (cd "$scratch/deb" && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum)
   dpkg-deb -f "$deb" Package Version Depends
   (cd packaging/image && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum)
   sha256sum firmware/model/default/default.gbm
-  echo "$versions"
+  echo "$archive"
 } | sha256sum | cut -c1-16)
 image=$cache_root/$key
 if [ -s "$image/glovebridge-arm64.img" ] && [ -s "$image/SIZES" ]; then
@@ -41,7 +45,7 @@ else
   echo "--- 55-image: building the image (key $key)"
   mkdir -p "$cache_root"
   rm -rf "$image.tmp"
-  timeout -k 30 3900 packaging/image/build-image.sh --deb "$deb" --out "$image.tmp" --timeout 3600
+  timeout -k 30 3900 packaging/image/build-image.sh --deb "$deb" --out "$image.tmp" --mirror "$mirror" --timeout 3600
   rm -rf "$image" && mv "$image.tmp" "$image"
   # Keep the two newest images.
   ls -1dt "$cache_root"/*/ 2>/dev/null | tail -n +3 | xargs -r rm -rf

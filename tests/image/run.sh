@@ -45,6 +45,22 @@ mmd -i "$fat" ::ci
 mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
   "$repo/tests/vm/guest/poses.awk" ::ci/
 
+# The checks' unit (and a fail-fast emergency mode), written into the test
+# copy's root with debugfs, which edits the file system without mounting it.
+root_start=$(sfdisk -d "$disk" | sed -n 's/^[^ ]*2 : start= *\([0-9]*\),.*/\1/p')
+[ -n "$root_start" ] || die "no second partition in $disk"
+debugfs -w -f - "$disk?offset=$((root_start * 512))" >"$work/debugfs.log" 2>&1 <<EOD || die "debugfs on the root partition failed ($work/debugfs.log)"
+cd /etc/systemd/system
+write $here/guest/imagetest.service imagetest.service
+cd multi-user.target.wants
+symlink imagetest.service /etc/systemd/system/imagetest.service
+cd ..
+mkdir emergency.service.d
+cd emergency.service.d
+write $here/guest/emergency-imagetest.conf imagetest.conf
+EOD
+if grep -qiE 'error|not found|could not|failed' "$work/debugfs.log"; then cat "$work/debugfs.log"; die "debugfs on the root partition"; fi
+
 # The image's own kernel command line (cmdline.txt), with qemu's console for
 # the Pi's; dummy_hcd gives the gadget a UDC (two, as on the x86 tests).
 cmdline=$(sed 's/console=[^ ]*//g' "$image/kernel/cmdline.txt" | tr -s ' ')
@@ -53,14 +69,14 @@ for phase in 1 2; do
   log=$work/boot$phase.log
   t0=$(date +%s)
   img_qemu "$log" "$limit" 1024 "$kernel" "$initrd" \
-    "console=ttyAMA0 $cmdline panic=-1 modules_load=dummy_hcd dummy_hcd.num=2 systemd.run=\"/bin/sh /boot/firmware/ci/checks.sh $phase\" systemd.run_success_action=poweroff systemd.run_failure_action=poweroff" \
+    "console=ttyAMA0 $cmdline panic=-1 modules_load=dummy_hcd dummy_hcd.num=2 imagetest.phase=$phase" \
     "$disk"
   rc=$IMG_QEMU_RC
   grep -E '^(PASS|FAIL|skipped|imagetest|IMAGETEST)' "$log" || true
   echo "image-test: boot $phase: $(($(date +%s) - t0)) s (log: $log)"
   [ "$rc" -eq 124 ] && echo "image-test: boot $phase killed after $limit s"
   line=$(grep -E "^IMAGETEST PHASE $phase: [0-9]+ passed, [0-9]+ failed" "$log" | tail -n1 || true)
-  [ -n "$line" ] || { tail -n 30 "$log"; die "boot $phase: no summary line (hang, panic or no systemd.run)"; }
+  [ -n "$line" ] || { tail -n 30 "$log"; die "boot $phase: no summary line (a hang, a panic, emergency mode, or the checks never started)"; }
   read -r p f < <(echo "$line" | sed -E 's/.*: ([0-9]+) passed, ([0-9]+) failed.*/\1 \2/')
   total_p=$((total_p + p)) total_f=$((total_f + f))
 done

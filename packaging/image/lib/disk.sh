@@ -14,7 +14,10 @@ img_assemble() {
   # The kernel and initramfs as the firmware boots them, for the emulated board.
   rm -rf "$out/kernel" && mkdir -p "$out/kernel"
   mcopy -n -i "$work/boot.img" '::vmlinuz-*' '::initrd.img-*' '::config.txt' '::cmdline.txt' "$out/kernel/"
-  e2fsck -fy "$work/root.img" >/dev/null || [ $? -le 1 ] || img_die "e2fsck of the root failed"
+  # -E discard: the blocks the build freed (debootstrap's downloaded packages,
+  # about 200 MiB) become holes in the file, so bmaptool skips them and xz
+  # does not compress their stale contents.
+  e2fsck -fy -E discard "$work/root.img" >/dev/null || [ $? -le 1 ] || img_die "e2fsck of the root failed"
   resize2fs -M "$work/root.img" >/dev/null 2>&1
   bs=$(dumpe2fs -h "$work/root.img" 2>/dev/null | awk -F: '/^Block size/ {print $2 + 0}')
   blocks=$(dumpe2fs -h "$work/root.img" 2>/dev/null | awk -F: '/^Block count/ {print $2 + 0}')

@@ -1,11 +1,11 @@
 #!/bin/sh
-# The checks made inside the booted image (systemd as PID 1), started by
-# systemd-run-generator from the kernel command line (systemd.run=) and run
-# from the test copy's boot partition. Phase 1 on the first boot, phase 2 on
+# The checks made inside the booted image (systemd as PID 1), run from the
+# test copy's boot partition. Phase 1 on the first boot, phase 2 on
 # the next boot of the same disk. Reports through tests/vm/guest/lib.sh.
-# Usage (kernel command line): systemd.run="/bin/sh /boot/firmware/ci/checks.sh PHASE"
+# Started by imagetest.service (beside this file) once multi-user.target is
+# reached; the phase is imagetest.phase=N on the kernel command line.
 exec >/dev/ttyAMA0 2>&1
-phase=$1
+phase=$(sed -n 's/.*imagetest\.phase=\([0-9]*\).*/\1/p' /proc/cmdline)
 CI=/boot/firmware/ci
 export VMT_RESULTS=/run/imagetest-results
 : >"$VMT_RESULTS"
@@ -14,11 +14,23 @@ export VMT_RESULTS=/run/imagetest-results
 STATE=/var/lib/glovebridge
 echo "imagetest: phase $phase, kernel $(uname -r), up $(cut -d' ' -f1 /proc/uptime) s"
 
+# The emulated board is slow and its speed varies with the host's load, so the
+# waits here are bounded by the guest's clock (lib.sh's wait_for counts polls,
+# and a poll of systemctl takes a good part of a second under TCG).
+uptime_s() { cut -d. -f1 /proc/uptime; }
+wait_for() {
+  local end=$(($(uptime_s) + $1))
+  shift
+  until "$@"; do
+    [ "$(uptime_s)" -lt "$end" ] || return 1
+    sleep 0.5
+  done
+}
 unit_active() { [ "$(systemctl is-active "$1")" = active ]; }
 check "image: PID 1 is systemd" [ "$(readlink /proc/1/exe)" = /usr/lib/systemd/systemd ]
 for u in glovebridge-image-config.service glovebridge-gadget.service glovebridge.service; do
   if wait_for 180 unit_active $u; then pass "image: $u active"; else
-    fail "image: $u active: $(systemctl is-active $u); $(journalctl -b -u $u -o cat --no-pager | tail -n 5 | tr '\n' '|')"
+    fail "image: $u active: $(systemctl is-active $u); $(journalctl -b -u $u -o cat --no-pager | tail -n 12 | tr '\n' '|')"
   fi
 done
 check "image: root file system read-only" sh -c 'findmnt -no OPTIONS / | grep -Eq "^ro(,|$)"'
