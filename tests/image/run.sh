@@ -45,7 +45,8 @@ mmd -i "$fat" ::ci
 mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
   "$repo/tests/vm/guest/poses.awk" ::ci/
 
-# The checks' unit (and a fail-fast emergency mode), written into the test
+# The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
+# the journal (guest/*.conf say why), written into the test
 # copy's root with debugfs, which edits the file system without mounting it.
 root_start=$(sfdisk -d "$disk" | sed -n 's/^[^ ]*2 : start= *\([0-9]*\),.*/\1/p')
 [ -n "$root_start" ] || die "no second partition in $disk"
@@ -58,6 +59,8 @@ cd ..
 mkdir emergency.service.d
 cd emergency.service.d
 write $here/guest/emergency-imagetest.conf imagetest.conf
+cd /etc/systemd/system/glovebridge.service.d
+write $here/guest/glovebridge-imagetest.conf zz-imagetest.conf
 EOD
 if grep -qiE 'error|not found|could not|failed' "$work/debugfs.log"; then cat "$work/debugfs.log"; die "debugfs on the root partition"; fi
 

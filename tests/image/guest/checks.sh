@@ -19,10 +19,10 @@ echo "imagetest: phase $phase, kernel $(uname -r), up $(cut -d' ' -f1 /proc/upti
 # and a poll of systemctl takes a good part of a second under TCG).
 uptime_s() { cut -d. -f1 /proc/uptime; }
 wait_for() {
-  local end=$(($(uptime_s) + $1))
+  wait_end=$(($(uptime_s) + $1))
   shift
   until "$@"; do
-    [ "$(uptime_s)" -lt "$end" ] || return 1
+    [ "$(uptime_s)" -lt "$wait_end" ] || return 1
     sleep 0.5
   done
 }
