@@ -13,7 +13,7 @@
 # machine, load 3 to 12 (docs/FLASHING.md, "Figures"): a cold build MEASURED_BUILD,
 # the two boots MEASURED_BOOTS; warm, only the boots.
 set -euo pipefail
-[ -n "${GB_IMAGE_STAGE_BOUNDED:-}" ] || GB_IMAGE_STAGE_BOUNDED=1 exec timeout -k 30 3000 bash "$0" "$@"
+[ -n "${GB_IMAGE_STAGE_BOUNDED:-}" ] || GB_IMAGE_STAGE_BOUNDED=1 exec timeout -k 30 3200 bash "$0" "$@"
 top=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$top"
 stage_start=$(date +%s)
@@ -47,7 +47,7 @@ else
   echo "--- 55-image: building the image (key $key)"
   mkdir -p "$cache_root"
   rm -rf "$image.tmp"
-  timeout -k 30 2100 packaging/image/build-image.sh --deb "$deb" --out "$image.tmp" --mirror "$mirror" --timeout 1500
+  timeout -k 30 2700 packaging/image/build-image.sh --deb "$deb" --out "$image.tmp" --mirror "$mirror" --timeout 2100
   rm -rf "$image" && mv "$image.tmp" "$image"
   # Keep the two newest images.
   ls -1dt "$cache_root"/*/ 2>/dev/null | tail -n +3 | xargs -r rm -rf
@@ -55,5 +55,5 @@ fi
 cat "$image/SIZES"
 t1=$(date +%s)
 echo "--- 55-image: image ready after $((t1 - stage_start)) s"
-timeout -k 30 1100 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 500
+timeout -k 30 950 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 450
 echo "--- 55-image: boots $(($(date +%s) - t1)) s, $(($(date +%s) - stage_start)) s in all"
