@@ -3,7 +3,7 @@
 # from the arm64 package that 32-package-arm.sh leaves in build/package-arm64,
 # then boots it twice with systemd as PID 1 under qemu-system-aarch64 and
 # checks it from inside (tests/image/run.sh). The image is cached outside the
-# clone by its inputs (the package's files, packaging/image/, and the state of
+# clone by its inputs (the package's files, packaging/image/ but its README, and the state of
 # the Debian archive it comes from), in $GB_IMAGE_CACHE (default
 # /var/cache/glovebridge/image/KEY), so a warm run only boots it; the two newest
 # images are kept.
@@ -36,7 +36,7 @@ archive=$(timeout 60 wget -q -O - "$mirror/dists/bookworm/InRelease" |
 key=$({
   (cd "$scratch/deb" && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum)
   dpkg-deb -f "$deb" Package Version Depends
-  (cd packaging/image && find . -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum)
+  (cd packaging/image && find . -type f ! -name "*.md" -print0 | LC_ALL=C sort -z | xargs -0 sha256sum)
   sha256sum firmware/model/default/default.gbm
   echo "$archive"
 } | sha256sum | cut -c1-16)
