@@ -14,10 +14,12 @@ img_assemble() {
   # The kernel and initramfs as the firmware boots them, for the emulated board.
   rm -rf "$out/kernel" && mkdir -p "$out/kernel"
   mcopy -n -i "$work/boot.img" '::vmlinuz-*' '::initrd.img-*' '::config.txt' '::cmdline.txt' "$out/kernel/"
+  e2fsck -fy "$work/root.img" >/dev/null 2>&1 || [ $? -le 1 ] || img_die "e2fsck of the root failed"
   # -E discard: the blocks the build freed (debootstrap's downloaded packages,
   # about 200 MiB) become holes in the file, so bmaptool skips them and xz
-  # does not compress their stale contents.
-  e2fsck -fy -E discard "$work/root.img" >/dev/null || [ $? -le 1 ] || img_die "e2fsck of the root failed"
+  # does not compress their stale contents. A second run, since e2fsck
+  # discards only on a file system with nothing left to repair.
+  e2fsck -fy -E discard "$work/root.img" >/dev/null 2>&1 || img_die "e2fsck -E discard of the root failed"
   resize2fs -M "$work/root.img" >/dev/null 2>&1
   bs=$(dumpe2fs -h "$work/root.img" 2>/dev/null | awk -F: '/^Block size/ {print $2 + 0}')
   blocks=$(dumpe2fs -h "$work/root.img" 2>/dev/null | awk -F: '/^Block count/ {print $2 + 0}')
@@ -44,7 +46,7 @@ EOS
   nice -n 10 xz -T2 -6 -k -f "$img"
   {
     echo "image: $(basename "$img") $((total)) MiB (boot $IMG_BOOT_MIB, root $root_mib, state $IMG_STATE_MIB)"
-    echo "data: $(($(du -k "$img" | cut -f1) / 1024)) MiB written (bmap: $(sed -n 's/.*<MappedBlocksCount> *\([0-9]*\).*/\1/p' "$img.bmap") blocks of 4 KiB)"
+    echo "data: $(($(du -k "$img" | cut -f1) / 1024)) MiB written (bmap: $(sed -n 's/^ *<MappedBlocksCount> *\([0-9]*\).*/\1/p' "$img.bmap") blocks of 4 KiB)"
     echo "compressed: $(basename "$img").xz $(($(stat -c %s "$img.xz") / 1048576)) MiB"
   } >"$out/SIZES"
 }
