@@ -10,10 +10,9 @@
 # TIME BOUND: the image build 2700 s (its build guest 2100 s), each boot 450 s,
 # the stage 3200 s in all (it runs itself under timeout), so that CI's cold run
 # stays under 75 min with the other stages' 20 min. Measured on the shared
-# 2-core machine (docs/FLASHING.md, "Figures"): a cold build 1302 s (load 1 to
-# 5) and 1615 s (load 7 to 12), before the discard fix that took its assembly
-# from 430 s to 176 s; the two boots 204 s (load 2 to 8), 52 s (idle); the
-# warm stage 52 s (idle).
+# 2-core machine (docs/FLASHING.md, "Figures"): cold 1056 s (load 2 to 6; the
+# build 861 s, the two boots 195 s), warm 52 s (idle). The same build took
+# 1615 s at load 7 to 12 before its assembly's discard fix.
 set -euo pipefail
 [ -n "${GB_IMAGE_STAGE_BOUNDED:-}" ] || GB_IMAGE_STAGE_BOUNDED=1 exec timeout -k 30 3200 bash "$0" "$@"
 top=$(cd "$(dirname "$0")/../.." && pwd)
