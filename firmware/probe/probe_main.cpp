@@ -10,7 +10,6 @@
 // 4 device error (chip, line), 5 calibration failed.
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -19,15 +18,13 @@
 #include "glovebridge/hal/clock.hpp"
 #include "glovebridge/hal/inputs/capture.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
+#include "glovebridge/hal/stop_signal.hpp"
 
 namespace hal = glovebridge::hal;
 namespace in = glovebridge::hal::inputs;
 using json = nlohmann::ordered_json;
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
 
 void emit(const json& j) { std::cout << j.dump() << "\n" << std::flush; }
 
@@ -50,8 +47,7 @@ const hal::BoardEntry& gpio_entry(const hal::Board& b, const std::string& role) 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>& stop = *hal::stop_on_signals();
   CLI::App app{"glovebridge-probe: try a board's glove source, button and LED"};
   app.require_subcommand(1);
   std::string board_file, source_text;
@@ -143,7 +139,7 @@ int main(int argc, char** argv) {
     if (c_capture->parsed()) {
       auto src = hal::inputs::require_input_source(board);
       cap.frames = !stats_only;
-      return in::capture_frames(*src, cap, std::cout, &g_stop);
+      return in::capture_frames(*src, cap, std::cout, &stop);
     }
     if (c_button->parsed()) {
       auto button = hal::inputs::make_gpio_button(gpio_entry(board, "button"));
@@ -152,7 +148,7 @@ int main(int argc, char** argv) {
       const std::uint64_t deadline =
           clock.now_us() + static_cast<std::uint64_t>(timeout_ms) * 1000u;
       int seen = 0;
-      while (seen < presses && !g_stop) {
+      while (seen < presses && !stop) {
         const std::uint64_t now = clock.now_us();
         if (now >= deadline) {
           emit({{"event", "end"}, {"reason", "timeout"}, {"presses", seen}});
@@ -164,7 +160,7 @@ int main(int argc, char** argv) {
         emit({{"event", ev->pressed ? "press" : "release"}, {"t_us", ev->t_us}});
         if (ev->pressed) ++seen;
       }
-      emit({{"event", "end"}, {"reason", g_stop ? "stopped" : "presses"}, {"presses", seen}});
+      emit({{"event", "end"}, {"reason", stop ? "stopped" : "presses"}, {"presses", seen}});
       return 0;
     }
     if (c_led->parsed()) {
@@ -184,7 +180,7 @@ int main(int argc, char** argv) {
       emit({{"event", "pattern"}, {"led", led->describe()}, {"pattern", led_pattern}});
       const hal::MonotonicClock clock;
       const std::uint64_t end = clock.now_us() + static_cast<std::uint64_t>(led_ms) * 1000u;
-      while (clock.now_us() < end && !g_stop) {
+      while (clock.now_us() < end && !stop) {
         drv.update(clock.now_us());
         ::usleep(10000);
       }
@@ -206,7 +202,7 @@ int main(int argc, char** argv) {
             [](const std::string& s) {
               emit({{"event", "prompt"}, {"text", s}});
             },
-            &g_stop);
+            &stop);
         glovebridge::calibration::save_calibration(r, cal_out);
         emit({{"event", "calibrated"},
               {"out", cal_out},

@@ -6,15 +6,14 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "glovebridge/calibration/calibration_flow.hpp"
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
+#include "glovebridge/hal/stop_signal.hpp"
 #include "glovebridge/model/eq4_fit.hpp"
 #include "inputs_commands.hpp"
-#include "stop_signal.hpp"
 
 namespace glovebridge::glovectl {
 
@@ -41,7 +40,7 @@ void add_calibrate_live_command(CLI::App& app) {
   cmd->add_option("--capture-ms", args->capture_ms, "average frames for this long")
       ->capture_default_str();
   cmd->callback([args] {
-    const std::atomic<bool>* stop = stop_on_signals();
+    const std::atomic<bool>* stop = hal::stop_on_signals();
     try {
       const hal::Board board = hal::load_board(args->board);
       auto src = hal::inputs::require_input_source(board);

@@ -3,14 +3,13 @@
 // counters. Exit 0 when done, 2 if no frame came for --idle-ms, 3 if a finite
 // source ended first, 1 for a bad board file.
 #include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "glovebridge/hal/board.hpp"
 #include "glovebridge/hal/inputs/capture.hpp"
 #include "glovebridge/hal/inputs/source_factory.hpp"
+#include "glovebridge/hal/stop_signal.hpp"
 #include "inputs_commands.hpp"
-#include "stop_signal.hpp"
 
 namespace glovebridge::glovectl {
 
@@ -35,7 +34,7 @@ void add_capture_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--stats-only", args->stats_only, "print only the start, lost and end lines");
   cmd->callback([args] {
-    const std::atomic<bool>* stop = stop_on_signals();
+    const std::atomic<bool>* stop = hal::stop_on_signals();
     try {
       const hal::Board board = hal::load_board(args->board);
       auto src = hal::inputs::require_input_source(board);

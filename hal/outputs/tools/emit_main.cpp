@@ -9,9 +9,9 @@
 // stderr as one JSON line. SIGINT/SIGTERM stop it cleanly (the sink is destroyed,
 // a managed gadget removed). Exit codes: 0 ok, 1 sink refused, 2 usage.
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <thread>
 
@@ -19,15 +19,11 @@
 #include "glovebridge/hal/outputs/finger_curl.hpp"
 #include "glovebridge/hal/outputs/output_factory.hpp"
 #include "glovebridge/hal/pose_gestures.hpp"
+#include "glovebridge/hal/stop_signal.hpp"
 
 namespace {
 
 using glovebridge::hal::Pose;
-
-// SIGINT/SIGTERM end the run normally, so the sink's destructor runs (the
-// hid-gadget sink removes its gadget there).
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 // Each joint moves on its own slow sine between about -10 and 100 degrees; three
 // motions share the mix. Pose n is the same on every run.
@@ -103,14 +99,15 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr, "glovebridge-emit: %s\n", sink->describe().c_str());
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  // SIGINT/SIGTERM end the run normally, so the sink's destructor runs (the
+  // hid-gadget sink removes its gadget there).
+  const std::atomic<bool>& stop = *glovebridge::hal::stop_on_signals();
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const auto period = std::chrono::duration<double>(1.0 / rate);
-  for (std::uint32_t n = 0; !g_stop && (count == 0 || n < static_cast<std::uint32_t>(count)); ++n) {
+  for (std::uint32_t n = 0; !stop && (count == 0 || n < static_cast<std::uint32_t>(count)); ++n) {
     const auto due = start + std::chrono::duration_cast<clock::duration>(period * n);
-    while (clock::now() < due && !g_stop) {
+    while (clock::now() < due && !stop) {
       sink->poll();
       std::this_thread::sleep_for(std::chrono::microseconds(500));
     }
@@ -121,7 +118,7 @@ int main(int argc, char** argv) {
     sink->publish(p);
   }
   const auto end = clock::now() + std::chrono::milliseconds(linger_ms);
-  while (clock::now() < end && !g_stop) {
+  while (clock::now() < end && !stop) {
     sink->poll();
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }

@@ -3,18 +3,13 @@
 // board's sysfs= at --root.
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <thread>
 
 #include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/stop_signal.hpp"
 #include "glovebridge/sim/iio_tree.hpp"
 #include "glovebridge/sim/usb_reports.hpp"
-
-namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"a simulated IIO ADC with five flex sensors"};
@@ -29,15 +24,14 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", duration, "stop after this long (0 = until a signal)")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>* stop = glovebridge::hal::stop_on_signals();
   try {
     glovebridge::sim::FakeIioDevice dev(root, index, name, 8);
     std::cout << "{\"event\":\"ready\",\"dir\":\"" << dev.dir() << "\"}" << std::endl;
     const glovebridge::hal::MonotonicClock clock;
     const std::uint64_t start = clock.now_us();
     const int full = (1 << bits) - 1;
-    while (!g_stop) {
+    while (!*stop) {
       const double t = static_cast<double>(clock.now_us() - start) / 1e6;
       if (duration > 0 && t >= duration) break;
       // A divider that reads lower when bent, over 20-80 % of the ADC range.

@@ -3,20 +3,15 @@
 // {"event":"ready","path":...} once the link exists, so a script can wait for it.
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <random>
 #include <thread>
 
 #include "glovebridge/hal/cli_range.hpp"
 #include "glovebridge/hal/clock.hpp"
+#include "glovebridge/hal/stop_signal.hpp"
 #include "glovebridge/sim/serial_glove_pty.hpp"
 #include "glovebridge/sim/usb_reports.hpp"
-
-namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"a simulated 5DT serial glove on a pseudo-terminal"};
@@ -42,8 +37,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--left", left, "a left-hand glove");
   CLI11_PARSE(app, argc, argv);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>* stop = glovebridge::hal::stop_on_signals();
   try {
     glovebridge::sim::SerialGloveOptions o;
     o.model = glovebridge::sim::parse_serial_model(model);
@@ -60,7 +54,7 @@ int main(int argc, char** argv) {
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> u(0, 1);
     std::uint64_t sent = 0;
-    while (!g_stop) {
+    while (!*stop) {
       const std::uint64_t now = clock.now_us();
       const double t = static_cast<double>(now - start) / 1e6;
       if (duration > 0 && t >= duration) break;

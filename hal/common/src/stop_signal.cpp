@@ -1,8 +1,8 @@
-#include "stop_signal.hpp"
+#include "glovebridge/hal/stop_signal.hpp"
 
 #include <csignal>
 
-namespace glovebridge::glovectl {
+namespace glovebridge::hal {
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -16,4 +16,4 @@ const std::atomic<bool>* stop_on_signals() {
   return &g_stop;
 }
 
-}  // namespace glovebridge::glovectl
+}  // namespace glovebridge::hal
