@@ -2,6 +2,7 @@
 // glovectl subcommands: each cmd_<name>.cpp adds one to the app.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -33,6 +34,21 @@ std::function<void()> exit_code_callback(std::string command, Run run) {
     }
     if (rc != kExitOk) throw CLI::RuntimeError(rc);
   };
+}
+
+// Parses and runs the chosen subcommand: CLI11's usage errors and codes as CLI11
+// prints them, any other exception as "glovectl: error: ..." and kExitBadInput.
+// One place for glovectl's main and the tests' partial glovectls.
+inline int run_glovectl(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "glovectl: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
 }
 
 }  // namespace glovebridge::glovectl

@@ -1,7 +1,6 @@
 // glovectl: the glovebridge host tool. One CLI11 program; each subcommand
 // lives in its own cmd_<name>.cpp.
 #include <CLI/CLI.hpp>
-#include <iostream>
 
 #include "commands.hpp"
 #include "inputs_commands.hpp"  // capture, calibrate-live (hal/inputs)
@@ -33,13 +32,5 @@ int main(int argc, char** argv) {
   g::add_view_command(app);
   g::add_record_command(app);
 #endif
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "glovectl: error: " << e.what() << "\n";
-    return g::kExitBadInput;
-  }
-  return g::kExitOk;
+  return g::run_glovectl(app, argc, argv);
 }

@@ -40,6 +40,7 @@ add_executable(glovectl_outputs glovectl_outputs_main.cpp
   ${PROJECT_SOURCE_DIR}/host_tools/glovectl/cmd_can.cpp
   ${PROJECT_SOURCE_DIR}/host_tools/glovectl/pose_print.cpp)
 target_link_libraries(glovectl_outputs PRIVATE glovebridge_hal_outputs CLI11::CLI11 PkgConfig::HIDAPI_HIDRAW)
+target_include_directories(glovectl_outputs PRIVATE ${PROJECT_SOURCE_DIR}/host_tools/glovectl)
 add_test(NAME outputs.cli_roundtrip
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_roundtrip.sh $<TARGET_FILE:glovebridge-emit>
                  $<TARGET_FILE:glovectl_outputs> $<TARGET_FILE:glovebridge-gadget>
