@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 
 namespace glovebridge::hal {
 namespace {
@@ -116,30 +117,18 @@ char* fixed_by_integers(char* out, double v) {
   return p;
 }
 
+// fixed_by_integers<D> for the run-time decimals count (D = 0..9, kPow10's
+// range; nullptr for another). A chain of compile-time cases, which the
+// compiler inlines, not a table of function pointers: the indirect call cost
+// the whole frame 300 instructions (benchmarks/callgrind_frame.sh: 19,874 a
+// frame with the chain, 20,195 with the table, the budget 20,000).
+template <int D = 0>
 char* fixed_by_integers(char* out, double v, int decimals) {
-  switch (decimals) {
-    case 0:
-      return fixed_by_integers<0>(out, v);
-    case 1:
-      return fixed_by_integers<1>(out, v);
-    case 2:
-      return fixed_by_integers<2>(out, v);
-    case 3:
-      return fixed_by_integers<3>(out, v);
-    case 4:
-      return fixed_by_integers<4>(out, v);
-    case 5:
-      return fixed_by_integers<5>(out, v);
-    case 6:
-      return fixed_by_integers<6>(out, v);
-    case 7:
-      return fixed_by_integers<7>(out, v);
-    case 8:
-      return fixed_by_integers<8>(out, v);
-    case 9:
-      return fixed_by_integers<9>(out, v);
-    default:
-      return nullptr;
+  if constexpr (D < static_cast<int>(std::size(kPow10))) {
+    if (decimals == D) return fixed_by_integers<D>(out, v);
+    return fixed_by_integers<D + 1>(out, v, decimals);
+  } else {
+    return nullptr;
   }
 }
 
