@@ -155,15 +155,20 @@ INSTANTIATE_TEST_SUITE_P(
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, ModelFileBad,
-    ::testing::Values(BadCase{"glovebridge-model 2", "glovebridge-model 9", "not supported"},
-                      BadCase{"method mixed", "method magic", "mixed, baseline or natural"},
-                      BadCase{"calibration index ", "calibration pinky ", "not a finger"},
-                      BadCase{"dip ring ", "dip ring x", "not a number"},
-                      BadCase{"clamp off", "clamp maybe", "on or off"},
-                      BadCase{"motion m1 4", "motion m0 4", "given twice"},
-                      BadCase{"cubic thumb 0", "cubic thumb 7", "SLOT"},
-                      BadCase{"end\nmotion", "motion", "inside motion"},
-                      BadCase{"name curved", "wibble curved", "unknown keyword"}),
+    ::testing::Values(
+        BadCase{"glovebridge-model 2", "glovebridge-model 9", "not supported"},
+        BadCase{"method mixed", "method magic", "mixed, baseline or natural"},
+        BadCase{"calibration index ", "calibration pinky ", "not a finger"},
+        BadCase{"dip ring ", "dip ring x", "not a number"},
+        BadCase{"clamp off", "clamp maybe", "clamp must be on or off"},
+        BadCase{"clamp off", "clamp", "expected 'clamp on|off'"},
+        BadCase{"distance polyline", "distance ring", "distance must be polyline or points"},
+        BadCase{"distance polyline", "distance points 2", "expected 'distance polyline|points'"},
+        BadCase{"method mixed", "method", "expected 'method mixed|baseline|natural'"},
+        BadCase{"motion m1 4", "motion m0 4", "given twice"},
+        BadCase{"cubic thumb 0", "cubic thumb 7", "SLOT"},
+        BadCase{"end\nmotion", "motion", "inside motion"},
+        BadCase{"name curved", "wibble curved", "unknown keyword"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       return "case" + std::to_string(info.index);
     });

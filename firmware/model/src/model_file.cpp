@@ -36,6 +36,29 @@ std::string num(double v) {
   return buf;
 }
 
+// The words of the settings that take one of a few (method, distance, clamp):
+// one table each, which the parser reads and format_model writes, so the two
+// cannot come to disagree. The first word is what an unknown value is written as.
+template <typename E>
+struct Word {
+  E value;
+  const char* text;
+};
+template <typename E>
+using Words = std::initializer_list<Word<E>>;
+const Words<Method> kMethodWords = {
+    {Method::mixed, "mixed"}, {Method::baseline, "baseline"}, {Method::natural, "natural"}};
+const Words<MixDistance> kDistanceWords = {{MixDistance::polyline, "polyline"},
+                                           {MixDistance::points, "points"}};
+const Words<bool> kClampWords = {{true, "on"}, {false, "off"}};
+
+template <typename E>
+const char* word_of(const Words<E>& words, E v) {
+  for (const auto& w : words)
+    if (w.value == v) return w.text;
+  return words.begin()->text;
+}
+
 int joint_index(const std::string& name) {
   for (int j = 0; j < kJoints; ++j)
     if (name == kJointNames[j]) return j;
@@ -138,8 +161,23 @@ class Parser {
     if (!v) fail("'" + tok + "' is not a number");
     return *v;
   }
-  void expect_count(const Tokens& t, std::size_t n, const char* form) const {
-    if (t.size() != n) fail(std::string("expected '") + form + "'");
+  void expect_count(const Tokens& t, std::size_t n, const std::string& form) const {
+    if (t.size() != n) fail("expected '" + form + "'");
+  }
+  // "KEYWORD WORD" with WORD one of words: its value, or a failure that lists them.
+  template <typename E>
+  E one_of(const Tokens& t, const Words<E>& words) const {
+    std::string form = t[0] + " ", listed = t[0] + " must be ";
+    std::size_t k = 0;
+    for (const auto& w : words) {
+      form += (k ? "|" : "") + std::string(w.text);
+      listed += (k == 0 ? "" : k + 1 == words.size() ? " or " : ", ") + std::string(w.text);
+      ++k;
+    }
+    expect_count(t, 2, form);
+    for (const auto& w : words)
+      if (t[1] == w.text) return w.value;
+    fail(listed);
   }
   int finger(const std::string& tok) const {
     int f = finger_index(tok);
@@ -248,17 +286,7 @@ void Parser::on_name(const Tokens& t) {
   spec_.name = t[1];
 }
 
-void Parser::on_method(const Tokens& t) {
-  expect_count(t, 2, "method mixed|baseline|natural");
-  if (t[1] == "mixed")
-    spec_.method = Method::mixed;
-  else if (t[1] == "baseline")
-    spec_.method = Method::baseline;
-  else if (t[1] == "natural")
-    spec_.method = Method::natural;
-  else
-    fail("method must be mixed, baseline or natural");
-}
+void Parser::on_method(const Tokens& t) { spec_.method = one_of(t, kMethodWords); }
 
 void Parser::on_range(const Tokens& t) {
   expect_count(t, 4, "range JOINT MIN MAX");
@@ -334,21 +362,9 @@ void Parser::on_smooth(const Tokens& t) {
   have_smooth_ = true;
 }
 
-void Parser::on_distance(const Tokens& t) {
-  expect_count(t, 2, "distance polyline|points");
-  if (t[1] == "polyline")
-    spec_.distance = MixDistance::polyline;
-  else if (t[1] == "points")
-    spec_.distance = MixDistance::points;
-  else
-    fail("distance must be polyline or points");
-}
+void Parser::on_distance(const Tokens& t) { spec_.distance = one_of(t, kDistanceWords); }
 
-void Parser::on_clamp(const Tokens& t) {
-  expect_count(t, 2, "clamp on|off");
-  if (t[1] != "on" && t[1] != "off") fail("clamp must be on or off");
-  spec_.clamp_cubics = t[1] == "on";
-}
+void Parser::on_clamp(const Tokens& t) { spec_.clamp_cubics = one_of(t, kClampWords); }
 
 void Parser::on_calibration(const Tokens& t) {
   expect_count(t, 4, "calibration FINGER GAIN OFFSET");
@@ -590,13 +606,9 @@ std::string format_model(const ModelSpec& spec) {
   o << "# glovebridge model file, format described in docs/MODEL_FORMAT.md\n";
   o << kMagic << " " << kModelFormatVersion << "\n";
   o << "name " << spec.name << "\n";
-  o << "method "
-    << (spec.method == Method::baseline  ? "baseline"
-        : spec.method == Method::natural ? "natural"
-                                         : "mixed")
-    << "\n";
-  o << "distance " << (spec.distance == MixDistance::points ? "points" : "polyline") << "\n";
-  o << "clamp " << (spec.clamp_cubics ? "on" : "off") << "\n";
+  o << "method " << word_of(kMethodWords, spec.method) << "\n";
+  o << "distance " << word_of(kDistanceWords, spec.distance) << "\n";
+  o << "clamp " << word_of(kClampWords, spec.clamp_cubics) << "\n";
   if (!spec.provenance.empty()) {
     std::istringstream p(spec.provenance);
     std::string l;
