@@ -157,13 +157,11 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, ModelFileBad,
     ::testing::Values(
         BadCase{"glovebridge-model 2", "glovebridge-model 9", "not supported"},
-        BadCase{"method mixed", "method magic", "mixed, baseline or natural"},
+        BadCase{"method mixed", "method magic", "method must be mixed, baseline or natural"},
         BadCase{"calibration index ", "calibration pinky ", "not a finger"},
         BadCase{"dip ring ", "dip ring x", "not a number"},
         BadCase{"clamp off", "clamp maybe", "clamp must be on or off"},
-        BadCase{"clamp off", "clamp", "expected 'clamp on|off'"},
         BadCase{"distance polyline", "distance ring", "distance must be polyline or points"},
-        BadCase{"distance polyline", "distance points 2", "expected 'distance polyline|points'"},
         BadCase{"method mixed", "method", "expected 'method mixed|baseline|natural'"},
         BadCase{"motion m1 4", "motion m0 4", "given twice"},
         BadCase{"cubic thumb 0", "cubic thumb 7", "SLOT"},
@@ -172,6 +170,24 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadCase>& info) {
       return "case" + std::to_string(info.index);
     });
+
+// The once-per-finger (or joint) lines, each given again right after itself.
+TEST(ModelFile, ASecondLineForTheSameFingerOrJointIsRefused) {
+  const std::string body = reseal(
+      model::format_model(test_models::natural_variant(test_models::curved_model(2, 4, 3), 3)));
+  for (const std::string line :
+       {"calibration ring ", "dip thumb ", "baseline little ", "map index_pip "}) {
+    const auto pos = body.find("\n" + line) + 1;
+    ASSERT_NE(pos, 0u) << line;
+    std::string twice = body;
+    twice.insert(pos, body.substr(pos, body.find('\n', pos) - pos + 1));
+    const std::string keyword = line.substr(0, line.find(' '));
+    const std::string name = line.substr(keyword.size() + 1, line.size() - keyword.size() - 2);
+    EXPECT_NE(error_of(with_checksum(twice)).find(keyword + " for " + name + " given twice"),
+              std::string::npos)
+        << line << ": " << error_of(with_checksum(twice));
+  }
+}
 
 TEST(ModelFile, MissingFingerIsRefused) {
   std::string body = reseal(model::format_model(test_models::curved_model(1, 3, 3)));

@@ -179,6 +179,20 @@ class Parser {
       if (t[1] == w.text) return w.value;
     fail(listed);
   }
+  // The finger of a "KEYWORD FINGER ..." line of n tokens, which each finger
+  // may have once: `have` is marked, and a second line for it refused.
+  int finger_once(const Tokens& t, std::size_t n, const char* form,
+                  std::array<bool, kFingers>& have) const {
+    expect_count(t, n, form);
+    const int f = finger(t[1]);
+    once(have[f], t);
+    return f;
+  }
+  // Marks what a "KEYWORD NAME ..." line sets as given, refusing it the second time.
+  void once(bool& have, const Tokens& t) const {
+    if (have) fail(t[0] + " for " + t[1] + " given twice");
+    have = true;
+  }
   int finger(const std::string& tok) const {
     int f = finger_index(tok);
     if (f < 0) fail("'" + tok + "' is not a finger (thumb index middle ring little)");
@@ -290,12 +304,11 @@ void Parser::on_method(const Tokens& t) { spec_.method = one_of(t, kMethodWords)
 
 void Parser::on_range(const Tokens& t) {
   expect_count(t, 4, "range JOINT MIN MAX");
-  int j = joint(t[1]);
-  if (have_range_[j]) fail("range for " + t[1] + " given twice");
+  const int j = joint(t[1]);
+  once(have_range_[j], t);
   spec_.angle_min[j] = number(t[2]);
   spec_.angle_max[j] = number(t[3]);
   if (!(spec_.angle_min[j] < spec_.angle_max[j])) fail("MIN must be below MAX");
-  have_range_[j] = true;
 }
 
 void Parser::on_mix(const Tokens& t) {
@@ -336,12 +349,9 @@ void Parser::on_gesture(const Tokens& t) {
     spec_.gestures.trigger = number(t[4]);
     have_og_ = true;
   } else {
-    expect_count(t, 4, "gesture FINGER OPEN_BELOW CLOSED_ABOVE");
-    const int f = finger(t[1]);
-    if (have_gesture_[f]) fail("gesture for " + t[1] + " given twice");
+    const int f = finger_once(t, 4, "gesture FINGER OPEN_BELOW CLOSED_ABOVE", have_gesture_);
     spec_.gestures.open_below[f] = number(t[2]);
     spec_.gestures.closed_above[f] = number(t[3]);
-    have_gesture_[f] = true;
   }
 }
 
@@ -367,33 +377,24 @@ void Parser::on_distance(const Tokens& t) { spec_.distance = one_of(t, kDistance
 void Parser::on_clamp(const Tokens& t) { spec_.clamp_cubics = one_of(t, kClampWords); }
 
 void Parser::on_calibration(const Tokens& t) {
-  expect_count(t, 4, "calibration FINGER GAIN OFFSET");
-  int f = finger(t[1]);
-  if (have_cal_[f]) fail("calibration for " + t[1] + " given twice");
+  const int f = finger_once(t, 4, "calibration FINGER GAIN OFFSET", have_cal_);
   spec_.calibration.gain[f] = number(t[2]);
   spec_.calibration.offset[f] = number(t[3]);
   if (spec_.calibration.gain[f] == 0) fail("calibration gain must not be 0");
-  have_cal_[f] = true;
 }
 
 void Parser::on_dip(const Tokens& t) {
-  expect_count(t, 4, "dip FINGER RATIO OFFSET");
-  int f = finger(t[1]);
-  if (have_dip_[f]) fail("dip for " + t[1] + " given twice");
+  const int f = finger_once(t, 4, "dip FINGER RATIO OFFSET", have_dip_);
   spec_.dip.ratio[f] = number(t[2]);
   spec_.dip.offset[f] = number(t[3]);
-  have_dip_[f] = true;
 }
 
 void Parser::on_baseline(const Tokens& t) {
-  expect_count(t, 6, "baseline FINGER A B C D");
-  int f = finger(t[1]);
-  if (have_base_[f]) fail("baseline for " + t[1] + " given twice");
+  const int f = finger_once(t, 6, "baseline FINGER A B C D", have_base_);
   spec_.baseline.a[f] = number(t[2]);
   spec_.baseline.b[f] = number(t[3]);
   spec_.baseline.c[f] = number(t[4]);
   spec_.baseline.d[f] = number(t[5]);
-  have_base_[f] = true;
 }
 
 void Parser::on_motion(const Tokens& t) {
@@ -417,13 +418,12 @@ void Parser::on_map(const Tokens& t) {
   if (t.size() != 3 + 2 * kFingers)
     expect_count(t, 3 + kFingers,
                  "map JOINT BIAS W_THUMB W_INDEX W_MIDDLE W_RING W_LITTLE [Q_THUMB .. Q_LITTLE]");
-  int j = joint(t[1]);
-  if (have_map_[j]) fail("map for " + t[1] + " given twice");
+  const int j = joint(t[1]);
+  once(have_map_[j], t);
   motion_->map.bias[j] = number(t[2]);
   for (int f = 0; f < kFingers; ++f) motion_->map.w[j][f] = number(t[3 + f]);
   if (t.size() == 3 + 2 * kFingers)
     for (int f = 0; f < kFingers; ++f) motion_->map.w2[j][f] = number(t[3 + kFingers + f]);
-  have_map_[j] = true;
 }
 
 void Parser::on_point(const Tokens& t) {
