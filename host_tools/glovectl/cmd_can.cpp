@@ -40,9 +40,8 @@ struct CanArgs {
   std::uint32_t base = hal::outputs::can::kDefaultBaseId;
   std::optional<std::uint32_t> left_base;  // default: base + 0x10, as the sink's
   std::string hand = "right";
-  bool extended = false, json = false;
-  long count = 0;
-  int timeout_ms = 5000;
+  bool extended = false;
+  PrintOptions print;
 };
 
 struct Run {
@@ -57,9 +56,9 @@ struct Run {
     if (!err.empty()) std::cerr << "glovectl can: " << where << ": " << err << " (skipped)\n";
     if (!p) return false;
     const auto pp = printable(*p);
-    std::cout << (a.json ? to_json_line(pp) : to_text_line(pp)) << "\n";
+    std::cout << a.print.line(pp) << "\n";
     std::cout.flush();
-    return a.count > 0 && dec.stats().poses >= static_cast<std::uint64_t>(a.count);
+    return a.print.enough(dec.stats().poses);
   }
   void summary() const {
     const auto& s = dec.stats();
@@ -118,7 +117,7 @@ int run_live(Run& r) {
   int rc = 0;
   for (;;) {
     pollfd p{s, POLLIN, 0};
-    if (::poll(&p, 1, a.timeout_ms) <= 0) {
+    if (::poll(&p, 1, a.print.timeout_ms) <= 0) {
       if (r.dec.stats().poses == 0) rc = kExitTimeout;
       break;
     }
@@ -153,11 +152,7 @@ void add_can_command(CLI::App& app) {
   cmd->add_option("--hand", args->hand, "whose frames to decode (a two-glove bus: one run each)")
       ->check(CLI::IsMember({"right", "left"}));
   cmd->add_flag("--extended", args->extended, "29-bit identifiers");
-  cmd->add_flag("--json", args->json, "one JSON object per line");
-  cmd->add_option("--count", args->count, "stop after this many poses")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--timeout-ms", args->timeout_ms, "live: give up after this long without a frame")
-      ->check(CLI::PositiveNumber);
+  add_print_options(cmd, args->print, "live: give up after this long without a frame");
   cmd->callback([args] {
     hal::outputs::can::Layout layout;
     layout.base_id = args->base;

@@ -47,9 +47,8 @@ struct HidArgs {
   std::uint16_t pid = hid::kDefaultProductId;
   std::string device, file, socket, descriptor_file;
   std::string hand;  // "right" / "left": that hand's interface of a two-glove gadget
-  bool json = false, curl = false, no_descriptor_check = false;
-  long count = 0;  // 0: until interrupted / end of file
-  int timeout_ms = 5000;
+  bool curl = false, no_descriptor_check = false;
+  PrintOptions print;
 };
 
 // Prints one report; returns false for a malformed one (reported on stderr).
@@ -69,10 +68,10 @@ struct Printer {
     if (const auto* p = std::get_if<hid::DecodedPose>(&d)) {
       ++poses;
       const auto pp = printable(*p);
-      std::cout << (a.json ? to_json_line(pp) : to_text_line(pp)) << "\n";
+      std::cout << a.print.line(pp) << "\n";
     } else if (a.curl) {
       const auto& c = std::get<hid::DecodedCurl>(d);
-      if (a.json) {
+      if (a.print.json) {
         std::cout << "{\"source\":\"hid\",\"hand\":\"" << core::hand_name(c.hand)
                   << "\",\"joystick_curl\":[" << c.curl[0] << ',' << c.curl[1] << ',' << c.curl[2]
                   << ',' << c.curl[3] << ',' << c.curl[4] << "],\"buttons\":" << c.buttons
@@ -87,7 +86,7 @@ struct Printer {
     std::cout.flush();
     return true;
   }
-  bool done() const { return a.count > 0 && poses >= static_cast<std::uint64_t>(a.count); }
+  bool done() const { return a.print.enough(poses); }
 };
 
 int check_descriptor(std::span<const std::uint8_t> got, const std::string& where, bool warn_only) {
@@ -174,7 +173,7 @@ int run_socket(const HidArgs& a) {
   std::uint8_t buf[256];
   while (!pr.done()) {
     pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, a.timeout_ms) <= 0) break;
+    if (::poll(&p, 1, a.print.timeout_ms) <= 0) break;
     const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
     if (n <= 0) break;
     pr.take(std::span<const std::uint8_t>(buf, static_cast<std::size_t>(n)), a.socket);
@@ -237,7 +236,7 @@ int run_device(const HidArgs& a) {
   std::uint8_t buf[hid::kMaxReportSize + 8];
   int rc = 0;
   while (!pr.done()) {
-    const int n = hid_read_timeout(dev, buf, sizeof buf, a.timeout_ms);
+    const int n = hid_read_timeout(dev, buf, sizeof buf, a.print.timeout_ms);
     if (n < 0) {
       std::cerr << "glovectl hid: " << path << ": read failed (device unplugged?)\n";
       rc = kExitNoDevice;
@@ -288,12 +287,8 @@ void add_hid_command(CLI::App& app) {
   cmd->add_option("--hand", args->hand,
                   "a two-glove gadget: read this hand's interface (default: the first found)")
       ->check(CLI::IsMember({"right", "left"}));
-  cmd->add_flag("--json", args->json, "one JSON object per line");
   cmd->add_flag("--curl", args->curl, "also print the joystick (curl) reports");
-  cmd->add_option("--count", args->count, "stop after this many poses")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--timeout-ms", args->timeout_ms, "give up after this long without a report")
-      ->check(CLI::PositiveNumber);
+  add_print_options(cmd, args->print, "give up after this long without a report");
   cmd->add_flag("--no-descriptor-check", args->no_descriptor_check,
                 "warn only when the device's descriptor differs");
   cmd->callback([args] {

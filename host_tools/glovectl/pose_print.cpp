@@ -1,5 +1,6 @@
 #include "pose_print.hpp"
 
+#include <CLI/CLI.hpp>
 #include <utility>
 
 #include "glovebridge/core/hand.hpp"
@@ -94,6 +95,12 @@ std::string to_text_line(const PrintablePose& p) {
     }
   }
   return s;
+}
+
+void add_print_options(CLI::App* cmd, PrintOptions& o, const std::string& timeout_help) {
+  cmd->add_flag("--json", o.json, "one JSON object per line");
+  cmd->add_option("--count", o.count, "stop after this many poses")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--timeout-ms", o.timeout_ms, timeout_help)->check(CLI::PositiveNumber);
 }
 
 }  // namespace glovebridge::glovectl

@@ -11,6 +11,10 @@
 #include "glovebridge/hal/outputs/can_codec.hpp"
 #include "glovebridge/hal/outputs/hid_report.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace glovebridge::glovectl {
 
 using hal::kFingers;
@@ -35,5 +39,22 @@ std::string to_json_line(const PrintablePose& p);
 std::string to_text_line(const PrintablePose& p);
 // "ok,calibrating" from the status bits (empty for 0).
 std::string status_names(std::uint8_t status);
+
+// What every decoder's options say about its output: the line form, and when
+// it stops (--count poses, or --timeout-ms without input).
+struct PrintOptions {
+  bool json = false;
+  long count = 0;  // 0: until interrupted / end of input
+  int timeout_ms = 5000;
+
+  std::string line(const PrintablePose& p) const {
+    return json ? to_json_line(p) : to_text_line(p);
+  }
+  bool enough(std::uint64_t poses) const {
+    return count > 0 && poses >= static_cast<std::uint64_t>(count);
+  }
+};
+// --json, --count and --timeout-ms (whose help is timeout_help) into o.
+void add_print_options(CLI::App* cmd, PrintOptions& o, const std::string& timeout_help);
 
 }  // namespace glovebridge::glovectl
