@@ -84,6 +84,8 @@ TEST(UsbProductId, AllTwelveKnownIds) {
   EXPECT_EQ(describe(decode_product_id(0x0010)), "right hand, 5 sensors, wired");
   EXPECT_EQ(describe(decode_product_id(0x0017)), "left hand, 5 sensors, wireless port B");
   EXPECT_EQ(decode_product_id(0x0004).link, UsbLink5dt::unknown);
+  EXPECT_EQ(describe(decode_product_id(0x0004)), "right hand, 14 sensors, unknown link");
+  EXPECT_EQ(describe(decode_product_id(0x0003)), "left hand, 14 sensors, wireless port A");
 }
 
 }  // namespace glovebridge::hal::inputs

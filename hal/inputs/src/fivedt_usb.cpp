@@ -2,47 +2,39 @@
 
 namespace glovebridge::hal::inputs {
 
+namespace {
+
+// The link field of the product id (bits 1-2) and each link's name; a field
+// not listed (2) is UsbLink5dt::unknown. VRPN tests the port A mask first,
+// which also matches port B (0x06 & 0x02); we compare the field as a whole.
+struct LinkRow {
+  unsigned field;
+  UsbLink5dt link;
+  const char* name;
+};
+constexpr LinkRow kLinks[] = {{0, UsbLink5dt::wired, "wired"},
+                              {1, UsbLink5dt::wireless_port_a, "wireless port A"},
+                              {3, UsbLink5dt::wireless_port_b, "wireless port B"}};
+
+}  // namespace
+
 UsbGloveId decode_product_id(std::uint16_t pid) {
   UsbGloveId id;
   id.left_hand = (pid & 0x0001) != 0;
   id.sensors = (pid & 0x0010) != 0 ? 5 : 14;
-  // Bits 1-2 name the link. VRPN tests the port A mask first, which also matches
-  // port B (0x06 & 0x02); we compare the two-bit field as a whole instead.
-  switch ((pid >> 1) & 0x3) {
-    case 0:
-      id.link = UsbLink5dt::wired;
-      break;
-    case 1:
-      id.link = UsbLink5dt::wireless_port_a;
-      break;
-    case 3:
-      id.link = UsbLink5dt::wireless_port_b;
-      break;
-    default:
-      id.link = UsbLink5dt::unknown;
-      break;
-  }
+  id.link = UsbLink5dt::unknown;
+  for (const auto& row : kLinks)
+    if (row.field == ((pid >> 1) & 0x3u)) id.link = row.link;
   return id;
 }
 
 std::string describe(const UsbGloveId& id) {
   std::string s = id.left_hand ? "left hand, " : "right hand, ";
   s += std::to_string(id.sensors) + " sensors, ";
-  switch (id.link) {
-    case UsbLink5dt::wired:
-      s += "wired";
-      break;
-    case UsbLink5dt::wireless_port_a:
-      s += "wireless port A";
-      break;
-    case UsbLink5dt::wireless_port_b:
-      s += "wireless port B";
-      break;
-    case UsbLink5dt::unknown:
-      s += "unknown link";
-      break;
-  }
-  return s;
+  const char* link = "unknown link";
+  for (const auto& row : kLinks)
+    if (row.link == id.link) link = row.name;
+  return s + link;
 }
 
 ReportStatus decode_usb_report(std::span<const std::uint8_t> report, RawFrame& out) {
