@@ -153,6 +153,22 @@ TEST(CanCodec, MalformedFramesAreSkippedAndCounted) {
   EXPECT_EQ(dec.stats().foreign, 1u);
 }
 
+// More than 8 motions is refused in both layouts, naming the count's byte.
+TEST(CanCodec, AMotionCountAboveEightIsMalformedInEitherLayout) {
+  for (const bool fd : {false, true}) {
+    can::Layout l;
+    l.fd = fd;
+    can::Decoder dec(l);
+    auto fs = can::encode_pose(testing::make_pose(7, 3), l);
+    CanFrame& last = fs.frames[fs.count - 1];  // the status frame, or the FD pose
+    last.data[fd ? 33 : 3] = 9;
+    std::string err;
+    for (int i = 0; i < fs.count; ++i) EXPECT_FALSE(dec.feed(fs.frames[i], &err).has_value());
+    EXPECT_EQ(err, fd ? "byte 33: motion count above 8" : "byte 3: motion count above 8");
+    EXPECT_EQ(dec.stats().malformed, 1u);
+  }
+}
+
 TEST(CanCodec, EachHandHasItsOwnBase) {
   can::Layout l;  // right 0x300, left 0x310
   can::Decoder right(l), left(l, core::Hand::left);

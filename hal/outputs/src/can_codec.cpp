@@ -170,6 +170,15 @@ std::optional<DecodedPose> Decoder::feed(const CanFrame& f, std::string* error) 
     }
     return -1;
   };
+  // Sequence (2 bytes), status and motion count from `at` on, in this order in
+  // both pose layouts (FD at 30, the status frame at 0); false for more than 8
+  // motions.
+  auto status_fields = [&](std::size_t at, DecodedPose& p) {
+    p.seq = wire::get_le16(d, at);
+    p.status = d[at + 2];
+    p.motion_count = d[at + 3];
+    return p.motion_count <= kMaxMotionsOut;
+  };
 
   if (off == kFdPoseOffset) {
     if (f.len != kFdPoseLength) {
@@ -185,10 +194,7 @@ std::optional<DecodedPose> Decoder::feed(const CanFrame& f, std::string* error) 
         return bad(2 * static_cast<std::size_t>(j), "angle out of range");
       p.angle_deg[static_cast<std::size_t>(j)] = wire::from_centideg(cd);
     }
-    p.seq = wire::get_le16(d, 30);
-    p.status = d[32];
-    p.motion_count = d[33];
-    if (p.motion_count > kMaxMotionsOut) return bad(33, "motion count above 8");
+    if (!status_fields(30, p)) return bad(33, "motion count above 8");
     if (const int at = ratio_ok(34, 13); at >= 0)
       return bad(static_cast<std::size_t>(at), "ratio/curl above 200");
     for (int m = 0; m < kMaxMotionsOut; ++m)
@@ -230,10 +236,7 @@ std::optional<DecodedPose> Decoder::feed(const CanFrame& f, std::string* error) 
   // The status frame closes a pose.
   DecodedPose p;
   p.hand = hand_;
-  p.seq = wire::get_le16(d, 0);
-  p.status = d[2];
-  p.motion_count = d[3];
-  if (p.motion_count > kMaxMotionsOut) return bad(3, "motion count above 8");
+  if (!status_fields(0, p)) return bad(3, "motion count above 8");
   if (const int at = ratio_ok(4, 4); at >= 0)
     return bad(static_cast<std::size_t>(at), "ratio above 200");
   const int seq8 = p.seq & 0xff;
