@@ -111,26 +111,27 @@ def row(label, j):
             f"{num(g['pip'])} | {num(g['dip'])} | {num(g['thumb'])} | "
             f"{num(j.get('dominant_motion_accuracy'), True)} |")
 head = "| method | 15 joints | 14 (no thumb_cmc) | MCP | PIP | DIP | thumb | dominant |\n|---|---|---|---|---|---|---|---|"
+# The runs without noise beyond the methods: (label, name after "user-" or
+# "personal-"); the tuned session is run for the new user only (the jobs above).
+extra_rows = [("`default --tune`", "default-tuned"),
+              ("`default --tune --tune-by dominant`", "default-tuned-dominant"),
+              ("`default --continuous`", "default-continuous"),
+              ("`default --tune --tune-by dominant --continuous`", "default-tuned-dominant-continuous"),
+              ("`default`, motions without variants", "default-column")]
+def table(scheme, title, methods, noise):
+    print(f"\n#### {title}, noise {noise} deg\n")
+    print(head)
+    for m in methods:
+        print(row(f"`{m}`", load(f"{scheme}-{m}-noise{noise}")))
+    if noise == 0:
+        for label, name in extra_rows:
+            if scheme == "user" or name != "default-tuned-dominant-continuous":
+                print(row(label, load(f"{scheme}-{name}")))
 for noise in (0, 2):
-    print(f"\n#### New user (leave-one-subject-out, calibration trial 1, scored on trials 2-4), noise {noise} deg\n")
-    print(head)
-    for m in ("baseline", "linear", "paper", "default"):
-        print(row(f"`{m}`", load(f"user-{m}-noise{noise}")))
-    if noise == 0:
-        print(row("`default --tune`", load("user-default-tuned")))
-        print(row("`default --tune --tune-by dominant`", load("user-default-tuned-dominant")))
-        print(row("`default --continuous`", load("user-default-continuous")))
-        print(row("`default --tune --tune-by dominant --continuous`", load("user-default-tuned-dominant-continuous")))
-        print(row("`default`, motions without variants", load("user-default-column")))
-    print(f"\n#### Personal model (leave-one-trial-out within each subject), noise {noise} deg\n")
-    print(head)
-    for m in ("linear", "paper", "default"):
-        print(row(f"`{m}`", load(f"personal-{m}-noise{noise}")))
-    if noise == 0:
-        print(row("`default --tune`", load("personal-default-tuned")))
-        print(row("`default --tune --tune-by dominant`", load("personal-default-tuned-dominant")))
-        print(row("`default --continuous`", load("personal-default-continuous")))
-        print(row("`default`, motions without variants", load("personal-default-column")))
+    table("user", "New user (leave-one-subject-out, calibration trial 1, scored on trials 2-4)",
+          ("baseline", "linear", "paper", "default"), noise)
+    table("personal", "Personal model (leave-one-trial-out within each subject)",
+          ("linear", "paper", "default"), noise)
 print("\n#### Without the user calibration (leave-one-subject-out, every trial scored), noise 0\n")
 print(head)
 print(row("`linear`", load("user-linear-nocal")))
