@@ -81,35 +81,38 @@ std::array<double, kMaxMotions> mix_ratios(const std::array<double, kMaxMotions>
   return r;
 }
 
-Angles blend_coefficients(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
-                          const Sensors& s) {
+// Each finger's two fitted joints from slot_angle(finger, slot), then eq. 3 for
+// the third: the frame both blends below share.
+template <typename SlotAngle>
+Angles per_slot(const model::ModelSpec& spec, SlotAngle slot_angle) {
   Angles a{};
   for (int f = 0; f < model::kFingers; ++f)
-    for (int j = 0; j < model::kCubicSlots; ++j) {
-      std::array<double, 4> mixed{};  // eq. 8
-      for (std::size_t p = 0; p < spec.motions.size(); ++p)
-        for (int k = 0; k < 4; ++k) mixed[k] += r[p] * spec.motions[p].cubic[f][j].c[k];
-      a[f * 3 + j] = cubic(mixed, s[f]);
-    }
+    for (int j = 0; j < model::kCubicSlots; ++j) a[f * 3 + j] = slot_angle(f, j);
   couple_distal(spec, a);
   return a;
 }
 
+Angles blend_coefficients(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
+                          const Sensors& s) {
+  return per_slot(spec, [&](int f, int j) {
+    std::array<double, 4> mixed{};  // eq. 8
+    for (std::size_t p = 0; p < spec.motions.size(); ++p)
+      for (int k = 0; k < 4; ++k) mixed[k] += r[p] * spec.motions[p].cubic[f][j].c[k];
+    return cubic(mixed, s[f]);
+  });
+}
+
 Angles blend_angles(const model::ModelSpec& spec, const std::array<double, kMaxMotions>& r,
                     const Sensors& s) {
-  Angles a{};
-  for (int f = 0; f < model::kFingers; ++f)
-    for (int j = 0; j < model::kCubicSlots; ++j) {
-      double sum = 0;
-      for (std::size_t p = 0; p < spec.motions.size(); ++p) {
-        const model::Cubic& c = spec.motions[p].cubic[f][j];
-        const double x = spec.clamp_cubics ? std::clamp(s[f], c.s_min, c.s_max) : s[f];
-        sum += r[p] * cubic(c.c, x);
-      }
-      a[f * 3 + j] = sum;
+  return per_slot(spec, [&](int f, int j) {
+    double sum = 0;
+    for (std::size_t p = 0; p < spec.motions.size(); ++p) {
+      const model::Cubic& c = spec.motions[p].cubic[f][j];
+      const double x = spec.clamp_cubics ? std::clamp(s[f], c.s_min, c.s_max) : s[f];
+      sum += r[p] * cubic(c.c, x);
     }
-  couple_distal(spec, a);
-  return a;
+    return sum;
+  });
 }
 
 Angles baseline(const model::ModelSpec& spec, const Sensors& s) {
