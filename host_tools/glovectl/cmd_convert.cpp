@@ -37,15 +37,14 @@ int run_convert(const ConvertArgs& a) {
 }  // namespace
 
 void add_convert_command(CLI::App& app) {
-  auto a = std::make_shared<ConvertArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "convert",
-      "write one joint CSV or hand BVH recording as joint CSV (as fit and eval read it)");
+  const auto [cmd, a] = add_command<ConvertArgs>(
+      app, "convert",
+      "write one joint CSV or hand BVH recording as joint CSV (as fit and eval read it)",
+      run_convert);
   cmd->add_option("data", a->data, "joint CSV or BVH file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "joint CSV to write (atomically)")->required();
   cmd->add_option("--motion", a->motion,
                   "the motion column's label where the input has none (default: recorded)");
-  cmd->callback(exit_code_callback("glovectl convert", [a] { return run_convert(*a); }));
 }
 
 }  // namespace glovebridge::glovectl

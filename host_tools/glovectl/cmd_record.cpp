@@ -24,7 +24,8 @@ namespace glovebridge::glovectl {
 namespace {
 
 struct RecordArgs {
-  std::string from = "json", file = "-", out, bvh, model, motion = "recorded", reader;
+  PoseSourceArgs source;
+  std::string out, bvh, model, motion = "recorded";
   std::string hand = "right";  // a two-glove stream: the hand recorded (one CSV is one hand)
   double rate = 75.0;
   long frames = 0;
@@ -33,7 +34,7 @@ struct RecordArgs {
 int run_record(const RecordArgs& a) {
   const model::ModelSpec spec =
       a.model.empty() ? model::default_model() : model::read_model_file(a.model);
-  const auto stream = open_pose_stream(pose_stream_options(a.from, a.file, false, a.reader), spec);
+  const auto stream = open_pose_stream(pose_stream_options(a.source, false), spec);
   std::vector<RecordedFrame> frames;
   std::uint64_t t0 = 0;
   const core::Hand hand = a.hand == "left" ? core::Hand::left : core::Hand::right;
@@ -77,16 +78,11 @@ int run_record(const RecordArgs& a) {
 }  // namespace
 
 void add_record_command(CLI::App& app) {
-  auto a = std::make_shared<RecordArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "record", "Record poses into the joint CSV format (and BVH) from a recording or JSON lines");
-  cmd->add_option("--from", a->from,
-                  "json (glovebridge's or glovectl hid/can --json) | play (a joint CSV through the "
-                  "estimator) | hid / can (glovectl hid / can --json with the --reader options)")
-      ->check(CLI::IsMember({"json", "play", "hid", "can"}));
-  cmd->add_option("file", a->file, "input; '-' = stdin (json)");
-  cmd->add_option("--reader", a->reader,
-                  "--from hid|can: the reader's options as one string, e.g. \"--iface can0\"");
+  const auto [cmd, a] = add_command<RecordArgs>(
+      app, "record",
+      "Record poses into the joint CSV format (and BVH) from a recording or JSON lines",
+      run_record);
+  add_pose_source_options(cmd, a->source);
   cmd->add_option("--out", a->out, "joint CSV to write")->required();
   cmd->add_option("--bvh", a->bvh, "also write BVH motion here");
   cmd->add_option("--motion", a->motion, "the motion column's label (default: recorded)");
@@ -100,7 +96,6 @@ void add_record_command(CLI::App& app) {
   cmd->add_option("--frames", a->frames, "stop after this many poses")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--model", a->model, "model file (for --from play)")->check(CLI::ExistingFile);
-  cmd->callback(exit_code_callback("glovectl record", [a] { return run_record(*a); }));
 }
 
 }  // namespace glovebridge::glovectl

@@ -26,7 +26,8 @@ namespace glovebridge::glovectl {
 namespace {
 
 struct ViewArgs {
-  std::string from = "json", file = "-", listen = "127.0.0.1:8075", assets, model, reader;
+  PoseSourceArgs source;
+  std::string listen = "127.0.0.1:8075", assets, model;
   bool fast = false, hold = false;
 };
 
@@ -39,8 +40,9 @@ int run_view(const ViewArgs& a) {
   std::vector<std::string> names;
   for (const auto& m : spec.motions) names.push_back(m.name);
   // The server is up before the first pose so a browser can be waiting for it.
-  hal::outputs::WebSink sink(opt, names, "glovectl view " + (a.file == "-" ? "stdin" : a.file));
-  const PoseStreamOptions so = pose_stream_options(a.from, a.file, !a.fast, a.reader);
+  hal::outputs::WebSink sink(opt, names,
+                             "glovectl view " + (a.source.file == "-" ? "stdin" : a.source.file));
+  const PoseStreamOptions so = pose_stream_options(a.source, !a.fast);
   const auto stream = open_pose_stream(so, spec);
   std::uint64_t n = 0;
   while (const auto p = stream->next()) {
@@ -70,20 +72,11 @@ int run_view(const ViewArgs& a) {
 }  // namespace
 
 void add_view_command(CLI::App& app) {
-  auto a = std::make_shared<ViewArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "view",
-      "Show poses as a 3-D hand in the browser (the web view) from a recording or JSON lines");
-  cmd->add_option("--from", a->from,
-                  "json: JSON lines (glovebridge's, or glovectl hid/can --json); "
-                  "play: a joint CSV through the simulated glove and the estimator; "
-                  "hid / can: glovectl hid / can --json with the --reader options")
-      ->check(CLI::IsMember({"json", "play", "hid", "can"}));
-  cmd->add_option("file", a->file, "the file to read; '-' = stdin (json)");
-  cmd->add_option("--reader", a->reader,
-                  "--from hid|can: the reader's options, as one string (e.g. \"--device "
-                  "/dev/hidraw3\", \"--iface can0\", \"--file reports.bin\"; see glovectl hid "
-                  "--help and glovectl can --help)");
+  const auto [cmd, a] = add_command<ViewArgs>(
+      app, "view",
+      "Show poses as a 3-D hand in the browser (the web view) from a recording or JSON lines",
+      run_view);
+  add_pose_source_options(cmd, a->source);
   cmd->add_option("--listen", a->listen,
                   "HOST:PORT (default 127.0.0.1:8075, this machine only; 0.0.0.0:PORT opens it "
                   "to the network)");
@@ -92,7 +85,6 @@ void add_view_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_flag("--fast", a->fast, "do not pace a file by its time stamps");
   cmd->add_flag("--hold", a->hold, "keep serving the last pose after the end (until Ctrl-C)");
-  cmd->callback(exit_code_callback("glovectl view", [a] { return run_view(*a); }));
 }
 
 }  // namespace glovebridge::glovectl

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -34,6 +35,19 @@ std::function<void()> exit_code_callback(std::string command, Run run) {
     }
     if (rc != kExitOk) throw CLI::RuntimeError(rc);
   };
+}
+
+// Subcommand `name` whose options fill one Args and whose run(const Args&)
+// returns an exit code, wired through exit_code_callback with the name said
+// once ("glovectl NAME: ..." in its usage errors). Returns the subcommand, for
+// its options, and the Args they fill.
+template <typename Args, typename Run>
+std::pair<CLI::App*, std::shared_ptr<Args>> add_command(CLI::App& app, const std::string& name,
+                                                        const std::string& about, Run run) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(name, about);
+  cmd->callback(exit_code_callback("glovectl " + name, [args, run] { return run(*args); }));
+  return {cmd, args};
 }
 
 // Parses and runs the chosen subcommand: CLI11's usage errors and codes as CLI11

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -235,15 +236,28 @@ hal::Pose parse_pose_line(const std::string& line, const std::vector<std::string
   return p;
 }
 
-PoseStreamOptions pose_stream_options(const std::string& from, const std::string& file,
-                                      bool realtime, const std::string& reader) {
-  const bool child = from == "hid" || from == "can";
-  if (child && file != "-")
-    throw std::invalid_argument("--from " + from + " reads through glovectl " + from +
+void add_pose_source_options(CLI::App* cmd, PoseSourceArgs& a) {
+  cmd->add_option("--from", a.from,
+                  "json: JSON lines (glovebridge's, or glovectl hid/can --json); "
+                  "play: a joint CSV through the simulated glove and the estimator; "
+                  "hid / can: glovectl hid / can --json with the --reader options")
+      ->check(CLI::IsMember({"json", "play", "hid", "can"}));
+  cmd->add_option("file", a.file, "the file to read; '-' = stdin (json)");
+  cmd->add_option("--reader", a.reader,
+                  "--from hid|can: the reader's options, as one string (e.g. \"--device "
+                  "/dev/hidraw3\", \"--iface can0\", \"--file reports.bin\"; see glovectl hid "
+                  "--help and glovectl can --help)");
+}
+
+PoseStreamOptions pose_stream_options(const PoseSourceArgs& a, bool realtime) {
+  const bool child = a.from == "hid" || a.from == "can";
+  if (child && a.file != "-")
+    throw std::invalid_argument("--from " + a.from + " reads through glovectl " + a.from +
                                 ": give its options with --reader, not a file");
-  if (!child && !reader.empty()) throw std::invalid_argument("--reader is only for --from hid|can");
-  PoseStreamOptions o{from, file, realtime, {}};
-  std::istringstream words(reader);
+  if (!child && !a.reader.empty())
+    throw std::invalid_argument("--reader is only for --from hid|can");
+  PoseStreamOptions o{a.from, a.file, realtime, {}};
+  std::istringstream words(a.reader);
   for (std::string w; words >> w;) o.reader_args.push_back(w);
   return o;
 }

@@ -19,6 +19,10 @@
 #include "glovebridge/hal/pose.hpp"
 #include "glovebridge/model/model_spec.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace glovebridge::glovectl {
 
 class PoseStream {
@@ -38,11 +42,18 @@ struct PoseStreamOptions {
   std::vector<std::string> reader_args;  // hid / can: the reader's own options
 };
 
-// The options from a command line: `reader` is --reader's one string, split at
-// white space. Throws std::invalid_argument for a file given to hid/can or a
-// --reader given to json/play.
-PoseStreamOptions pose_stream_options(const std::string& from, const std::string& file,
-                                      bool realtime, const std::string& reader);
+// Where a command's poses come from, as its command line says: --from, the
+// input file, and --reader's one string (the hid / can reader's options).
+struct PoseSourceArgs {
+  std::string from = "json", file = "-", reader;
+};
+// --from, FILE and --reader into a (glovectl view and record take the same).
+void add_pose_source_options(CLI::App* cmd, PoseSourceArgs& a);
+
+// The stream's options from the command line's: --reader split at white space.
+// Throws std::invalid_argument for a file given to hid/can or a --reader given
+// to json/play.
+PoseStreamOptions pose_stream_options(const PoseSourceArgs& a, bool realtime);
 
 std::unique_ptr<PoseStream> open_pose_stream(const PoseStreamOptions& opt,
                                              const model::ModelSpec& model);
