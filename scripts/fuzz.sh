@@ -47,7 +47,8 @@ srcs=(firmware/model/src/model_file.cpp firmware/files/src/atomic_file.cpp
   $(ls hal/inputs/src/*.cpp | grep -v -E '/capture\.cpp$')
   hal/outputs/src/candump.cpp hal/outputs/src/opengloves_codec.cpp
   host_tools/fitting/src/sensor_recording.cpp host_tools/fitting/src/dataset.cpp
-  hal/outputs/src/web_server.cpp hal/outputs/src/web_listen.cpp hal/outputs/src/web_access.cpp)
+  hal/outputs/src/web_server.cpp hal/outputs/src/web_listen.cpp hal/outputs/src/web_access.cpp
+  hal/outputs/src/web_recordings.cpp hal/outputs/src/web_codec.cpp)
 
 t0=$(date +%s)
 # Each job: "SRC OBJ [-DRENAME...]"; built two at a time (the CI host has 2 cores).
