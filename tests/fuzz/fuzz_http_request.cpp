@@ -47,11 +47,17 @@ struct Viewer {
     char tmpl[] = "/tmp/glovebridge-fuzz-web-XXXXXX";
     if (!::mkdtemp(tmpl)) std::abort();
     dir = tmpl;
-    // Small stand-ins for the page's files: the routes and the stream are what
-    // is fuzzed, not the page's bytes.
+    // Small stand-ins for the page's files (every one of web_server.cpp's
+    // kAssets, which the server loads at start): the routes and the stream are
+    // what is fuzzed, not the page's bytes.
     for (const char* f :
          {"page/index.html", "page/app.js", "page/hand.js", "page/plot.js", "page/style.css",
-          "node_modules/three/build/three.module.js", "node_modules/three/build/three.core.js"}) {
+          "page/board.js", "page/models/left.glb", "page/models/right.glb",
+          "node_modules/three/build/three.module.js", "node_modules/three/build/three.core.js",
+          "node_modules/three/examples/jsm/loaders/GLTFLoader.js",
+          "node_modules/three/examples/jsm/controls/OrbitControls.js",
+          "node_modules/three/examples/jsm/utils/BufferGeometryUtils.js",
+          "node_modules/three/examples/jsm/utils/SkeletonUtils.js"}) {
       fs::create_directories((dir / f).parent_path());
       std::ofstream(dir / f) << "// " << f << "\n";
     }
