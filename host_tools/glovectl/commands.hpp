@@ -2,6 +2,8 @@
 // glovectl subcommands: each cmd_<name>.cpp adds one to the app.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -33,6 +35,34 @@ std::function<void()> exit_code_callback(std::string command, Run run) {
     }
     if (rc != kExitOk) throw CLI::RuntimeError(rc);
   };
+}
+
+// Subcommand `name` whose options fill one Args and whose run(const Args&)
+// returns an exit code, wired through exit_code_callback with the name said
+// once ("glovectl NAME: ..." in its usage errors). Returns the subcommand, for
+// its options, and the Args they fill.
+template <typename Args, typename Run>
+std::pair<CLI::App*, std::shared_ptr<Args>> add_command(CLI::App& app, const std::string& name,
+                                                        const std::string& about, Run run) {
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(name, about);
+  cmd->callback(exit_code_callback("glovectl " + name, [args, run] { return run(*args); }));
+  return {cmd, args};
+}
+
+// Parses and runs the chosen subcommand: CLI11's usage errors and codes as CLI11
+// prints them, any other exception as "glovectl: error: ..." and kExitBadInput.
+// One place for glovectl's main and the tests' partial glovectls.
+inline int run_glovectl(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "glovectl: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
 }
 
 }  // namespace glovebridge::glovectl
