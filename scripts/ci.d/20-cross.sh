@@ -44,8 +44,10 @@ declare -A qemu=([aarch64]=qemu-aarch64-static [armhf]=qemu-arm-static)
 declare -A toolchain=([aarch64]=aarch64-linux-gnu [armhf]=arm-linux-gnueabihf)
 
 # --- the target architectures' libraries (multiarch) -----------------------
+# libmicrohttpd-dev: the web view (issue 27), so the ARM packages and the SD-card
+# image serve the board's page as the x86 one does.
 target_pkgs=(libusb-1.0-0-dev libgpiod-dev libusbgx-dev libconfig-dev libhidapi-dev zlib1g-dev libsystemd-dev
-  libncurses-dev libgtest-dev)
+  libncurses-dev libgtest-dev libmicrohttpd-dev)
 missing=()
 for a in $arches; do
   d=${deb_arch[$a]}
