@@ -169,9 +169,13 @@ class Parser {
   E one_of(const Tokens& t, const Words<E>& words) const {
     std::string form = t[0] + " ", listed = t[0] + " must be ";
     std::size_t k = 0;
+    // Appended piece by piece: GCC 12's -Wrestrict misfires on `"..." + std::string`
+    // here at -O2 (a false positive, fatal under the MCU generator's -Werror).
     for (const auto& w : words) {
-      form += (k ? "|" : "") + std::string(w.text);
-      listed += (k == 0 ? "" : k + 1 == words.size() ? " or " : ", ") + std::string(w.text);
+      if (k) form += '|';
+      form += w.text;
+      listed += k == 0 ? "" : k + 1 == words.size() ? " or " : ", ";
+      listed += w.text;
       ++k;
     }
     expect_count(t, 2, form);
