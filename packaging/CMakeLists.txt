@@ -55,6 +55,10 @@ if(CMAKE_CROSSCOMPILING)
   set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE ${GLOVEBRIDGE_DEB_ARCH})
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
       "libc6 (>= 2.36), libstdc++6 (>= 12), libgcc-s1, zlib1g, libusb-1.0-0, libgpiod2, libusbgx2, libhidapi-hidraw0, libsystemd0, libtinfo6")
+  # The web view's server (hal/outputs, when libmicrohttpd-dev was there to build it).
+  if(GLOVEBRIDGE_HAVE_WEB)
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libmicrohttpd12")
+  endif()
 else()
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 endif()
