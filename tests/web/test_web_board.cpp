@@ -11,11 +11,11 @@
 #include <memory>
 #include <string>
 
-#include "raw_http.hpp"
 #include "glovebridge/hal/board_actions.hpp"
 #include "glovebridge/hal/outputs/web_access.hpp"
 #include "glovebridge/hal/outputs/web_recordings.hpp"
 #include "glovebridge/hal/outputs/web_server.hpp"
+#include "raw_http.hpp"
 #include "web_test_support.hpp"
 
 namespace glovebridge::hal::outputs {
