@@ -163,7 +163,7 @@ void turn_board_io(Hands& hands, glovebridge::bridge::BoardIo& io,
     turn_frames[i] = hands.runs[i]->pipe().turn_frame();
     all_ok = all_ok && hands.runs[i]->pipe().source_ok();
   }
-  bridge::run_page_requests(page, io, now_us);
+  const bool asked = bridge::run_page_requests(page, io, now_us);
   const auto cals = io.turn(turn_frames, all_ok, now_us);
   if (cals[0] || cals[1]) applied.clear();
   for (std::size_t i = 0; i < hands.runs.size(); ++i) {
@@ -176,7 +176,11 @@ void turn_board_io(Hands& hands, glovebridge::bridge::BoardIo& io,
     if (line.starts_with("glovebridge: ")) line.erase(0, 13);
     applied.push_back({core::hand_name(hands.runs[i]->hand()), cals[i]->cal, line});
   }
-  page.publish(bridge::calibration_state_json(io.state(), applied), io.calibrating());
+  // The state can only have moved on a request, a result, or while one runs or
+  // has just ended (page.running(): the last state published); an idle bridge
+  // builds no JSON on its turns.
+  if (asked || cals[0] || cals[1] || io.calibrating() || page.running())
+    page.publish(bridge::calibration_state_json(io.state(), applied), io.calibrating());
 }
 
 // Runs until a signal, --frames, the sources' end or the outputs' end.
@@ -290,6 +294,7 @@ int main(int argc, char** argv) {
     // loop, so a loop that stops turning is restarted by the watchdog.
     bridge::ServiceNotifier notifier;
     notifier.ready("streaming from " + hands.first().pipe().source().describe());
+    page->publish(bridge::calibration_state_json(io.state(), {}), false);  // the page's first look
     run(hands, io, *page, terminal, notifier, clock, o.frames);
     notifier.stopping();
     if (o.stats) print_stats(hands);

@@ -17,8 +17,9 @@ void append_numbers(std::string& s, const std::array<double, model::kFingers>& v
 
 }  // namespace
 
-void run_page_requests(hal::BoardActions& actions, BoardIo& io, std::uint64_t now_us) {
-  for (const hal::BoardActions::Request r : actions.take()) {
+bool run_page_requests(hal::BoardActions& actions, BoardIo& io, std::uint64_t now_us) {
+  const auto requests = actions.take();
+  for (const hal::BoardActions::Request r : requests) {
     if (r == hal::BoardActions::Request::start)
       io.start("web page");
     else if (r == hal::BoardActions::Request::next)
@@ -26,6 +27,7 @@ void run_page_requests(hal::BoardActions& actions, BoardIo& io, std::uint64_t no
     else
       io.abort("stopped from the web page");
   }
+  return !requests.empty();
 }
 
 std::string calibration_state_json(const BoardIo::State& st,

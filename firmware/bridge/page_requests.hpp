@@ -12,8 +12,9 @@
 
 namespace glovebridge::bridge {
 
-// Runs the page's requests on `io`, in the order they were posted.
-void run_page_requests(hal::BoardActions& actions, BoardIo& io, std::uint64_t now_us);
+// Runs the page's requests on `io`, in the order they were posted; false
+// when there were none.
+bool run_page_requests(hal::BoardActions& actions, BoardIo& io, std::uint64_t now_us);
 
 std::string calibration_state_json(const BoardIo::State& st,
                                    const std::vector<AppliedCalibration>& applied);

@@ -33,4 +33,9 @@ std::string BoardActions::state_json() const {
   return state_;
 }
 
+bool BoardActions::running() const {
+  std::lock_guard lk(m_);
+  return running_;
+}
+
 }  // namespace glovebridge::hal

@@ -30,6 +30,8 @@ class BoardActions {
   std::vector<Request> take();
   void publish(std::string state_json, bool running);
   std::string state_json() const;
+  // Whether the last state published had a calibration running.
+  bool running() const;
 
  private:
   static constexpr std::size_t kMaxWaiting = 4;  // a loop turns every 100 ms at most
