@@ -1,9 +1,11 @@
 // The 15 flexion angles from a hand BVH: each joint's from its own rotation,
 // signed, about its flexion axis, for the skeletons in the table below.
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <string>
 
 #include "glovebridge/fitting/bvh.hpp"
 #include "glovebridge/model/model_spec.hpp"
@@ -29,64 +31,56 @@ enum class Rule {
 };
 
 struct JointSource {
-  const char* name;  // the BVH joint
-  Rule rule;
+  std::string name;  // the BVH joint
+  Rule rule = Rule::channel;
 };
 
 struct Skeleton {
-  const char* name;
+  std::string name;
   char axis;  // the flexion channel's axis (Rule::channel, and bones' axis)
   // A right hand's fingers point along -X from the wrist in this skeleton
   // (reference_joint's offset x < 0); a file whose reference joint points
   // along +X is the mirror image (a left hand), every rotation's sign flipped.
-  const char* reference_joint;         // nullptr: never mirrored
-  JointSource joints[model::kJoints];  // in model::kJointNames' order
+  std::string reference_joint;                     // empty: never mirrored
+  std::array<JointSource, model::kJoints> joints;  // in model::kJointNames' order
 };
 
-constexpr Skeleton kSkeletons[] = {
-    {"glovectl record --bvh",
-     'X',
-     nullptr,
-     {{"thumb_cmc", Rule::channel},
-      {"thumb_mcp", Rule::channel},
-      {"thumb_ip", Rule::channel},
-      {"index_mcp", Rule::channel},
-      {"index_pip", Rule::channel},
-      {"index_dip", Rule::channel},
-      {"middle_mcp", Rule::channel},
-      {"middle_pip", Rule::channel},
-      {"middle_dip", Rule::channel},
-      {"ring_mcp", Rule::channel},
-      {"ring_pip", Rule::channel},
-      {"ring_dip", Rule::channel},
-      {"little_mcp", Rule::channel},
-      {"little_pip", Rule::channel},
-      {"little_dip", Rule::channel}}},
-    // ManipNet (Zhang et al. 2021, ../shared/data/manipnet-mocap/source): a
-    // WRIST root; per finger *_MCP (3 moving channels), *_PIP_FE and *_DIP_FE
-    // (Y X Z, only Z moving: a fixed pre-rotation, then flexion about Z);
-    // thumb CMC_FE, CMC_AA (abduction, not read), MCP_FE, IP_FE.
-    {"ManipNet",
-     'Z',
-     "MIDDLE_MCP",
-     {{"THUMB_CMC_FE", Rule::bones},
-      {"THUMB_MCP_FE", Rule::bones},
-      {"THUMB_IP_FE", Rule::bones},
-      {"INDEX_MCP", Rule::bones_child_axis},
-      {"INDEX_PIP_FE", Rule::bones},
-      {"INDEX_DIP_FE", Rule::bones},
-      {"MIDDLE_MCP", Rule::bones_child_axis},
-      {"MIDDLE_PIP_FE", Rule::bones},
-      {"MIDDLE_DIP_FE", Rule::bones},
-      {"RING_MCP", Rule::bones_child_axis},
-      {"RING_PIP_FE", Rule::bones},
-      {"RING_DIP_FE", Rule::bones},
-      {"PINKY_MCP", Rule::bones_child_axis},
-      {"PINKY_PIP_FE", Rule::bones},
-      {"PINKY_DIP_FE", Rule::bones}}},
-};
+// What `glovectl record --bvh` writes (recording_writer.cpp): each joint
+// named as in model::kJointNames, turning about its own X axis. Made from the
+// names themselves, so the reader always knows what the writer wrote.
+Skeleton record_skeleton() {
+  Skeleton s{"glovectl record --bvh", 'X', "", {}};
+  for (int j = 0; j < model::kJoints; ++j) s.joints[j] = {model::kJointNames[j], Rule::channel};
+  return s;
+}
 
-int find_joint(const Bvh& bvh, const char* name) {
+// ManipNet (Zhang et al. 2021, ../shared/data/manipnet-mocap/source): a WRIST
+// root; thumb THUMB_CMC_FE, THUMB_CMC_AA (abduction, not read), THUMB_MCP_FE,
+// THUMB_IP_FE; per finger F_MCP (3 moving channels), F_PIP_FE and F_DIP_FE
+// (Y X Z, only Z moving: a fixed pre-rotation, then flexion about Z). The
+// fingers' rule written once, for the four of them.
+Skeleton manipnet_skeleton() {
+  Skeleton s{"ManipNet", 'Z', "MIDDLE_MCP", {}};
+  s.joints[0] = {"THUMB_CMC_FE", Rule::bones};
+  s.joints[1] = {"THUMB_MCP_FE", Rule::bones};
+  s.joints[2] = {"THUMB_IP_FE", Rule::bones};
+  const char* const fingers[] = {"INDEX", "MIDDLE", "RING", "PINKY"};  // index .. little
+  for (int f = 1; f < model::kFingers; ++f) {
+    const std::string finger = fingers[f - 1];
+    auto* joint = &s.joints[static_cast<std::size_t>(f * model::kSlots)];
+    joint[0] = {finger + "_MCP", Rule::bones_child_axis};
+    joint[1] = {finger + "_PIP_FE", Rule::bones};
+    joint[2] = {finger + "_DIP_FE", Rule::bones};
+  }
+  return s;
+}
+
+const std::array<Skeleton, 2>& skeletons() {
+  static const std::array<Skeleton, 2> known{record_skeleton(), manipnet_skeleton()};
+  return known;
+}
+
+int find_joint(const Bvh& bvh, const std::string& name) {
   for (std::size_t j = 0; j < bvh.joints.size(); ++j)
     if (bvh.joints[j].name == name) return static_cast<int>(j);
   return -1;
@@ -155,7 +149,7 @@ Resolved resolve(const Bvh& bvh, const Skeleton& s, const JointSource& src) {
 }
 
 const Skeleton* skeleton_of(const Bvh& bvh) {
-  for (const Skeleton& s : kSkeletons) {
+  for (const Skeleton& s : skeletons()) {
     bool all = true;
     for (const JointSource& j : s.joints) all = all && find_joint(bvh, j.name) >= 0;
     if (all) return &s;
@@ -184,14 +178,14 @@ sim::Recording read_bvh_recording(const std::string& path) {
   const Skeleton* s = skeleton_of(bvh);
   if (!s) {
     std::string known;
-    for (const Skeleton& k : kSkeletons) known += std::string(known.empty() ? "" : ", ") + k.name;
+    for (const Skeleton& k : skeletons()) known += std::string(known.empty() ? "" : ", ") + k.name;
     throw sim::RecordingError(path + ": not a hand skeleton this reader knows (" + known +
                               "; docs/FITTING.md)");
   }
   Resolved joints[model::kJoints];
   for (int j = 0; j < model::kJoints; ++j) joints[j] = resolve(bvh, *s, s->joints[j]);
   double sign = 1;
-  if (s->reference_joint) {
+  if (!s->reference_joint.empty()) {
     const int ref = find_joint(bvh, s->reference_joint);
     if (ref >= 0 && bvh.joints[ref].offset.x() > 0) sign = -1;  // the mirror image
   }
