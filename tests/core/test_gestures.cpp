@@ -99,9 +99,10 @@ TEST(Gestures, CurlsRunFromTheOpenHandToTheFullCurl) {
     open[j] = core::Q16::from_int(50);
     full[j] = core::Q16::from_int(150);
   }
-  const auto lo = core::default_gesture_config().open_below;
-  const auto hi = core::default_gesture_config().closed_above;
-  const auto cfg = core::make_gesture_config(open, full, lo, hi, {}, {}, {}, {});
+  core::GestureThresholds t;  // the default fingers' thresholds, no hysteresis
+  t.open_below = core::default_gesture_config().open_below;
+  t.closed_above = core::default_gesture_config().closed_above;
+  const auto cfg = core::make_gesture_config(t, open, full);
   core::GestureState st;
   core::Gestures g;
   core::JointAngles a = open;

@@ -41,11 +41,9 @@ FingerState classify(FingerState s, bool primed, Q16 c, Q16 lo, Q16 hi, Q16 h) {
 
 }  // namespace
 
-GestureConfig make_gesture_config(const JointAngles& open, const JointAngles& full,
-                                  const std::array<Q16, kFingers>& open_below,
-                                  const std::array<Q16, kFingers>& closed_above, Q16 hysteresis,
-                                  Q16 grab_at, Q16 pinch_at, Q16 trigger_at) {
-  GestureConfig cfg;
+GestureConfig make_gesture_config(const GestureThresholds& thresholds, const JointAngles& open,
+                                  const JointAngles& full) {
+  GestureConfig cfg{thresholds};
   for (int j = 0; j < kJoints; ++j) {
     cfg.open[j] = open[j];
     std::int64_t span = std::int64_t{full[j].raw} - open[j].raw;
@@ -56,25 +54,20 @@ GestureConfig make_gesture_config(const JointAngles& open, const JointAngles& fu
     cfg.inv_span[j] =
         Fixed<30>::from_raw(static_cast<std::int32_t>(((std::int64_t{1} << 46) + span / 2) / span));
   }
-  cfg.open_below = open_below;
-  cfg.closed_above = closed_above;
-  cfg.hysteresis = hysteresis;
-  cfg.grab_at = grab_at;
-  cfg.pinch_at = pinch_at;
-  cfg.trigger_at = trigger_at;
   return cfg;
 }
 
 GestureConfig default_gesture_config() {
   JointAngles open{}, full{};
   for (int j = 0; j < kJoints; ++j) full[j] = Q16::from_int(kDefaultFullCurlDeg[j]);
-  std::array<Q16, kFingers> lo{}, hi{};
+  GestureThresholds t;
   for (int f = 0; f < kFingers; ++f) {
-    lo[f] = fraction(3, 10);
-    hi[f] = fraction(7, 10);
+    t.open_below[f] = fraction(3, 10);
+    t.closed_above[f] = fraction(7, 10);
   }
-  const Q16 half = fraction(1, 2);
-  return make_gesture_config(open, full, lo, hi, fraction(1, 20), half, half, half);
+  t.hysteresis = fraction(1, 20);
+  t.grab_at = t.pinch_at = t.trigger_at = fraction(1, 2);
+  return make_gesture_config(t, open, full);
 }
 
 void detect_gestures(const GestureConfig& cfg, const JointAngles& angle, GestureState& state,

@@ -79,13 +79,16 @@ core::GestureConfig compile_gestures(const GestureSpec& g, const HandFrame& fram
     open[j] = q16(frame.open[j]);
     full[j] = q16(frame.full[j]);
   }
-  std::array<core::Q16, kFingers> lo{}, hi{};
+  core::GestureThresholds t;
   for (int f = 0; f < kFingers; ++f) {
-    lo[f] = q16(g.open_below[f]);
-    hi[f] = q16(g.closed_above[f]);
+    t.open_below[f] = q16(g.open_below[f]);
+    t.closed_above[f] = q16(g.closed_above[f]);
   }
-  return core::make_gesture_config(open, full, lo, hi, q16(g.hysteresis), q16(g.grab), q16(g.pinch),
-                                   q16(g.trigger));
+  t.hysteresis = q16(g.hysteresis);
+  t.grab_at = q16(g.grab);
+  t.pinch_at = q16(g.pinch);
+  t.trigger_at = q16(g.trigger);
+  return core::make_gesture_config(t, open, full);
 }
 
 core::GestureConfig gesture_config(const ModelSpec& spec, const core::Model& compiled) {

@@ -32,10 +32,8 @@ enum GestureButtons : std::uint8_t {
 // The 5DT number when some finger is in between.
 inline constexpr std::int8_t kNoGesture = -1;
 
-struct GestureConfig {
-  JointAngles open{};                         // the user's open hand, degrees: curl 0
-  JointAngles span{};                         // full curl minus open, degrees, >= 1
-  std::array<Fixed<30>, kJoints> inv_span{};  // 1 / span
+// What a finger's curl and the hand's mean curls are compared with.
+struct GestureThresholds {
   // A finger is open at or below open_below, closed at or above closed_above;
   // it leaves either state only once its curl is `hysteresis` past the
   // threshold (docs/GESTURES.md).
@@ -46,6 +44,13 @@ struct GestureConfig {
   // index..little is above grab_at, pinch when the mean of thumb and index is
   // above pinch_at, trigger when the index is above trigger_at (all 0.5 there).
   Q16 grab_at{}, pinch_at{}, trigger_at{};
+};
+
+// The thresholds and the hand the curls are measured on.
+struct GestureConfig : GestureThresholds {
+  JointAngles open{};                         // the user's open hand, degrees: curl 0
+  JointAngles span{};                         // full curl minus open, degrees, >= 1
+  std::array<Fixed<30>, kJoints> inv_span{};  // 1 / span
 };
 
 struct GestureState {
@@ -68,13 +73,12 @@ struct Gestures {
 inline constexpr std::array<std::int32_t, kJoints> kDefaultFullCurlDeg = {
     120, 50, 70, 90, 100, 70, 90, 100, 70, 90, 100, 70, 90, 100, 70};
 
-// open: the open hand's angles; full: the angles of a full curl (each at least
-// 1 degree past open, or it is taken as open + 1). Thresholds as above. Divides:
-// call once per model, not per frame.
-GestureConfig make_gesture_config(const JointAngles& open, const JointAngles& full,
-                                  const std::array<Q16, kFingers>& open_below,
-                                  const std::array<Q16, kFingers>& closed_above, Q16 hysteresis,
-                                  Q16 grab_at, Q16 pinch_at, Q16 trigger_at);
+// The thresholds as given, measured on the hand from open (the open hand's
+// angles) to full (the angles of a full curl, each at least 1 degree past
+// open, or it is taken as open + 1). Divides: call once per model, not per
+// frame.
+GestureConfig make_gesture_config(const GestureThresholds& thresholds, const JointAngles& open,
+                                  const JointAngles& full);
 // The defaults: curls from 0 degrees to kDefaultFullCurlDeg, open below 0.3,
 // closed above 0.7, hysteresis 0.05, OpenGloves' 0.5.
 GestureConfig default_gesture_config();
