@@ -30,16 +30,9 @@
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 frames=10000000 build=$top/build/sim-release fault_frames=20000 kills=1000 soak=1
-while [ $# -gt 0 ]; do
-  case $1 in
-    --frames) frames=$2; shift 2 ;;
-    --build) build=$(cd "$2" && pwd); shift 2 ;;
-    --faults) fault_frames=$2; shift 2 ;;
-    --kills) kills=$2; shift 2 ;;
-    --no-soak) soak=0; shift ;;
-    *) echo "usage: $0 [--frames N] [--build DIR] [--faults N] [--kills N] [--no-soak]" >&2; exit 2 ;;
-  esac
-done
+. "$top/scripts/lib/args.sh"
+args_parse soak --frames=frames --build=build --faults=fault_frames --kills=kills --no-soak=soak:0 -- "$@"
+build=$(cd "$build" && pwd) || exit 2
 bridge=$build/firmware/bridge/glovebridge
 check_bin=$build/tests/soak/soak_check
 writer=$build/tests/soak/soak_model_writer

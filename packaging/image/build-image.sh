@@ -18,17 +18,9 @@
 set -euo pipefail
 IMG_HERE=$(cd "$(dirname "$0")" && pwd)
 deb='' out=build/image work='' mirror=http://deb.debian.org/debian limit=3600
-while [ $# -gt 0 ]; do
-  case $1 in
-    --deb) deb=$(realpath "$2"); shift 2 ;;
-    --out) out=$2; shift 2 ;;
-    --work) work=$2; shift 2 ;;
-    --mirror) mirror=$2; shift 2 ;;
-    --timeout) limit=$2; shift 2 ;;
-    -h | --help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "build-image: unknown argument '$1' (try --help)" >&2; exit 2 ;;
-  esac
-done
+. "$IMG_HERE/../../scripts/lib/args.sh"
+args_parse build-image --deb=deb --out=out --work=work --mirror=mirror --timeout=limit -- "$@"
+[ -z "$deb" ] || deb=$(realpath "$deb")
 img_log() { echo "build-image: $*" >&2; }
 img_die() { echo "build-image: error: $*" >&2; exit 1; }
 . "$IMG_HERE/lib/qemu.sh"

@@ -13,15 +13,9 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 image='' work='' limit=600
-while [ $# -gt 0 ]; do
-  case $1 in
-    --image) image=$(realpath "$2"); shift 2 ;;
-    --work) work=$2; shift 2 ;;
-    --timeout) limit=$2; shift 2 ;;
-    -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "image-test: unknown argument '$1' (try --help)" >&2; exit 2 ;;
-  esac
-done
+. "$repo/scripts/lib/args.sh"
+args_parse image-test --image=image --work=work --timeout=limit -- "$@"
+[ -z "$image" ] || image=$(realpath "$image")
 die() { echo "image-test: error: $*" >&2; exit 1; }
 . "$repo/packaging/image/lib/qemu.sh"
 [ -n "$image" ] && [ -f "$image/glovebridge-arm64.img" ] || die "--image DIR: no glovebridge-arm64.img in '${image:-}'"

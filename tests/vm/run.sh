@@ -19,17 +19,9 @@ cache=$repo/build/vm
 timeout=300
 strict=0
 only=
-while [ $# -gt 0 ]; do
-  case $1 in
-    --build) build=$(realpath "$2"); shift 2 ;;
-    --cache) cache=$(realpath -m "$2"); shift 2 ;;
-    --timeout) timeout=$2; shift 2 ;;
-    --strict) strict=1; shift ;;
-    --only) only=$2; shift 2 ;;
-    -h | --help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    *) echo "run.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
-  esac
-done
+. "$repo/scripts/lib/args.sh"
+args_parse run.sh --build=build --cache=cache --timeout=timeout --strict=strict:1 --only=only -- "$@"
+build=$(realpath -m "$build") cache=$(realpath -m "$cache")
 
 vm_log() { echo "vm: $*" >&2; }
 vm_die() { echo "vm: error: $*" >&2; exit 1; }
