@@ -7,6 +7,11 @@
 #
 # img_qemu LOG LIMIT MEM_MIB KERNEL INITRD APPEND DISK...
 # Sets IMG_QEMU_RC (124: killed at LIMIT seconds); the caller judges the log.
+# The boot test's web view sets two more (tests/image/run.sh):
+#   IMG_QEMU_NIC    qemu's -nic (default none), e.g. user networking with a
+#                   port forwarded from 127.0.0.1 (a wired Ethernet to the guest)
+#   IMG_QEMU_INPUT  what the guest's console reads (default /dev/null), e.g. a
+#                   FIFO through which the host answers the guest's checks
 img_qemu() {
   local log=$1 limit=$2 mem=$3 kernel=$4 initrd=$5 append=$6 disk n=0
   local drives=()
@@ -18,9 +23,9 @@ img_qemu() {
   set +e
   timeout -k 10 "$limit" nice -n 10 qemu-system-aarch64 \
     -M virt -cpu cortex-a72 -smp 2 -m "$mem" -accel tcg,thread=multi \
-    -nographic -no-reboot -nodefaults -serial stdio -nic none \
+    -nographic -no-reboot -nodefaults -serial stdio -nic "${IMG_QEMU_NIC:-none}" \
     -kernel "$kernel" -initrd "$initrd" -append "$append" "${drives[@]}" \
-    </dev/null 2>&1 | stdbuf -o0 tr -d '\r' >"$log"
+    <"${IMG_QEMU_INPUT:-/dev/null}" 2>&1 | stdbuf -o0 tr -d '\r' >"$log"
   # shellcheck disable=SC2034 # read by the caller
   IMG_QEMU_RC=${PIPESTATUS[0]}
   set -e
