@@ -56,5 +56,9 @@ fi
 cat "$image/SIZES"
 t1=$(date +%s)
 echo "--- 55-image: image ready after $((t1 - stage_start)) s"
+# The boot test's web view check drives Debian's chromium from the host
+# (puppeteer-core from web/node_modules, as 40-web.sh) and its CAN check takes
+# Debian's arm64 candump (tests/image/candump-arm64.sh, cached by its version).
+timeout -k 10 300 "$top/scripts/setup-web.sh"
 timeout -k 30 950 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 450
 echo "--- 55-image: boots $(($(date +%s) - t1)) s, $(($(date +%s) - stage_start)) s in all"

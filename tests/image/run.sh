@@ -9,6 +9,8 @@
 #   --work DIR     scratch space for the test copy (default DIR/test)
 #   --timeout SEC  bound of each boot (default 600)
 # Exit status 0 if both boots reported "N passed, 0 failed" with N > 0.
+# Needs chromium and web/node_modules (scripts/setup-web.sh) for the web view,
+# and apt for can-utils:arm64 (tests/image/candump-arm64.sh) for CAN.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -18,7 +20,7 @@ while [ $# -gt 0 ]; do
     --image) image=$(realpath "$2"); shift 2 ;;
     --work) work=$2; shift 2 ;;
     --timeout) limit=$2; shift 2 ;;
-    -h | --help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "image-test: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -44,6 +46,12 @@ mcopy -o -i "$fat" "$here/guest/ci.board" ::ci.board
 mmd -i "$fat" ::ci
 mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
   "$repo/tests/vm/guest/poses.awk" ::ci/
+# The web view and CAN checks (guest/web.sh, guest/can.sh): the DBC file and
+# its independent decoder, and Debian's arm64 candump.
+[ -f "$repo/web/node_modules/puppeteer-core/package.json" ] || die "no web/node_modules/puppeteer-core: run scripts/setup-web.sh"
+candump=$("$here/candump-arm64.sh") || die "no arm64 candump (tests/image/candump-arm64.sh)"
+mcopy -o -i "$fat" "$here/guest/web.sh" "$here/guest/can.sh" "$here/guest/bridge-poses.sh" \
+  "$repo/tests/vm/guest/dbc-decode.awk" "$repo/hal/outputs/can/glovebridge.dbc" "$candump" ::ci/
 
 # The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
 # the journal (guest/*.conf say why), written into the test
@@ -61,20 +69,39 @@ cd emergency.service.d
 write $here/guest/emergency-imagetest.conf imagetest.conf
 cd /etc/systemd/system/glovebridge.service.d
 write $here/guest/glovebridge-imagetest.conf zz-imagetest.conf
+cd /etc/systemd/system
+write $here/guest/imagetest-vcan.service imagetest-vcan.service
+cd glovebridge.service.wants
+symlink imagetest-vcan.service /etc/systemd/system/imagetest-vcan.service
 EOD
 if grep -qiE 'error|not found|could not|failed' "$work/debugfs.log"; then cat "$work/debugfs.log"; die "debugfs on the root partition"; fi
 
 # The image's own kernel command line (cmdline.txt), with qemu's console for
 # the Pi's; dummy_hcd gives the gadget a UDC (two, as on the x86 tests).
 cmdline=$(sed 's/console=[^ ]*//g' "$image/kernel/cmdline.txt" | tr -s ' ')
+. "$here/web-host.sh"
+web_host_setup
 total_p=0 total_f=0
 for phase in 1 2; do
   log=$work/boot$phase.log
+  web_host_config $phase
+  # The guest's console input: a FIFO the host answers through (held open
+  # here, so qemu never reads an end of file).
+  IMG_QEMU_INPUT=$work/console$phase.in
+  rm -f "$IMG_QEMU_INPUT" && mkfifo "$IMG_QEMU_INPUT"
+  exec 7<>"$IMG_QEMU_INPUT"
   t0=$(date +%s)
-  img_qemu "$log" "$limit" 1024 "$kernel" "$initrd" \
-    "console=ttyAMA0 $cmdline panic=-1 modules_load=dummy_hcd dummy_hcd.num=2 imagetest.phase=$phase" \
-    "$disk"
-  rc=$IMG_QEMU_RC
+  (
+    img_qemu "$log" "$limit" 1024 "$kernel" "$initrd" \
+      "console=ttyAMA0 $cmdline panic=-1 modules_load=dummy_hcd dummy_hcd.num=2 imagetest.phase=$phase" \
+      "$disk"
+    echo "$IMG_QEMU_RC" >"$work/boot$phase.rc"
+  ) &
+  qemu=$!
+  [ "$phase" = 1 ] && web_host_serve "$log" "$qemu" 7
+  wait "$qemu" || true
+  exec 7>&-
+  rc=$(cat "$work/boot$phase.rc")
   grep -E '^(PASS|FAIL|skipped|imagetest|IMAGETEST)' "$log" || true
   echo "image-test: boot $phase: $(($(date +%s) - t0)) s (log: $log)"
   [ "$rc" -eq 124 ] && echo "image-test: boot $phase killed after $limit s"

@@ -11,6 +11,7 @@ export VMT_RESULTS=/run/imagetest-results
 : >"$VMT_RESULTS"
 . $CI/lib.sh
 . $CI/usb.sh
+. $CI/bridge-poses.sh
 STATE=/var/lib/glovebridge
 echo "imagetest: phase $phase, kernel $(uname -r), up $(cut -d' ' -f1 /proc/uptime) s"
 
@@ -72,6 +73,10 @@ if wait_for 60 hidraw_present $VID $PID; then
 else
   fail "image: HID gadget enumerates: no hidraw for $VID:$PID; $(ls /sys/class/udc 2>&1)"
 fi
+
+# The web view from the host (on in phase 1, off in phase 2), and CAN.
+. $CI/web.sh
+. $CI/can.sh
 
 # The models on the state partition: seeded on the first boot, and a file
 # written there in phase 1 (by the bridge's user, as a calibration is) is still
