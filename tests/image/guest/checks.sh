@@ -58,11 +58,11 @@ if wait_for 60 hidraw_present $VID $PID; then
   enum=$(dmesg | grep -m1 "$VID:$PID.*hidraw" | sed -n 's/^\[ *\([0-9.]*\)\].*/\1/p')
   echo "imagetest: boot $phase (TCG): gadget enumerated as hidraw ${enum:-?} s after the kernel started; a report read at $(cut -d' ' -f1 /proc/uptime) s (when the checks got there)"
   pass "image: HID gadget enumerates as $raw"
+  since=$(($(date +%s) - 2))
   timeout 20 dd if="$raw" of=/tmp/reports.bin bs=64 count=120 2>/dev/null
-  sleep 1
-  journalctl -b -u glovebridge.service -o cat --no-pager | grep '^{"' >/tmp/sent.jsonl
-  awk -v from=json -f $CI/poses.awk /tmp/sent.jsonl >/tmp/sent
   od -An -v -tu1 /tmp/reports.bin | awk -v from=hid -f $CI/poses.awk >/tmp/recv 2>/tmp/recv.err
+  # The journal lags the reports on a loaded emulated board (bridge-poses.sh).
+  bridge_poses /tmp/sent "$since" "$(tail -n1 /tmp/recv | cut -d' ' -f1)"
   res=$(awk -v from=compare -f $CI/poses.awk /tmp/sent /tmp/recv)
   set -- $res
   if [ "${2:-0}" -ge 50 ] && [ "$4" = 0 ] && [ "$6" = 0 ]; then
