@@ -7,12 +7,14 @@
 # the Debian archive it comes from), in $GB_IMAGE_CACHE (default
 # /var/cache/glovebridge/image/KEY), so a warm run only boots it; the two newest
 # images are kept.
-# TIME BOUND: the image build 2700 s (its build guest 2100 s), each boot 450 s,
-# the stage 3200 s in all (it runs itself under timeout), so that CI's cold run
-# stays under 75 min with the other stages' 20 min. Measured on the shared
-# 2-core machine (docs/FLASHING.md, "Figures"): cold 1056 s (load 2 to 6; the
-# build 861 s, the two boots 195 s), warm 52 s (idle). The same build took
-# 1615 s at load 7 to 12 before its assembly's discard fix.
+# TIME BOUND: the image build 2700 s (its build guest 2100 s), each boot 700 s
+# (the two 1450 s), the stage 3200 s in all (it runs itself under timeout), so
+# that CI's cold run stays under 75 min with the other stages' 20 min. Measured
+# on the shared 2-core machine (docs/FLASHING.md, "Figures"): cold 1056 s (load
+# 2 to 6; the build 861 s, the two boots 195 s), warm 52 s (idle), before the
+# web view and CAN checks; with them the first boot (chromium from the host)
+# took 605 s and the second 188 s at load 12 to 16, hence 700 s a boot. The
+# same build took 1615 s at load 7 to 12 before its assembly's discard fix.
 set -euo pipefail
 [ -n "${GB_IMAGE_STAGE_BOUNDED:-}" ] || GB_IMAGE_STAGE_BOUNDED=1 exec timeout -k 30 3200 bash "$0" "$@"
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -60,5 +62,5 @@ echo "--- 55-image: image ready after $((t1 - stage_start)) s"
 # (puppeteer-core from web/node_modules, as 40-web.sh) and its CAN check takes
 # Debian's arm64 candump (tests/image/candump-arm64.sh, cached by its version).
 timeout -k 10 300 "$top/scripts/setup-web.sh"
-timeout -k 30 950 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 450
+timeout -k 30 1450 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 700
 echo "--- 55-image: boots $(($(date +%s) - t1)) s, $(($(date +%s) - stage_start)) s in all"
