@@ -10,6 +10,7 @@ add_library(glovebridge_hal_outputs STATIC
   src/report_port.cpp
   src/hid_sink.cpp
   src/usb_gadget.cpp
+  src/gadget_board.cpp
   src/can_codec.cpp
   src/candump.cpp
   src/can_port.cpp

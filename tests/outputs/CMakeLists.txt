@@ -2,6 +2,7 @@
 add_executable(outputs_tests
   test_fd_writer.cpp
   test_usb_gadget.cpp
+  test_gadget_board.cpp
   test_finger_curl.cpp
   test_wire_units.cpp
   test_hid_report.cpp
@@ -10,6 +11,7 @@ add_executable(outputs_tests
   test_can_sink.cpp
   test_opengloves.cpp)
 target_link_libraries(outputs_tests PRIVATE glovebridge_hal_outputs GTest::gtest_main util)
+target_compile_definitions(outputs_tests PRIVATE GLOVEBRIDGE_BOARDS_DIR="${PROJECT_SOURCE_DIR}/boards")
 gtest_discover_tests(outputs_tests TEST_PREFIX "outputs." DISCOVERY_TIMEOUT 30)
 
 # The DBC against the encoder, through an independent decoder (canmatrix).

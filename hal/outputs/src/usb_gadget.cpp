@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <usbg/function/hid.h>
+#include <usbg/function/serial.h>
 #include <usbg/usbg.h>
 
 #include <cerrno>
@@ -60,12 +61,26 @@ std::vector<core::Hand> hands_of(core::HandMask m) {
   return out;
 }
 
-std::vector<std::string> create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) {
+GadgetNodes create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) {
   remove_existing(s, c.name);
+  if (!c.hid && c.serial_ports == 0) throw GadgetError("usb gadget: no function to make");
 
   usbg_gadget_attrs g_attrs{};
   g_attrs.bcdUSB = 0x0200;
-  g_attrs.bDeviceClass = 0;  // class per interface
+  if (c.serial_ports > 0) {
+    // ACM's two interfaces are tied by an interface association descriptor
+    // (f_acm writes it); a device carrying one says so with class 0xEF
+    // "miscellaneous", subclass 2, protocol 1 (USB-IF's "Interface
+    // Association Descriptor Device Class Code and Use Model"), and Windows'
+    // composite driver (usbccgp) then groups the pair into one COM port
+    // (Microsoft, "Enumeration of interface collections on USB composite
+    // devices"), beside the HID interfaces.
+    g_attrs.bDeviceClass = 0xEF;
+    g_attrs.bDeviceSubClass = 0x02;
+    g_attrs.bDeviceProtocol = 0x01;
+  } else {
+    g_attrs.bDeviceClass = 0;  // class per interface
+  }
   g_attrs.bMaxPacketSize0 = 64;
   g_attrs.idVendor = c.vendor_id;
   g_attrs.idProduct = c.product_id;
@@ -77,7 +92,8 @@ std::vector<std::string> create(const GadgetConfig& c, usbg_state* s, std::strin
   int rc = usbg_create_gadget(s, c.name.c_str(), &g_attrs, &g_strs, &g);
   if (rc != USBG_SUCCESS) fail("cannot create gadget " + c.name, rc);
 
-  const std::vector<core::Hand> hands = hands_of(c.hands ? c.hands : core::kRightHand);
+  const std::vector<core::Hand> hands =
+      c.hid ? hands_of(c.hands ? c.hands : core::kRightHand) : std::vector<core::Hand>{};
   std::vector<usbg_function*> functions;
   for (std::size_t i = 0; i < hands.size(); ++i) {
     // The kernel copies the descriptor when it is written; the library wants a
@@ -99,6 +115,19 @@ std::vector<std::string> create(const GadgetConfig& c, usbg_state* s, std::strin
     }
     functions.push_back(f);
   }
+  // The serial ports after the HID functions, so that the HID interfaces keep
+  // their numbers (0 right, 1 left) whether a port is there or not.
+  std::vector<usbg_function*> serials;
+  for (int i = 0; i < c.serial_ports; ++i) {
+    usbg_function* f = nullptr;
+    const std::string instance = "gs" + std::to_string(i);
+    rc = usbg_create_function(g, USBG_F_ACM, instance.c_str(), nullptr, &f);
+    if (rc != USBG_SUCCESS) {
+      usbg_rm_gadget(g, USBG_RM_RECURSE);
+      fail("cannot create the acm (serial) function (is usb_f_acm available?)", rc);
+    }
+    serials.push_back(f);
+  }
 
   std::string label = "glovebridge";
   usbg_config_attrs c_attrs{};
@@ -110,6 +139,10 @@ std::vector<std::string> create(const GadgetConfig& c, usbg_state* s, std::strin
   for (std::size_t i = 0; i < functions.size() && rc == USBG_SUCCESS; ++i) {
     const std::string link = "hid.usb" + std::to_string(i);
     rc = usbg_add_config_function(cfg, link.c_str(), functions[i]);
+  }
+  for (std::size_t i = 0; i < serials.size() && rc == USBG_SUCCESS; ++i) {
+    const std::string link = "acm.gs" + std::to_string(i);
+    rc = usbg_add_config_function(cfg, link.c_str(), serials[i]);
   }
   if (rc != USBG_SUCCESS) {
     usbg_rm_gadget(g, USBG_RM_RECURSE);
@@ -130,19 +163,25 @@ std::vector<std::string> create(const GadgetConfig& c, usbg_state* s, std::strin
   }
   udc_name = usbg_get_udc_name(udc);
 
-  std::vector<std::string> paths;
+  GadgetNodes nodes;
   for (usbg_function* f : functions) {
     dev_t dev{};
     rc = usbg_f_hid_get_dev(usbg_to_hid_function(f), &dev);
     if (rc != USBG_SUCCESS) fail("cannot read the hid function's device number", rc);
-    paths.push_back("/dev/hidg" + std::to_string(minor(dev)));
+    nodes.hid.push_back("/dev/hidg" + std::to_string(minor(dev)));
   }
-  return paths;
+  for (usbg_function* f : serials) {
+    int port = -1;
+    rc = usbg_f_serial_get_port_num(usbg_to_serial_function(f), &port);
+    if (rc != USBG_SUCCESS) fail("cannot read the acm function's port number", rc);
+    nodes.serial.push_back("/dev/ttyGS" + std::to_string(port));
+  }
+  return nodes;
 }
 
 }  // namespace
 
-std::vector<std::string> gadget_up(const GadgetConfig& config) {
+GadgetNodes gadget_up(const GadgetConfig& config) {
   State s = open_state(config);
   std::string udc;
   return create(config, s.get(), udc);
@@ -155,7 +194,7 @@ bool gadget_down(const GadgetConfig& config) {
 
 UsbHidGadget::UsbHidGadget(GadgetConfig config) : config_(std::move(config)) {
   State s = open_state(config_);
-  device_paths_ = create(config_, s.get(), udc_);
+  device_paths_ = create(config_, s.get(), udc_).hid;
 }
 
 UsbHidGadget::~UsbHidGadget() {

@@ -1,5 +1,7 @@
 #pragma once
-// The USB HID gadget, set up through configfs with libusbgx.
+// The USB gadget, set up through configfs with libusbgx: a HID function per
+// hand and, for OpenGloves on the gadget's serial port, ACM functions
+// (/dev/ttyGSN on the board, a COM port or /dev/ttyACMN on the PC).
 //
 // Why libusbgx rather than writing configfs by hand: configfs must be built and,
 // above all, torn down in a strict order (unbind the UDC, remove the function
@@ -28,6 +30,17 @@ struct GadgetConfig {
   // The gloves: one HID function (interface, /dev/hidgN) per hand, right
   // first, each with its hand's descriptor (report ids 1-2 right, 3-4 left).
   core::HandMask hands = core::kRightHand;
+  bool hid = true;  // no: no HID function at all (serial ports only)
+  // ACM (CDC serial) functions, each a /dev/ttyGSN on the board: OpenGloves'
+  // port (docs/OPENGLOVES.md). The kernel numbers them from the first free
+  // port, so on a board with no other serial gadget they are ttyGS0..N-1.
+  int serial_ports = 0;
+};
+
+// The device nodes of a gadget's functions.
+struct GadgetNodes {
+  std::vector<std::string> hid;     // /dev/hidgN, one per hand, right first
+  std::vector<std::string> serial;  // /dev/ttyGSN, one per ACM function, in order
 };
 
 class GadgetError : public std::runtime_error {
@@ -56,9 +69,9 @@ class UsbHidGadget {
   std::string udc_;
 };
 
-// Creates the gadget without owning it (for `glovebridge-gadget up`); returns the
-// /dev/hidgN path of each hand's function. Throws GadgetError.
-std::vector<std::string> gadget_up(const GadgetConfig& config);
+// Creates the gadget without owning it (for `glovebridge-gadget up`); returns
+// its functions' device nodes. Throws GadgetError.
+GadgetNodes gadget_up(const GadgetConfig& config);
 // Unbinds and removes the gadget if it exists. Returns false if there was none.
 bool gadget_down(const GadgetConfig& config);
 
