@@ -2,10 +2,12 @@
 
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <unistd.h>
 #include <usbg/function/hid.h>
 #include <usbg/function/serial.h>
 #include <usbg/usbg.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <memory>
@@ -179,6 +181,45 @@ GadgetNodes create(const GadgetConfig& c, usbg_state* s, std::string& udc_name) 
   return nodes;
 }
 
+// The HID functions of a gadget made elsewhere, checked against what this
+// config would make: one per hand, in instance order (usb0 right, usb1 left),
+// each with its hand's descriptor, and bound to the UDC asked for.
+std::vector<std::string> adopt(const GadgetConfig& c, usbg_gadget* g, std::string& udc_name) {
+  const std::string whose =
+      "gadget " + c.name + " (made by someone else, glovebridge-gadget.service?)";
+  std::vector<std::pair<std::string, usbg_function*>> hid;
+  for (usbg_function* f = usbg_get_first_function(g); f != nullptr; f = usbg_get_next_function(f))
+    if (usbg_get_function_type(f) == USBG_F_HID) hid.emplace_back(usbg_get_function_instance(f), f);
+  std::sort(hid.begin(), hid.end());
+  const std::vector<core::Hand> hands = hands_of(c.hands ? c.hands : core::kRightHand);
+  if (hid.size() != hands.size())
+    throw GadgetError("usb gadget: " + whose + " has " + std::to_string(hid.size()) +
+                      " HID functions, this board needs " + std::to_string(hands.size()) +
+                      " (one per glove); restart glovebridge-gadget.service with this board");
+  std::vector<std::string> paths;
+  for (std::size_t i = 0; i < hid.size(); ++i) {
+    usbg_f_hid_attrs a{};
+    const int rc = usbg_f_hid_get_attrs(usbg_to_hid_function(hid[i].second), &a);
+    if (rc != USBG_SUCCESS) fail("cannot read " + whose + "'s hid function", rc);
+    const auto want = hid::report_descriptor(core::hand_bit(hands[i]));
+    const bool same = a.report_desc.len == want.size() &&
+                      std::memcmp(a.report_desc.desc, want.data(), want.size()) == 0;
+    usbg_f_hid_cleanup_attrs(&a);
+    if (!same)
+      throw GadgetError("usb gadget: " + whose + ": hid." + hid[i].first + " has another report " +
+                        "descriptor than this version's " + core::hand_name(hands[i]) +
+                        " hand; restart glovebridge-gadget.service");
+    paths.push_back("/dev/hidg" + std::to_string(minor(a.dev)));
+  }
+  usbg_udc* udc = usbg_get_gadget_udc(g);
+  if (udc == nullptr) throw GadgetError("usb gadget: " + whose + " is not bound to a UDC");
+  udc_name = usbg_get_udc_name(udc);
+  if (!c.udc.empty() && c.udc != udc_name)
+    throw GadgetError("usb gadget: " + whose + " is bound to " + udc_name +
+                      ", the board says udc=" + c.udc);
+  return paths;
+}
+
 }  // namespace
 
 GadgetNodes gadget_up(const GadgetConfig& config) {
@@ -194,10 +235,23 @@ bool gadget_down(const GadgetConfig& config) {
 
 UsbHidGadget::UsbHidGadget(GadgetConfig config) : config_(std::move(config)) {
   State s = open_state(config_);
+  usbg_gadget* g = usbg_get_gadget(s.get(), config_.name.c_str());
+  const std::string dir = config_.configfs + "/usb_gadget/" + config_.name;
+  if (g != nullptr && ::access(dir.c_str(), W_OK) != 0) {
+    // A gadget of this name that this process may not change (made as root by
+    // glovebridge-gadget.service, for the bridge that runs as its own user
+    // under a read-only /sys): it was made for this board, so use it as it is
+    // and leave it in place at exit. Anyone who may change it (root, as
+    // before) replaces it, a stale one included.
+    device_paths_ = adopt(config_, g, udc_);
+    owned_ = false;
+    return;
+  }
   device_paths_ = create(config_, s.get(), udc_).hid;
 }
 
 UsbHidGadget::~UsbHidGadget() {
+  if (!owned_) return;
   try {
     gadget_down(config_);
   } catch (const GadgetError&) {

@@ -50,6 +50,9 @@ class GadgetError : public std::runtime_error {
 
 // RAII: the constructor creates and binds the gadget (removing a stale one of the
 // same name first, left by a crash); the destructor unbinds and removes it.
+// A gadget of the name that this process may not change (made as root by
+// glovebridge-gadget.service for the unprivileged bridge) is used as it is,
+// after checking its HID functions and UDC, and left in place.
 class UsbHidGadget {
  public:
   explicit UsbHidGadget(GadgetConfig config);  // throws GadgetError
@@ -67,6 +70,7 @@ class UsbHidGadget {
   GadgetConfig config_;
   std::vector<std::string> device_paths_;
   std::string udc_;
+  bool owned_ = true;
 };
 
 // Creates the gadget without owning it (for `glovebridge-gadget up`); returns
