@@ -57,3 +57,14 @@ if(BUSYBOX AND NOT CMAKE_CROSSCOMPILING)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/joystick_matcher.sh
                    $<TARGET_FILE:glovebridge-emit> ${CMAKE_CURRENT_BINARY_DIR}/joystick)
 endif()
+
+# The VM and image tests' OpenGloves matcher (tests/vm/guest/opengloves.awk) on the
+# real bridge's lines from a PTY, and on those lines damaged; under mawk, the
+# image's awk (and busybox awk). Not in a cross build (the bridge there is an
+# ARM program).
+find_program(MAWK mawk)
+if(MAWK AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME outputs.opengloves_matcher
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opengloves_matcher.sh
+                   $<TARGET_FILE:glovebridge> ${CMAKE_CURRENT_BINARY_DIR}/og_matcher)
+endif()

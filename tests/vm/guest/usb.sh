@@ -64,3 +64,21 @@ hidg_for() {
 
 # hidraw_present VID PID: quiet form of hidraw_for, for wait_for / wait_gone.
 hidraw_present() { hidraw_for "$@" >/dev/null; }
+
+# acm_for VID PID: prints /dev/ttyACMN of the device's ACM (serial) function, if
+# any: a gadget's usb_f_acm as cdc_acm enumerated it. VID/PID as for hidraw_for.
+acm_for() {
+  local d v p
+  v=$(echo "$1" | tr A-F a-f) p=$(echo "$2" | tr A-F a-f)
+  for d in /sys/class/tty/ttyACM*; do
+    [ -e "$d/device/../idVendor" ] || continue
+    if [ "$(cat "$d/device/../idVendor")" = "$v" ] && [ "$(cat "$d/device/../idProduct")" = "$p" ]; then
+      echo "/dev/${d##*/}"
+      return 0
+    fi
+  done
+  return 1
+}
+
+# acm_present VID PID: quiet form of acm_for, for wait_for / wait_gone.
+acm_present() { acm_for "$@" >/dev/null; }

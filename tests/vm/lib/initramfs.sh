@@ -9,7 +9,7 @@
 # Modules loaded in the guest, in this order (see guest/init). Their dependencies
 # come along through modprobe --show-depends on the unpacked kernel tree.
 VM_MODULES="configfs can can-raw can-dev vcan usb-common usbcore udc-core libcomposite
-usb_f_hid dummy_hcd evdev hid usbhid hid-generic"
+usb_f_hid usb_f_acm dummy_hcd evdev hid usbhid hid-generic cdc-acm"
 # Module parameters: two UDCs, one for the bridge's gadget, one for the fake glove.
 VM_MODULE_ARGS_dummy_hcd="num=2"
 
