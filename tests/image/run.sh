@@ -44,6 +44,7 @@ mcopy -o -i "$fat" "$here/guest/ci.board" ::ci.board
 mmd -i "$fat" ::ci
 mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
   "$repo/tests/vm/guest/poses.awk" ::ci/
+mcopy -o -i "$fat" "$here/guest/opengloves.sh" "$repo/tests/vm/guest/opengloves.awk" ::ci/
 
 # The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
 # the journal (guest/*.conf say why), written into the test

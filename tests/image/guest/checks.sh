@@ -44,6 +44,8 @@ check "image: host name from glovebridge.txt ($(hostname))" [ "$(hostname)" = gb
 # lines (the board's sink json) go to the journal.
 poses() { journalctl -b -u glovebridge.service -o cat --no-pager | grep -c '^{"'; }
 more_poses() { [ "$(poses)" -gt "$1" ]; }
+# json_has SEQ: the bridge's JSON line of pose SEQ is in the journal.
+json_has() { journalctl -b -u glovebridge.service -o cat --no-pager | grep -q "^{\"seq\":$1,"; }
 if wait_for 60 more_poses 150; then pass "image: the bridge streams poses ($(poses) in the journal)"; else
   fail "image: the bridge streams poses: $(poses)"
 fi
@@ -58,10 +60,16 @@ if wait_for 60 hidraw_present $VID $PID; then
   echo "imagetest: boot $phase (TCG): gadget enumerated as hidraw ${enum:-?} s after the kernel started; a report read at $(cut -d' ' -f1 /proc/uptime) s (when the checks got there)"
   pass "image: HID gadget enumerates as $raw"
   timeout 20 dd if="$raw" of=/tmp/reports.bin bs=64 count=120 2>/dev/null
-  sleep 1
+  od -An -v -tu1 /tmp/reports.bin | awk -v from=hid -f $CI/poses.awk >/tmp/recv 2>/tmp/recv.err
+  # The JSON lines reach the journal later than the reports reach hidraw
+  # (journald under TCG and load: at load 12 to 15 more than the 1 s once
+  # waited here, and every report was "unknown"): wait for the newest report's
+  # pose. (The report's seq is 16 bits, the JSON's is not; 65536 poses at 75 Hz
+  # take 14 min, longer than a boot may.)
+  last=$(tail -n 1 /tmp/recv | cut -d' ' -f1)
+  [ -z "$last" ] || wait_for 60 json_has "$last"
   journalctl -b -u glovebridge.service -o cat --no-pager | grep '^{"' >/tmp/sent.jsonl
   awk -v from=json -f $CI/poses.awk /tmp/sent.jsonl >/tmp/sent
-  od -An -v -tu1 /tmp/reports.bin | awk -v from=hid -f $CI/poses.awk >/tmp/recv 2>/tmp/recv.err
   res=$(awk -v from=compare -f $CI/poses.awk /tmp/sent /tmp/recv)
   set -- $res
   if [ "${2:-0}" -ge 50 ] && [ "$4" = 0 ] && [ "$6" = 0 ]; then
@@ -72,6 +80,7 @@ if wait_for 60 hidraw_present $VID $PID; then
 else
   fail "image: HID gadget enumerates: no hidraw for $VID:$PID; $(ls /sys/class/udc 2>&1)"
 fi
+. $CI/opengloves.sh
 
 # The models on the state partition: seeded on the first boot, and a file
 # written there in phase 1 (by the bridge's user, as a calibration is) is still
