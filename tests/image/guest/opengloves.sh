@@ -10,6 +10,7 @@
 # and PID, and usb.sh's acm_for.
 
 check "opengloves: the gadget's serial port /dev/ttyGS0 is there" test -c /dev/ttyGS0
+og_start=$(cut -d' ' -f1 /proc/uptime)
 if wait_for 60 acm_present $VID $PID; then
   acm=$(acm_for $VID $PID)
   pass "opengloves: the host side enumerates the ACM function as $acm ($(basename "$(readlink /sys/class/tty/${acm#/dev/}/device/driver)"))"
@@ -42,3 +43,4 @@ if wait_for 60 acm_present $VID $PID; then
 else
   fail "opengloves: the host side enumerates the ACM function: no ttyACM of $VID:$PID; $(ls /sys/class/tty | grep -i acm | tr '\n' ' '); $(ls /sys/kernel/config/usb_gadget/glovebridge/functions 2>&1 | tr '\n' ' ')"
 fi
+echo "imagetest: the OpenGloves checks took $(awk -v a="$og_start" '{ printf "%.1f", $1 - a }' /proc/uptime) s (TCG)"
