@@ -5,7 +5,11 @@
 # both (hidraw, and cdc_acm's /dev/ttyACMN); the bridge, unprivileged in the
 # image, writes /dev/hidgN and /dev/ttyGS0, and the OpenGloves lines read on
 # /dev/ttyACMN (raw, a Z request written there as the SteamVR driver does)
-# equal its JSON poses (opengloves.awk, by seq); `down` removes the gadget.
+# equal its JSON poses (opengloves.awk, by seq); an unprivileged bridge with the
+# board's `sink hid-gadget udc=` (manage=yes) uses the gadget root made; `down`
+# removes it. Two bridge runs of several seconds each at the glove's 75 Hz, and reads
+# bounded at 10 s: more than the default 90 s on a loaded machine.
+# vmtest-timeout: 150
 . /vmtests/lib.sh
 . /vmtests/usb.sh
 . /vmtests/bridge.sh
