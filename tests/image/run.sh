@@ -46,6 +46,7 @@ mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/
 candump=$("$here/candump-arm64.sh") || die "no arm64 candump (tests/image/candump-arm64.sh)"
 mcopy -o -i "$fat" "$here/guest/web.sh" "$here/guest/can.sh" "$here/guest/bridge-poses.sh" \
   "$repo/tests/vm/guest/dbc-decode.awk" "$repo/hal/outputs/can/glovebridge.dbc" "$candump" ::ci/
+mcopy -o -i "$fat" "$here/guest/opengloves.sh" "$repo/tests/vm/guest/opengloves.awk" ::ci/
 
 # The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
 # the journal (guest/*.conf say why), written into the test

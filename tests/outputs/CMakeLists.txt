@@ -2,6 +2,7 @@
 add_executable(outputs_tests
   test_fd_writer.cpp
   test_usb_gadget.cpp
+  test_gadget_board.cpp
   test_finger_curl.cpp
   test_wire_units.cpp
   test_hid_report.cpp
@@ -10,6 +11,7 @@ add_executable(outputs_tests
   test_can_sink.cpp
   test_opengloves.cpp)
 target_link_libraries(outputs_tests PRIVATE glovebridge_hal_outputs GTest::gtest_main util)
+target_compile_definitions(outputs_tests PRIVATE GLOVEBRIDGE_BOARDS_DIR="${PROJECT_SOURCE_DIR}/boards")
 gtest_discover_tests(outputs_tests TEST_PREFIX "outputs." DISCOVERY_TIMEOUT 30)
 
 # The DBC against the encoder, through an independent decoder (canmatrix).
@@ -54,4 +56,15 @@ if(BUSYBOX AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME outputs.joystick_matcher
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/joystick_matcher.sh
                    $<TARGET_FILE:glovebridge-emit> ${CMAKE_CURRENT_BINARY_DIR}/joystick)
+endif()
+
+# The VM and image tests' OpenGloves matcher (tests/vm/guest/opengloves.awk) on the
+# real bridge's lines from a PTY, and on those lines damaged; under mawk, the
+# image's awk (and busybox awk). Not in a cross build (the bridge there is an
+# ARM program).
+find_program(MAWK mawk)
+if(MAWK AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME outputs.opengloves_matcher
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opengloves_matcher.sh
+                   $<TARGET_FILE:glovebridge> ${CMAKE_CURRENT_BINARY_DIR}/og_matcher)
 endif()

@@ -45,6 +45,8 @@ check "image: host name from glovebridge.txt ($(hostname))" [ "$(hostname)" = gb
 # lines (the board's sink json) go to the journal.
 poses() { journalctl -b -u glovebridge.service -o cat --no-pager | grep -c '^{"'; }
 more_poses() { [ "$(poses)" -gt "$1" ]; }
+# json_has SEQ: the bridge's JSON line of pose SEQ is in the journal.
+json_has() { journalctl -b -u glovebridge.service -o cat --no-pager | grep -q "^{\"seq\":$1,"; }
 if wait_for 60 more_poses 150; then pass "image: the bridge streams poses ($(poses) in the journal)"; else
   fail "image: the bridge streams poses: $(poses)"
 fi
@@ -73,6 +75,7 @@ if wait_for 60 hidraw_present $VID $PID; then
 else
   fail "image: HID gadget enumerates: no hidraw for $VID:$PID; $(ls /sys/class/udc 2>&1)"
 fi
+. $CI/opengloves.sh
 
 # The web view from the host (on in phase 1, off in phase 2), and CAN.
 . $CI/web.sh
