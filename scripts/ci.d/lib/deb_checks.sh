@@ -62,7 +62,7 @@ deb_install_purge() {
 deb_verify_units() {
   local vroot vrc u
   # --root resolves every path inside that root: ExecStart=, the environment file,
-  # and also /bin/sh, /bin/kill and the units ordered against (sysinit.target...).
+  # and also /bin/sh (ExecReload=) and the units ordered against (sysinit.target...).
   # So the package's files go in a root of their own with those host files added;
   # the units are then checked exactly as shipped. A clean verify prints nothing:
   # any line (an unknown key, a bad value, a missing program) is a failure, since
@@ -70,7 +70,7 @@ deb_verify_units() {
   vroot=$2/verify
   cp -a "$1" "$vroot"
   mkdir -p "$vroot/bin" "$vroot/sbin"
-  cp /bin/sh /bin/kill "$vroot/bin/"
+  cp /bin/sh "$vroot/bin/"
   cp /sbin/modprobe "$vroot/sbin/"
   for u in /lib/systemd/system/*.target /lib/systemd/system/*.mount /lib/systemd/system/*.slice \
     /lib/systemd/system/systemd-modules-load.service; do
