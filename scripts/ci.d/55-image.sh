@@ -56,5 +56,9 @@ fi
 cat "$image/SIZES"
 t1=$(date +%s)
 echo "--- 55-image: image ready after $((t1 - stage_start)) s"
-timeout -k 30 950 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 450
+# The button calibration's gpio-sim.ko for the image's kernel, cached by its
+# inputs beside the images (tests/image/lib/gpio-sim-arm64.sh): cold 40-65 s,
+# hence 1050 s for the two boots of 450 s and that build.
+timeout -k 30 1050 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 450 \
+  --ko-cache "${GB_GPIO_SIM_CACHE:-$(dirname "$cache_root")/gpio-sim-arm64}"
 echo "--- 55-image: boots $(($(date +%s) - t1)) s, $(($(date +%s) - stage_start)) s in all"

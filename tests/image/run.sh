@@ -4,18 +4,21 @@
 # its partitions as the disk; systemd is PID 1. The checks run inside the booted
 # system (guest/checks.sh), on two boots of the same disk. See tests/image/README.md.
 #
-# Usage: tests/image/run.sh --image DIR [--work DIR] [--timeout SEC]
+# Usage: tests/image/run.sh --image DIR [--work DIR] [--timeout SEC] [--ko-cache DIR]
 #   --image DIR    build-image.sh's --out (glovebridge-arm64.img, kernel/)
 #   --work DIR     scratch space for the test copy (default DIR/test)
 #   --timeout SEC  bound of each boot (default 600)
+#   --ko-cache DIR where gpio-sim.ko for the image's kernel is built and kept
+#                  (default build/gpio-sim-arm64; lib/gpio-sim-arm64.sh)
 # Exit status 0 if both boots reported "N passed, 0 failed" with N > 0.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
-image='' work='' limit=600
+image='' work='' limit=600 ko_cache=$repo/build/gpio-sim-arm64
 . "$repo/scripts/lib/args.sh"
-args_parse image-test --image=image --work=work --timeout=limit -- "$@"
+args_parse image-test --image=image --work=work --timeout=limit --ko-cache=ko_cache -- "$@"
 [ -z "$image" ] || image=$(realpath "$image")
+ko_cache=$(realpath -m "$ko_cache")
 die() { echo "image-test: error: $*" >&2; exit 1; }
 . "$repo/packaging/image/lib/qemu.sh"
 [ -n "$image" ] && [ -f "$image/glovebridge-arm64.img" ] || die "--image DIR: no glovebridge-arm64.img in '${image:-}'"
@@ -23,6 +26,11 @@ work=$(realpath -m "${work:-$image/test}")
 rm -rf "$work" && mkdir -p "$work"
 kernel=$(ls "$image"/kernel/vmlinuz-* | head -n1)
 initrd=$(ls "$image"/kernel/initrd.img-* | head -n1)
+# The calibration button's gpio-sim chip needs the module built for the image's kernel.
+vm_log() { echo "image-test: $*" >&2; }
+vm_die() { die "$@"; }
+. "$here/lib/gpio-sim-arm64.sh"
+img_gpio_sim_ko "$ko_cache" "${kernel##*/vmlinuz-}"
 
 # The test copy, edited as a user edits the card on a PC: glovebridge.txt
 # names the CI board (copied next to it) and a host name; the checks go in ci/.
@@ -38,6 +46,8 @@ mcopy -o -i "$fat" "$here/guest/ci.board" ::ci.board
 mmd -i "$fat" ::ci
 mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
   "$repo/tests/vm/guest/poses.awk" ::ci/
+mcopy -o -i "$fat" "$IMG_GPIO_SIM_KO" "$repo/tests/vm/guest/gpio.sh" "$here/guest/button-chip.sh" \
+  "$here/guest/button.sh" ::ci/
 
 # The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
 # the journal (guest/*.conf say why), written into the test
@@ -55,6 +65,11 @@ cd emergency.service.d
 write $here/guest/emergency-imagetest.conf imagetest.conf
 cd /etc/systemd/system/glovebridge.service.d
 write $here/guest/glovebridge-imagetest.conf zz-imagetest.conf
+cd /etc/systemd/system
+write $here/guest/button-chip.service button-chip.service
+mkdir glovebridge.service.wants
+cd glovebridge.service.wants
+symlink button-chip.service /etc/systemd/system/button-chip.service
 EOD
 if grep -qiE 'error|not found|could not|failed' "$work/debugfs.log"; then cat "$work/debugfs.log"; die "debugfs on the root partition"; fi
 

@@ -73,6 +73,9 @@ else
   fail "image: HID gadget enumerates: no hidraw for $VID:$PID; $(ls /sys/class/udc 2>&1)"
 fi
 
+# A button calibration stored on gb-state and in use after the reboot (button.sh).
+. $CI/button.sh
+
 # The models on the state partition: seeded on the first boot, and a file
 # written there in phase 1 (by the bridge's user, as a calibration is) is still
 # there, unchanged, after the reboot.

@@ -7,18 +7,31 @@
 GPIOSIM=/sys/kernel/config/gpio-sim
 
 # sim_chip NAME LINE_NAME...: creates live chip NAME with one line per name; sets
-# SIM_CHIP (gpiochipN) and SIM_SYSFS (its sysfs dir with sim_gpioN/).
+# SIM_CHIP (gpiochipN) and SIM_SYSFS (its sysfs dir with sim_gpioN/). With
+# SIM_LABEL set, that is the chip's label (what gpiodetect shows, and what a
+# board file's chip= may name instead of gpiochipN).
 sim_chip() {
   local dev=$GPIOSIM/$1 n=0 name
   shift
   mkdir "$dev" "$dev/gpio-bank0" || return 1
   echo $# >"$dev/gpio-bank0/num_lines"
+  if [ -n "${SIM_LABEL:-}" ]; then echo "$SIM_LABEL" >"$dev/gpio-bank0/label"; fi
   for name in "$@"; do
     mkdir "$dev/gpio-bank0/line$n"
     echo "$name" >"$dev/gpio-bank0/line$n/name"
     n=$((n + 1))
   done
   echo 1 >"$dev/live" || return 1
+  SIM_CHIP=$(cat "$dev/gpio-bank0/chip_name")
+  SIM_SYSFS=/sys/devices/platform/$(cat "$dev/dev_name")/$SIM_CHIP
+  [ -d "$SIM_SYSFS/sim_gpio0" ]
+}
+
+# sim_chip_find NAME: sets SIM_CHIP and SIM_SYSFS of live chip NAME made earlier
+# (by another script, such as the image test's button unit).
+sim_chip_find() {
+  local dev=$GPIOSIM/$1
+  [ "$(cat "$dev/live" 2>/dev/null)" = 1 ] || return 1
   SIM_CHIP=$(cat "$dev/gpio-bank0/chip_name")
   SIM_SYSFS=/sys/devices/platform/$(cat "$dev/dev_name")/$SIM_CHIP
   [ -d "$SIM_SYSFS/sim_gpio0" ]
