@@ -7,8 +7,8 @@
 # the Debian archive it comes from), in $GB_IMAGE_CACHE (default
 # /var/cache/glovebridge/image/KEY), so a warm run only boots it; the two newest
 # images are kept.
-# TIME BOUND: the image build 2700 s (its build guest 2100 s), each boot 700 s
-# (the two 1450 s), the stage 3200 s in all (it runs itself under timeout), so
+# TIME BOUND: the image build 2700 s (its build guest 2100 s), each boot 750 s
+# (the two and gpio-sim.ko 1650 s), the stage 3200 s in all (it runs itself under timeout), so
 # that CI's cold run stays under 75 min with the other stages' 20 min. Measured
 # on the shared 2-core machine (docs/FLASHING.md, "Figures"): cold 1056 s (load
 # 2 to 6; the build 861 s, the two boots 195 s), warm 52 s (idle), before the
@@ -62,5 +62,9 @@ echo "--- 55-image: image ready after $((t1 - stage_start)) s"
 # (puppeteer-core from web/node_modules, as 40-web.sh) and its CAN check takes
 # Debian's arm64 candump (tests/image/candump-arm64.sh, cached by its version).
 timeout -k 10 300 "$top/scripts/setup-web.sh"
-timeout -k 30 1450 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 700
+# The button calibration's gpio-sim.ko for the image's kernel, cached by its
+# inputs beside the images (tests/image/lib/gpio-sim-arm64.sh): cold 40-65 s,
+# hence 1650 s for the two boots of 750 s and that build.
+timeout -k 30 1650 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 750 \
+  --ko-cache "${GB_GPIO_SIM_CACHE:-$(dirname "$cache_root")/gpio-sim-arm64}"
 echo "--- 55-image: boots $(($(date +%s) - t1)) s, $(($(date +%s) - stage_start)) s in all"

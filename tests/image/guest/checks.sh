@@ -81,6 +81,9 @@ fi
 . $CI/web.sh
 . $CI/can.sh
 
+# A button calibration stored on gb-state and in use after the reboot (button.sh).
+. $CI/button.sh
+
 # The models on the state partition: seeded on the first boot, and a file
 # written there in phase 1 (by the bridge's user, as a calibration is) is still
 # there, unchanged, after the reboot.
