@@ -23,34 +23,19 @@ while [ $# -gt 0 ]; do
   esac
 done
 die() { echo "image-test: error: $*" >&2; exit 1; }
-. "$repo/packaging/image/lib/qemu.sh"
-[ -n "$image" ] && [ -f "$image/glovebridge-arm64.img" ] || die "--image DIR: no glovebridge-arm64.img in '${image:-}'"
+. "$here/lib/test-copy.sh"
+[ -n "$image" ] || die "--image DIR is needed (try --help)"
 work=$(realpath -m "${work:-$image/test}")
 rm -rf "$work" && mkdir -p "$work"
-kernel=$(ls "$image"/kernel/vmlinuz-* | head -n1)
-initrd=$(ls "$image"/kernel/initrd.img-* | head -n1)
 
-# The test copy, edited as a user edits the card on a PC: glovebridge.txt
-# names the CI board (copied next to it) and a host name; the checks go in ci/.
-disk=$work/disk.img
-cp --sparse=always "$image/glovebridge-arm64.img" "$disk"
-start=$(sfdisk -d "$disk" | sed -n 's/^[^ ]*1 : start= *\([0-9]*\),.*/\1/p')
-[ -n "$start" ] || die "no first partition in $disk"
-fat="$disk@@$((start * 512))"
-mcopy -n -i "$fat" ::glovebridge.txt "$work/glovebridge.txt"
-sed -i 's/^board=.*/board=ci.board/; s/^hostname=.*/hostname=gb-ci/' "$work/glovebridge.txt"
-mcopy -o -i "$fat" "$work/glovebridge.txt" ::glovebridge.txt
-mcopy -o -i "$fat" "$here/guest/ci.board" ::ci.board
-mmd -i "$fat" ::ci
-mcopy -o -i "$fat" "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
-  "$repo/tests/vm/guest/poses.awk" ::ci/
+# The test copy (lib/test-copy.sh); the checks go in ci/.
+tc_prepare "$image" "$work"
+tc_ci_files "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
+  "$repo/tests/vm/guest/poses.awk"
 
 # The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
-# the journal (guest/*.conf say why), written into the test
-# copy's root with debugfs, which edits the file system without mounting it.
-root_start=$(sfdisk -d "$disk" | sed -n 's/^[^ ]*2 : start= *\([0-9]*\),.*/\1/p')
-[ -n "$root_start" ] || die "no second partition in $disk"
-debugfs -w -f - "$disk?offset=$((root_start * 512))" >"$work/debugfs.log" 2>&1 <<EOD || die "debugfs on the root partition failed ($work/debugfs.log)"
+# the journal (guest/*.conf say why), written into the test copy's root.
+tc_root_edit <<EOD
 cd /etc/systemd/system
 write $here/guest/imagetest.service imagetest.service
 cd multi-user.target.wants
@@ -62,18 +47,12 @@ write $here/guest/emergency-imagetest.conf imagetest.conf
 cd /etc/systemd/system/glovebridge.service.d
 write $here/guest/glovebridge-imagetest.conf zz-imagetest.conf
 EOD
-if grep -qiE 'error|not found|could not|failed' "$work/debugfs.log"; then cat "$work/debugfs.log"; die "debugfs on the root partition"; fi
 
-# The image's own kernel command line (cmdline.txt), with qemu's console for
-# the Pi's; dummy_hcd gives the gadget a UDC (two, as on the x86 tests).
-cmdline=$(sed 's/console=[^ ]*//g' "$image/kernel/cmdline.txt" | tr -s ' ')
 total_p=0 total_f=0
 for phase in 1 2; do
   log=$work/boot$phase.log
   t0=$(date +%s)
-  img_qemu "$log" "$limit" 1024 "$kernel" "$initrd" \
-    "console=ttyAMA0 $cmdline panic=-1 modules_load=dummy_hcd dummy_hcd.num=2 imagetest.phase=$phase" \
-    "$disk"
+  tc_boot "$log" "$limit" "imagetest.phase=$phase"
   rc=$IMG_QEMU_RC
   grep -E '^(PASS|FAIL|skipped|imagetest|IMAGETEST)' "$log" || true
   echo "image-test: boot $phase: $(($(date +%s) - t0)) s (log: $log)"
