@@ -89,12 +89,20 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     sys_fail("rename to " + path);
   }
   remove_stale_temporaries(dir, target.filename().string());
-  // The rename is durable only once the folder entry is on disk.
-  int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
+  // The rename is durable only once the folder entry is on disk: until then a
+  // power cut can bring the old file back, so a folder that cannot be synced
+  // is an error the caller hears (the new contents are in place, not yet safe).
+  const std::string unsynced = path + " is written but may not survive a power cut: its folder " +
+                               dir.string() + " could not be synced";
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0) sys_fail(unsynced);
+  if (::fsync(dfd) != 0) {
+    const int saved = errno;
     ::close(dfd);
+    errno = saved;
+    sys_fail(unsynced);
   }
+  ::close(dfd);
 }
 
 }  // namespace glovebridge::files
