@@ -16,9 +16,13 @@
 # shellcheck disable=SC2154 # repo and here are the caller's
 . "$repo/packaging/image/lib/qemu.sh"
 
-# partition_start DISK N: the first sector of partition N.
+# tc_partition DISK N: partition N's first sector and its size in sectors;
+# tc_partition_start DISK N: its first sector.
+tc_partition() {
+  sfdisk -d "$1" | sed -n "s/^[^ ]*$2 : start= *\([0-9]*\), size= *\([0-9]*\).*/\1 \2/p"
+}
 tc_partition_start() {
-  sfdisk -d "$1" | sed -n "s/^[^ ]*$2 : start= *\([0-9]*\),.*/\1/p"
+  tc_partition "$1" "$2" | cut -d' ' -f1
 }
 
 tc_prepare() {
