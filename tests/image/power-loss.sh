@@ -38,7 +38,7 @@ work=$(realpath -m "${work:-$image/power-loss}")
 rm -rf "$work" && mkdir -p "$work"
 
 tc_prepare "$image" "$work"
-tc_ci_files "$here/guest/power-loss.sh" "$repo/tests/vm/guest/lib.sh"
+tc_ci_files "$here/guest/power-loss.sh" "$here/guest/waits.sh" "$repo/tests/vm/guest/lib.sh"
 tc_root_edit <<EOD
 cd /etc/systemd/system
 write $here/guest/powerloss.service powerloss.service
@@ -96,9 +96,11 @@ for ((k = 0; k <= kills; k++)); do
   last=0 killed=""
   [ "$k" -eq "$kills" ] && last=1
   t0=$(date +%s)
-  # (bash's "Killed" notice of the pipeline qemu was in goes to the null device)
+  # systemd waits 90 s for a disk by default, which a guest starved by a busy
+  # host has missed (udev's coldplug alone took 90 s at load 12): the boot's
+  # own bound instead. (bash's "Killed" notice of qemu's pipeline is dropped.)
   (
-    tc_boot "$log" "$limit" "powerloss.boot=$k powerloss.expect=$expect powerloss.last=$last"
+    tc_boot "$log" "$limit" "systemd.default_device_timeout_sec=$limit powerloss.boot=$k powerloss.expect=$expect powerloss.last=$last"
     echo "$IMG_QEMU_RC" >"$work/rc$k"
   ) 2>/dev/null &
   bg=$!

@@ -30,8 +30,8 @@ rm -rf "$work" && mkdir -p "$work"
 
 # The test copy (lib/test-copy.sh); the checks go in ci/.
 tc_prepare "$image" "$work"
-tc_ci_files "$here/guest/checks.sh" "$repo/tests/vm/guest/lib.sh" "$repo/tests/vm/guest/usb.sh" \
-  "$repo/tests/vm/guest/poses.awk"
+tc_ci_files "$here/guest/checks.sh" "$here/guest/waits.sh" "$repo/tests/vm/guest/lib.sh" \
+  "$repo/tests/vm/guest/usb.sh" "$repo/tests/vm/guest/poses.awk"
 
 # The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
 # the journal (guest/*.conf say why), written into the test copy's root.

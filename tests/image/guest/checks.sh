@@ -11,22 +11,10 @@ export VMT_RESULTS=/run/imagetest-results
 : >"$VMT_RESULTS"
 . $CI/lib.sh
 . $CI/usb.sh
+. $CI/waits.sh # wait_for, bounded by the guest's clock
 STATE=/var/lib/glovebridge
 echo "imagetest: phase $phase, kernel $(uname -r), up $(cut -d' ' -f1 /proc/uptime) s"
 
-# The emulated board is slow and its speed varies with the host's load, so the
-# waits here are bounded by the guest's clock (lib.sh's wait_for counts polls,
-# and a poll of systemctl takes a good part of a second under TCG).
-uptime_s() { cut -d. -f1 /proc/uptime; }
-wait_for() {
-  wait_end=$(($(uptime_s) + $1))
-  shift
-  until "$@"; do
-    [ "$(uptime_s)" -lt "$wait_end" ] || return 1
-    sleep 0.5
-  done
-}
-unit_active() { [ "$(systemctl is-active "$1")" = active ]; }
 check "image: PID 1 is systemd" [ "$(readlink /proc/1/exe)" = /usr/lib/systemd/systemd ]
 for u in glovebridge-image-config.service glovebridge-gadget.service glovebridge.service; do
   if wait_for 180 unit_active $u; then pass "image: $u active"; else

@@ -16,22 +16,11 @@ CI=/boot/firmware/ci
 export VMT_RESULTS=/run/powerloss-results
 : >"$VMT_RESULTS"
 . $CI/lib.sh
+. $CI/waits.sh # wait_for, bounded by the guest's clock
 STATE=/var/lib/glovebridge
 REC=$STATE/recordings
 echo "powerloss: boot $boot, up $(cut -d' ' -f1 /proc/uptime) s"
 
-# Waits bounded by the guest's clock (as checks.sh: TCG's speed varies with the
-# host's load).
-uptime_s() { cut -d. -f1 /proc/uptime; }
-wait_for() {
-  wait_end=$(($(uptime_s) + $1))
-  shift
-  until "$@"; do
-    [ "$(uptime_s)" -lt "$wait_end" ] || return 1
-    sleep 0.5
-  done
-}
-unit_active() { [ "$(systemctl is-active "$1")" = active ]; }
 as_bridge() { setpriv --reuid=glovebridge --regid=glovebridge --clear-groups "$@"; }
 sha() { sha256sum "$1" 2>/dev/null | cut -d' ' -f1; }
 
