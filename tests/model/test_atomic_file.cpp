@@ -46,27 +46,40 @@ TEST(AtomicFile, AFolderThatCannotBeSyncedIsAnError) {
     ASSERT_EQ(::chown(file.c_str(), kNobody, kNobody), 0);
   }
   ASSERT_EQ(::chmod(dir.c_str(), 0300), 0);
+  int said[2];
+  ASSERT_EQ(::pipe(said), 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    if (root && (::setgid(kNobody) != 0 || ::setuid(kNobody) != 0)) ::_exit(kOtherError);
-    int result = kNoError;
+    ::close(said[0]);
+    // What the writer said goes back through the pipe, for a failure's message.
+    auto report = [&](int result, const std::string& what) {
+      if (::write(said[1], what.data(), what.size()) < 0) result = kOtherError;
+      ::_exit(result);
+    };
+    if (root && (::setgid(kNobody) != 0 || ::setuid(kNobody) != 0)) report(kOtherError, "setuid");
     try {
       write_file_atomically(file.string(), "new\n");
     } catch (const std::runtime_error& e) {
       const std::string what = e.what();
-      result = what.find("folder " + dir.string() + " could not be synced") != std::string::npos &&
-                       what.find("Permission denied") != std::string::npos
-                   ? kThrewNamingTheFolder
-                   : kOtherError;
+      report(what.find("folder " + dir.string() + " could not be synced") != std::string::npos &&
+                     what.find("Permission denied") != std::string::npos
+                 ? kThrewNamingTheFolder
+                 : kOtherError,
+             what);
     }
-    ::_exit(result);
+    report(kNoError, "no error");
   }
+  ::close(said[1]);
+  std::string what;
+  char buf[512];
+  for (ssize_t n; (n = ::read(said[0], buf, sizeof buf)) > 0;) what.append(buf, std::size_t(n));
+  ::close(said[0]);
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);
   ASSERT_EQ(::chmod(dir.c_str(), 0700), 0);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), kThrewNamingTheFolder);
+  EXPECT_EQ(WEXITSTATUS(status), kThrewNamingTheFolder) << what;
   // The new contents are in place (the rename happened); only their
   // durability is in doubt, which the error says.
   EXPECT_EQ(contents(file), "new\n");
