@@ -54,6 +54,7 @@ else
   ls -1dt "$cache_root"/*/ 2>/dev/null | tail -n +3 | xargs -r rm -rf
 fi
 cat "$image/SIZES"
+echo "$image" >"$top/build/image-path" # for 56-power-loss.sh
 t1=$(date +%s)
 echo "--- 55-image: image ready after $((t1 - stage_start)) s"
 timeout -k 30 950 tests/image/run.sh --image "$image" --work "$top/build/image-test" --timeout 450
