@@ -88,6 +88,13 @@ state_fsck() {
   fi
 }
 
+# The stores a boot's log announces (0 before the log exists).
+stores_in() {
+  local n
+  n=$(grep -c 'POWERLOSS STORING ' "$1" 2>/dev/null) || true
+  echo "${n:-0}"
+}
+
 RANDOM=$seed
 echo "power-loss: $kills kills, $((kills + 1)) boots, seed $seed, each boot bounded at $limit s"
 expect='' failures=0 start=$(date +%s)
@@ -105,9 +112,12 @@ for ((k = 0; k <= kills; k++)); do
   ) 2>/dev/null &
   bg=$!
   if [ "$last" -eq 0 ]; then
-    # The first store of this boot, then a random delay (0 to 3.999 s: a turn of
-    # the guest's loop, a store and a recording, takes about that long under TCG).
-    until grep -q 'POWERLOSS STORING ' "$log" 2>/dev/null; do
+    # The Nth store this boot announces (N from 1 to 3), then a random delay of
+    # 0 to 3.999 s (a turn of the guest's loop, a store and a recording, takes
+    # 1.4 s under TCG when the host is idle, longer when it is not), so the
+    # kill falls before, during and after a rename, whatever the host's speed.
+    nth=$((1 + RANDOM % 3))
+    until [ "$(stores_in "$log")" -ge "$nth" ]; do
       kill -0 "$bg" 2>/dev/null || break
       sleep 0.2
     done
@@ -116,7 +126,7 @@ for ((k = 0; k <= kills; k++)); do
     sleep "$((delay_ms / 1000)).$(printf %03d $((delay_ms % 1000)))"
     if pid=$(qemu_pid "$bg"); then
       kill -KILL "$pid" 2>/dev/null
-      killed="killed $delay_ms ms after its first store ($((t_store - t0)) s after the start)"
+      killed="killed $delay_ms ms after store $nth was announced ($((t_store - t0)) s after the start)"
     else
       killed="not killed: qemu had ended"
     fi
@@ -124,7 +134,7 @@ for ((k = 0; k <= kills; k++)); do
   wait "$bg" || true
   # (not anchored at the line's start: systemd's status lines share the console)
   line=$(grep -oE "POWERLOSS BOOT $k: [0-9]+ passed, [0-9]+ failed" "$log" | tail -n1 || true)
-  stores=$(grep -c 'POWERLOSS STORING ' "$log" || true)
+  stores=$(stores_in "$log")
   grep -oE '(FAIL:|POWERLOSS:) .*' "$log" || true
   echo "power-loss: boot $k: ${line#"POWERLOSS BOOT $k: "}; $stores stores; ${killed:-powered off}; $(($(date +%s) - t0)) s (log: $log)"
   if [ -z "$line" ]; then
