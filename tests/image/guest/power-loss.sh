@@ -66,19 +66,22 @@ else
 fi
 
 # Recordings: every one is whole (the writer replaces a recording only by a
-# complete one), the same as the reference this boot makes from its source.
+# complete one): glovectl's reader plays it back in full, all its frames. (The
+# simulated source is noisy, so recordings of different boots differ: each is
+# checked on its own, not against one reference.)
 src_frames=150
 timeout 120 glovebridge --board /etc/glovebridge/boards/sim.board --view json 2>/dev/null |
   glovectl record --from json - --out /tmp/src.csv --frames $src_frames 2>/dev/null
-glovectl record --from play /tmp/src.csv --out /tmp/rec-ref.csv 2>/dev/null
-ref=$(sha /tmp/rec-ref.csv)
 n=0 bad=''
 for f in "$REC"/*.csv; do
   [ -e "$f" ] || continue
   n=$((n + 1))
-  [ "$(sha "$f")" = "$ref" ] || bad="$bad $(basename "$f"):$(wc -l <"$f")lines"
+  rm -f /tmp/reread.csv
+  glovectl record --from play "$f" --out /tmp/reread.csv 2>/dev/null &&
+    [ "$(wc -l <"$f")" -eq $((src_frames + 1)) ] && [ "$(wc -l </tmp/reread.csv)" -eq $((src_frames + 1)) ] ||
+    bad="$bad $(basename "$f"):$(wc -l <"$f")lines"
 done
-check "power: the $n recordings are whole (${bad:-all $src_frames frames, equal to the reference})" [ -z "$bad" ]
+check "power: the $n recordings are whole (${bad:-each plays back, all $src_frames frames})" [ -z "$bad" ]
 stale=$(find "$STATE" "$REC" -maxdepth 1 -name '.*.??????' 2>/dev/null | wc -l)
 echo "powerloss: boot $boot: $stale temporaries a killed writer left (the next write of their target removes those over ten minutes old)"
 
