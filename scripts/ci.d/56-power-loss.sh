@@ -11,9 +11,9 @@
 # other stages' 25. Measured on the shared 2-core machine (docs/FLASHING.md,
 # "Power loss"): a boot to its first store 42 s at load 0.4, 74 to 146 s at
 # load 8 to 12, 229 to 476 s at load 10 to 13 (four other guests beside it);
-# so 21 boots are about 15 to 20 min on an idle machine (estimated from that
-# one boot: all 20 kills have not run on an idle one) and over an hour on a
-# loaded one, past this bound: lower GB_POWER_LOSS_KILLS there.
+# and 51 s a boot (2 kills, 3 boots, 153 s, load 5), so 21 boots are about
+# 15 to 20 min on a quiet machine (all 20 kills have not run on one) and over
+# an hour on a loaded one, past this bound: lower GB_POWER_LOSS_KILLS there.
 set -euo pipefail
 [ -n "${GB_POWER_LOSS_STAGE_BOUNDED:-}" ] || GB_POWER_LOSS_STAGE_BOUNDED=1 exec timeout -k 30 1800 bash "$0" "$@"
 top=$(cd "$(dirname "$0")/../.." && pwd)
