@@ -37,7 +37,7 @@ die() { echo "power-loss: error: $*" >&2; exit 1; }
 work=$(realpath -m "${work:-$image/power-loss}")
 rm -rf "$work" && mkdir -p "$work"
 
-tc_prepare "$image" "$work"
+tc_prepare "$image" "$work" "$here/guest/power-loss.board"
 tc_ci_files "$here/guest/power-loss.sh" "$here/guest/waits.sh" "$repo/tests/vm/guest/lib.sh"
 tc_root_edit <<EOD
 cd /etc/systemd/system

@@ -5,9 +5,10 @@
 # mount), and its boot under qemu (packaging/image/lib/qemu.sh). Sourced after
 # `die` is defined; `repo` and `here` (tests/image) are the caller's.
 #
-# tc_prepare IMAGE WORK   the copy in WORK/disk.img: glovebridge.txt names
-#                         ci.board (copied beside it) and the host name gb-ci;
-#                         an empty ci/ folder on the boot partition. Sets TC_*.
+# tc_prepare IMAGE WORK [BOARD]  the copy in WORK/disk.img: glovebridge.txt
+#                         names ci.board (BOARD, default guest/ci.board, copied
+#                         beside it) and the host name gb-ci; an empty ci/
+#                         folder on the boot partition. Sets TC_*.
 # tc_ci_files FILE...     copies FILEs into the boot partition's ci/.
 # tc_root_edit < CMDS     runs debugfs commands on the copy's root partition.
 # tc_boot LOG LIMIT ARGS  boots the copy (the image's own kernel, initramfs and
@@ -26,7 +27,7 @@ tc_partition_start() {
 }
 
 tc_prepare() {
-  local image=$1 start
+  local image=$1 start board=${3:-$here/guest/ci.board}
   TC_WORK=$2
   [ -f "$image/glovebridge-arm64.img" ] || die "--image DIR: no glovebridge-arm64.img in '$image'"
   TC_KERNEL=$(ls "$image"/kernel/vmlinuz-* | head -n1)
@@ -42,7 +43,7 @@ tc_prepare() {
   mcopy -n -i "$TC_FAT" ::glovebridge.txt "$TC_WORK/glovebridge.txt"
   sed -i 's/^board=.*/board=ci.board/; s/^hostname=.*/hostname=gb-ci/' "$TC_WORK/glovebridge.txt"
   mcopy -o -i "$TC_FAT" "$TC_WORK/glovebridge.txt" ::glovebridge.txt
-  mcopy -o -i "$TC_FAT" "$here/guest/ci.board" ::ci.board
+  mcopy -o -i "$TC_FAT" "$board" ::ci.board
   mmd -i "$TC_FAT" ::ci
 }
 
