@@ -56,6 +56,7 @@ else
   ls -1dt "$cache_root"/*/ 2>/dev/null | tail -n +3 | xargs -r rm -rf
 fi
 cat "$image/SIZES"
+echo "$image" >"$top/build/image-path" # for 56-power-loss.sh
 t1=$(date +%s)
 echo "--- 55-image: image ready after $((t1 - stage_start)) s"
 # The boot test's web view check drives Debian's chromium from the host
