@@ -12,8 +12,9 @@
 # "Power loss"): a boot to its first store 42 s at load 0.4, 74 to 146 s at
 # load 8 to 12, 229 to 476 s at load 10 to 13 (four other guests beside it);
 # and 51 s a boot (2 kills, 3 boots, 153 s, load 5), so 21 boots are about
-# 15 to 20 min on a quiet machine (all 20 kills have not run on one) and over
-# an hour on a loaded one, past this bound: lower GB_POWER_LOSS_KILLS there.
+# 15 to 20 min on a quiet machine and over an hour on a loaded one, past this
+# bound: lower GB_POWER_LOSS_KILLS there. The CI rehearsal of 5452b3f: 20 kills,
+# 21 boots, 738 s (27 to 38 s a boot, load 1 to 3).
 set -euo pipefail
 [ -n "${GB_POWER_LOSS_STAGE_BOUNDED:-}" ] || GB_POWER_LOSS_STAGE_BOUNDED=1 exec timeout -k 30 1800 bash "$0" "$@"
 top=$(cd "$(dirname "$0")/../.." && pwd)
