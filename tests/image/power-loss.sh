@@ -39,16 +39,7 @@ rm -rf "$work" && mkdir -p "$work"
 
 tc_prepare "$image" "$work" "$here/guest/power-loss.board"
 tc_ci_files "$here/guest/power-loss.sh" "$here/guest/waits.sh" "$repo/tests/vm/guest/lib.sh"
-tc_root_edit <<EOD
-cd /etc/systemd/system
-write $here/guest/powerloss.service powerloss.service
-cd multi-user.target.wants
-symlink powerloss.service /etc/systemd/system/powerloss.service
-cd ..
-mkdir emergency.service.d
-cd emergency.service.d
-write $here/guest/emergency-imagetest.conf imagetest.conf
-EOD
+tc_test_unit powerloss.service
 
 # qemu's process, under the boot's subshell (img_qemu's pipeline: timeout, nice
 # exec'd into qemu): the one to kill, by its id.

@@ -50,15 +50,8 @@ tc_ci_files "$IMG_GPIO_SIM_KO" "$repo/tests/vm/guest/gpio.sh" "$here/guest/butto
 
 # The checks' unit, a fail-fast emergency mode and the bridge's JSON lines in
 # the journal (guest/*.conf say why), written into the test copy's root.
+tc_test_unit imagetest.service
 tc_root_edit <<EOD
-cd /etc/systemd/system
-write $here/guest/imagetest.service imagetest.service
-cd multi-user.target.wants
-symlink imagetest.service /etc/systemd/system/imagetest.service
-cd ..
-mkdir emergency.service.d
-cd emergency.service.d
-write $here/guest/emergency-imagetest.conf imagetest.conf
 cd /etc/systemd/system/glovebridge.service.d
 write $here/guest/glovebridge-imagetest.conf zz-imagetest.conf
 cd /etc/systemd/system

@@ -11,6 +11,9 @@
 #                         folder on the boot partition. Sets TC_*.
 # tc_ci_files FILE...     copies FILEs into the boot partition's ci/.
 # tc_root_edit < CMDS     runs debugfs commands on the copy's root partition.
+# tc_test_unit UNIT       writes the test's unit (guest/UNIT) into the copy's
+#                         root, wanted by multi-user.target, with the fail-fast
+#                         emergency mode (guest/emergency-imagetest.conf).
 # tc_boot LOG LIMIT ARGS  boots the copy (the image's own kernel, initramfs and
 #                         cmdline.txt, ARGS appended); sets IMG_QEMU_RC.
 
@@ -57,6 +60,19 @@ tc_root_edit() {
   [ -n "$start" ] || die "no second partition in $TC_DISK"
   debugfs -w -f - "$TC_DISK?offset=$((start * 512))" >>"$log" 2>&1 || die "debugfs on the root partition failed ($log)"
   if grep -qiE 'error|not found|could not|failed' "$log"; then cat "$log"; die "debugfs on the root partition"; fi
+}
+
+tc_test_unit() {
+  tc_root_edit <<EOD
+cd /etc/systemd/system
+write $here/guest/$1 $1
+cd multi-user.target.wants
+symlink $1 /etc/systemd/system/$1
+cd ..
+mkdir emergency.service.d
+cd emergency.service.d
+write $here/guest/emergency-imagetest.conf imagetest.conf
+EOD
 }
 
 tc_boot() {
