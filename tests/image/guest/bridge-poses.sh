@@ -24,7 +24,8 @@ bridge_poses() {
 
 # poses_equal WHAT SENT RECEIVED MIN: passes WHAT if at least MIN of the poses
 # in RECEIVED are among those in SENT and none differs or is unknown there
-# (poses.awk's compare: 1 centidegree), else fails it with the counts.
+# (poses.awk's compare: 1 centidegree), else fails it with the counts (and
+# returns 1, so a caller can add what it knows).
 poses_equal() {
   _what=$1 _min=$4
   _res=$(awk -v from=compare -f $CI/poses.awk "$2" "$3" 2>/tmp/poses.mismatch)
@@ -33,5 +34,6 @@ poses_equal() {
     pass "$_what ($_res)"
   else
     fail "$_what: $_res (at least $_min wanted); $(head -c 300 /tmp/poses.mismatch)"
+    return 1
   fi
 }

@@ -53,13 +53,8 @@ if wait_for 60 hidraw_present $VID $PID; then
   od -An -v -tu1 /tmp/reports.bin | awk -v from=hid -f $CI/poses.awk >/tmp/recv 2>/tmp/recv.err
   # The journal lags the reports on a loaded emulated board (bridge-poses.sh).
   bridge_poses /tmp/sent "$since" "$(tail -n1 /tmp/recv | cut -d' ' -f1)"
-  res=$(awk -v from=compare -f $CI/poses.awk /tmp/sent /tmp/recv)
-  set -- $res
-  if [ "${2:-0}" -ge 50 ] && [ "$4" = 0 ] && [ "$6" = 0 ]; then
-    pass "image: hidraw reports equal the JSON poses ($res)"
-  else
-    fail "image: hidraw reports equal the JSON poses: $res; $(cat /tmp/recv.err)"
-  fi
+  poses_equal "image: hidraw reports equal the JSON poses" /tmp/sent /tmp/recv 50 ||
+    echo "imagetest: the HID decoder said: $(cat /tmp/recv.err)"
 else
   fail "image: HID gadget enumerates: no hidraw for $VID:$PID; $(ls /sys/class/udc 2>&1)"
 fi
