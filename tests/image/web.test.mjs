@@ -59,7 +59,18 @@ try {
   // comes back to the same pose every 3 s).
   const apart = live && await until(page, (ref) => window.glovebridge.last.a.some((v, j) => Math.abs(v - ref[j]) > 30),
     20000, firstPose);
-  const second = apart ? await shot() : null;
+  // A picture is taken a while after its pose was read (two animation frames
+  // and the capture, seconds under load), and the cycle brings the hand back
+  // every 3 s, so one second picture may show a pose near the first's again:
+  // take it again (bounded) until it differs. A blank or frozen hand never does.
+  let second = null;
+  let d = null;
+  for (let tries = 0; apart && tries < 10; ++tries) {
+    second = await shot();
+    d = await compareShots(page, first, second);
+    if (d.changed > 0.01 && d.mean > 1) break;
+    await sleep(250);
+  }
   const seqs = samples.map((s) => s.seq);
   check(samples.length >= 10 && seqs.every((s, k) => k === 0 || s > seqs[k - 1]),
     `the frames move on (${samples.length} distinct, seq ${seqs[0]} to ${seqs[seqs.length - 1]})`);
@@ -78,7 +89,6 @@ try {
       writeFileSync(path.join(shots, 'image-web-1.png'), Buffer.from(first, 'base64'));
       writeFileSync(path.join(shots, 'image-web-2.png'), Buffer.from(second, 'base64'));
     }
-    const d = await compareShots(page, first, second);
     check(d.changed > 0.01 && d.mean > 1,
       `the hand's picture moves (${(100 * d.changed).toFixed(1)} % of its pixels changed, mean ${d.mean.toFixed(1)} levels)`);
   } else check(false, 'the hand\'s picture moves (no page, or the pose never moved 30 degrees from the first picture\'s)');
